@@ -1,0 +1,12 @@
+# raster/: the fixed pipeline. No file formats, no SDL.
+add_library(facet_raster
+  framebuffer.cpp
+  state.cpp
+  renderer.cpp
+  thread_pool.cpp
+  lighting.cpp
+  clipper.cpp
+  triangle_raster.cpp
+)
+target_include_directories(facet_raster PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+target_link_libraries(facet_raster PUBLIC facet_options Threads::Threads)

@@ -1,0 +1,37 @@
+// raster/framebuffer.h: the colour and depth buffers a Renderer draws into.
+//
+// Contract
+// - Row 0 is the BOTTOM row (GL window coordinates, y up). Image writers flip once at output.
+// - Colour is RGBA8, one std::uint32_t per pixel with R in the lowest byte (so the bytes in
+//   memory are R, G, B, A, as PNG writers want them). Depth is float window z in [0, 1].
+// - A Framebuffer is plain data: resize() allocates once, later frames reuse the memory.
+//   It is not thread-safe; the Renderer owns it for the duration of a frame.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace facet {
+
+struct Framebuffer {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint32_t> color; // width * height, row 0 at the bottom
+    std::vector<float> depth;         // width * height
+
+    void resize(int w, int h);
+    std::uint32_t& colorAt(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }
+    std::uint32_t colorAt(int x, int y) const { return color[static_cast<std::size_t>(y) * width + x]; }
+    float depthAt(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
+};
+
+// GL's colour quantisation (2.14.9): round(c * 255) after clamping to [0, 1].
+std::uint8_t quantizeUnorm8(float c);
+std::uint32_t packRgba8(glm::vec4 c);
+glm::u8vec4 unpackRgba8(std::uint32_t p);
+
+// Rows top to bottom, 4 bytes per pixel: what stb_image_write and the SDL texture want.
+std::vector<std::uint8_t> topDownRgba(const Framebuffer& fb);
+
+} // namespace facet

@@ -1,0 +1,461 @@
+// raster/renderer.cpp: front end (vertex stage, clipping, culling, binning) and back end (tiles).
+//
+// Frame structure (RASTERIZER.md, rules 1-3):
+//   drawTriangles: 1. shade every vertex once (parallel over vertex ranges);
+//                  2. assemble triangles, clip, cull, bin (parallel over triangle ranges; range
+//                     r appends to bins[r][tile], so each bin is in submission order);
+//   finish:        3. rasterise tiles (parallel over tiles; a tile merges the ranges' bins by
+//                     (draw, range), which restores the submission order exactly).
+#include "raster/renderer.h"
+
+#include "raster/clipper.h"
+#include "raster/lighting.h"
+#include "raster/shaded_vertex.h"
+#include "raster/thread_pool.h"
+#include "raster/triangle_raster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace facet {
+
+namespace {
+
+constexpr int kTileShift = 6; // 64x64 tiles, as llvmpipe
+constexpr int kTileSize = 1 << kTileShift;
+// Window coordinates beyond the viewport by more than this many pixels are clipped; inside, the
+// 24.8 coordinates stay below 2^24 pixels * 256 and 64-bit edge functions are exact.
+constexpr float kGuardBandPixels = 8192.0f;
+constexpr std::uint32_t kExtraVertexBit = 0x80000000u; // index into the range's clipped vertices
+constexpr std::uint32_t kBackFacingBit = 0x80000000u;
+constexpr int kProvokingShift = 29;
+constexpr std::uint32_t kDrawIndexMask = (1u << kProvokingShift) - 1;
+constexpr std::size_t kVerticesPerTask = 16384;
+constexpr std::size_t kMinTrianglesPerRange = 4096;
+
+struct BinEntry {
+    std::uint32_t v[3];
+    std::uint32_t flags; // draw index | provoking slot << 29 | back-facing bit
+};
+
+struct DrawRecord {
+    FragmentState fragment;
+    bool flat = false;
+    bool twoSide = false;
+    PixelRect scissor{};
+    std::size_t vertexBuffer = 0; // index into Impl::vertexBuffers
+};
+
+// Per-draw constants of the vertex stage.
+struct VertexSetup {
+    glm::mat4 modelview, projection;
+    glm::mat3 normalMatrix;
+    bool lighting, normalize, twoSide;
+    LightingSetup lightingSetup;
+    glm::vec4 currentColor;
+    glm::vec3 currentNormal;
+    std::uint32_t enabledPlanes; // ClipPlaneBit mask
+    glm::vec4 userPlanes[kMaxClipPlanes];
+    GuardBand band;
+    float scaleX, offsetX, scaleY, offsetY, scaleZ, offsetZ; // viewport transform (2.11.1)
+};
+
+std::int32_t snap(float windowCoordinate) {
+    // One rounding function for every vertex: round to nearest on the 1/256 grid.
+    return static_cast<std::int32_t>(std::lrint(windowCoordinate * float(kSubpixelOne)));
+}
+
+} // namespace
+
+struct Renderer::Impl {
+    explicit Impl(int threads) : pool(threads), rangeCount(threads) {}
+
+    ThreadPool pool;
+    int rangeCount;
+    Framebuffer* target = nullptr;
+    int tilesX = 0, tilesY = 0;
+    std::vector<std::vector<BinEntry>> bins;          // [range * tileCount + tile]
+    std::vector<std::vector<ShadedVertex>> extra;     // [range]: vertices made by clipping
+    std::vector<RenderStats> rangeStats;              // [range]
+    std::vector<std::vector<ShadedVertex>> vertexBuffers; // one per draw of the frame, reused
+    std::vector<std::uint16_t> outcodes;              // of the current draw
+    std::vector<DrawRecord> draws;
+    RenderStats last;
+
+    int tileCount() const { return tilesX * tilesY; }
+    void bindTarget(Framebuffer& fb);
+    void shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
+                       std::size_t begin, std::size_t end);
+    void binRange(int range, const VertexSetup& vs, const VertexArrays& va, const PipelineState& state,
+                  const std::vector<ShadedVertex>& shaded, std::span<const std::uint32_t> indices,
+                  std::size_t triBegin, std::size_t triEnd, std::uint32_t drawIndex, const PixelRect& scissor);
+    void rasterizeTile(int tile);
+    void flush();
+};
+
+Renderer::Renderer(int threads) {
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    impl_ = std::make_unique<Impl>(threads);
+    impl_->extra.resize(threads);
+    impl_->rangeStats.resize(threads);
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::threadCount() const { return impl_->rangeCount; }
+
+RenderStats Renderer::lastFrameStats() const { return impl_->last; }
+
+void Renderer::Impl::bindTarget(Framebuffer& fb) {
+    if (target == &fb && tilesX == (fb.width + kTileSize - 1) / kTileSize &&
+        tilesY == (fb.height + kTileSize - 1) / kTileSize)
+        return;
+    flush();
+    target = &fb;
+    tilesX = (fb.width + kTileSize - 1) / kTileSize;
+    tilesY = (fb.height + kTileSize - 1) / kTileSize;
+    bins.assign(static_cast<std::size_t>(rangeCount) * tileCount(), {});
+}
+
+void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth) {
+    impl_->bindTarget(fb);
+    impl_->flush();
+    const std::uint32_t packed = packRgba8(color);
+    const float d = std::clamp(depth, 0.0f, 1.0f);
+    const int rowsPerTask = 32;
+    const int tasks = (fb.height + rowsPerTask - 1) / rowsPerTask;
+    impl_->pool.run(tasks, [&](int task) {
+        std::size_t begin = static_cast<std::size_t>(task) * rowsPerTask * fb.width;
+        std::size_t end = std::min<std::size_t>(begin + static_cast<std::size_t>(rowsPerTask) * fb.width,
+                                                fb.color.size());
+        if (bits & kClearColor) std::fill(fb.color.begin() + begin, fb.color.begin() + end, packed);
+        if (bits & kClearDepth) std::fill(fb.depth.begin() + begin, fb.depth.begin() + end, d);
+    });
+}
+
+void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
+                                   std::size_t begin, std::size_t end) {
+    const bool haveNormals = !va.normals.empty();
+    const bool haveColors = !va.colors.empty();
+    for (std::size_t i = begin; i < end; ++i) {
+        const glm::vec3 p = va.positions[i];
+        const glm::vec4 eye = vs.modelview * glm::vec4(p, 1.0f);
+        const glm::vec4 clip = vs.projection * eye;
+        const glm::vec4 color = haveColors ? glm::vec4(va.colors[i]) * (1.0f / 255.0f) : vs.currentColor;
+
+        ShadedVertex& sv = out[i];
+        if (vs.lighting) {
+            // 2.11.3: normals by the inverse transpose of the modelview's upper 3x3.
+            glm::vec3 n = vs.normalMatrix * (haveNormals ? va.normals[i] : vs.currentNormal);
+            if (vs.normalize) {
+                float len = glm::length(n);
+                if (len > 0.0f) n /= len;
+            }
+            const glm::vec3 V(eye);
+            sv.front = litColor(vs.lightingSetup, vs.lightingSetup.front, V, n, color);
+            sv.back = vs.twoSide ? litColor(vs.lightingSetup, vs.lightingSetup.back, V, -n, color) : sv.front;
+        } else {
+            glm::vec4 c = glm::clamp(color, glm::vec4(0.0f), glm::vec4(1.0f));
+            sv.front = c;
+            sv.back = c;
+        }
+
+        // Outcode against near/far, the guard band and the user planes (2.12).
+        std::uint16_t code = 0;
+        if (clip.z < -clip.w || !(clip.w > 0.0f)) code |= kClipNear;
+        if (clip.z > clip.w) code |= kClipFar;
+        if (clip.x < vs.band.xmin * clip.w) code |= kClipLeft;
+        if (clip.x > vs.band.xmax * clip.w) code |= kClipRight;
+        if (clip.y < vs.band.ymin * clip.w) code |= kClipBottom;
+        if (clip.y > vs.band.ymax * clip.w) code |= kClipTop;
+        for (int k = 0; k < kMaxClipPlanes; ++k)
+            if ((vs.enabledPlanes >> (6 + k) & 1u) && glm::dot(vs.userPlanes[k], eye) < 0.0f)
+                code |= static_cast<std::uint16_t>(kClipUser0 << k);
+        outcodes[i] = code;
+
+        if (code == 0) {
+            // 2.11.1: NDC = clip / w, then the viewport transform; snapped once.
+            const float invW = 1.0f / clip.w;
+            sv.x = snap(clip.x * invW * vs.scaleX + vs.offsetX);
+            sv.y = snap(clip.y * invW * vs.scaleY + vs.offsetY);
+            sv.z = clip.z * invW * vs.scaleZ + vs.offsetZ;
+            sv.invW = invW;
+        } else {
+            sv.x = sv.y = 0;
+            sv.z = sv.invW = 0;
+        }
+    }
+}
+
+namespace {
+
+ClipVertex makeClipVertex(const VertexSetup& vs, const VertexArrays& va, const ShadedVertex& sv, std::uint32_t index) {
+    // Recomputed from the object position (a pure function, so bit-identical to the vertex stage).
+    ClipVertex cv;
+    const glm::vec4 eye = vs.modelview * glm::vec4(va.positions[index], 1.0f);
+    cv.clip = vs.projection * eye;
+    for (int k = 0; k < kMaxClipPlanes; ++k) cv.userDistance[k] = glm::dot(vs.userPlanes[k], eye);
+    cv.colorFront = sv.front;
+    cv.colorBack = sv.back;
+    return cv;
+}
+
+ShadedVertex windowVertex(const VertexSetup& vs, const ClipVertex& cv) {
+    ShadedVertex sv;
+    const float invW = 1.0f / cv.clip.w;
+    sv.x = snap(cv.clip.x * invW * vs.scaleX + vs.offsetX);
+    sv.y = snap(cv.clip.y * invW * vs.scaleY + vs.offsetY);
+    sv.z = std::clamp(cv.clip.z * invW * vs.scaleZ + vs.offsetZ, std::min(vs.offsetZ - vs.scaleZ, vs.offsetZ + vs.scaleZ),
+                      std::max(vs.offsetZ - vs.scaleZ, vs.offsetZ + vs.scaleZ));
+    sv.invW = invW;
+    sv.front = cv.colorFront;
+    sv.back = cv.colorBack;
+    return sv;
+}
+
+} // namespace
+
+void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArrays& va, const PipelineState& state,
+                              const std::vector<ShadedVertex>& shaded, std::span<const std::uint32_t> indices,
+                              std::size_t triBegin, std::size_t triEnd, std::uint32_t drawIndex,
+                              const PixelRect& scissor) {
+    RenderStats& stats = rangeStats[range];
+    std::vector<ShadedVertex>& extraVertices = extra[range];
+    std::vector<BinEntry>* rangeBins = bins.data() + static_cast<std::size_t>(range) * tileCount();
+    const bool ccwFront = state.frontFace == FrontFace::CCW;
+    const CullMode cull = state.cull;
+    const bool flat = state.shadeModel == ShadeModel::Flat;
+    const int half = kSubpixelOne / 2;
+
+    // Cull, orient counter-clockwise and bin one triangle whose vertices are a, b, c.
+    auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, const ShadedVertex& a,
+                    const ShadedVertex& b, const ShadedVertex& c, int provoking) {
+        const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
+                                   (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
+        if (area2 == 0) {
+            ++stats.trianglesCulled;
+            return;
+        }
+        const bool front = (area2 > 0) == ccwFront; // 3.5.1: the sign of the window area
+        if (cull == CullMode::FrontAndBack || (cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) {
+            ++stats.trianglesCulled;
+            return;
+        }
+        const std::int32_t minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
+        const std::int32_t minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
+        const int px0 = std::max(scissor.x0, (minX - half + kSubpixelOne - 1) >> kSubpixelBits);
+        const int px1 = std::min(scissor.x1 - 1, (maxX - half) >> kSubpixelBits);
+        const int py0 = std::max(scissor.y0, (minY - half + kSubpixelOne - 1) >> kSubpixelBits);
+        const int py1 = std::min(scissor.y1 - 1, (maxY - half) >> kSubpixelBits);
+        if (px0 > px1 || py0 > py1) {
+            ++stats.trianglesCulled; // covers no pixel centre
+            return;
+        }
+        BinEntry entry;
+        entry.v[0] = ia;
+        if (area2 > 0) {
+            entry.v[1] = ib;
+            entry.v[2] = ic;
+        } else {
+            entry.v[1] = ic;
+            entry.v[2] = ib;
+            if (provoking != 0) provoking = 3 - provoking;
+        }
+        entry.flags = drawIndex | (std::uint32_t(provoking) << kProvokingShift) | (front ? 0u : kBackFacingBit);
+        ++stats.trianglesBinned;
+        for (int ty = py0 >> kTileShift; ty <= py1 >> kTileShift; ++ty)
+            for (int tx = px0 >> kTileShift; tx <= px1 >> kTileShift; ++tx) rangeBins[ty * tilesX + tx].push_back(entry);
+    };
+
+    for (std::size_t t = triBegin; t < triEnd; ++t) {
+        const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+        ++stats.trianglesSubmitted;
+        const std::uint16_t c0 = outcodes[i0], c1 = outcodes[i1], c2 = outcodes[i2];
+        if ((c0 | c1 | c2) == 0) {
+            emit(i0, i1, i2, shaded[i0], shaded[i1], shaded[i2], 2);
+            continue;
+        }
+        if (c0 & c1 & c2) {
+            ++stats.trianglesCulled; // all three outside one plane
+            continue;
+        }
+        ++stats.trianglesClipped;
+        ClipVertex in[3] = {makeClipVertex(vs, va, shaded[i0], i0), makeClipVertex(vs, va, shaded[i1], i1),
+                            makeClipVertex(vs, va, shaded[i2], i2)};
+        if (flat) // 2.14.7: the provoking (last) vertex's colour for the whole primitive
+            for (auto& cv : in) {
+                cv.colorFront = in[2].colorFront;
+                cv.colorBack = in[2].colorBack;
+            }
+        ClipVertex out[kMaxClippedVertices];
+        const int n = clipTriangle(in, c0 | c1 | c2, vs.band, out);
+        if (n == 0) {
+            ++stats.trianglesCulled;
+            continue;
+        }
+        const std::uint32_t base = static_cast<std::uint32_t>(extraVertices.size());
+        bool ok = true;
+        for (int k = 0; k < n; ++k) ok = ok && out[k].clip.w > 0.0f;
+        if (!ok) {
+            ++stats.trianglesCulled;
+            continue;
+        }
+        for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
+        for (int k = 1; k + 1 < n; ++k)
+            emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit, (base + k + 1) | kExtraVertexBit,
+                 extraVertices[base], extraVertices[base + k], extraVertices[base + k + 1], 2);
+    }
+}
+
+void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& va,
+                             std::span<const std::uint32_t> indices) {
+    Impl& im = *impl_;
+    if (!va.normals.empty() && va.normals.size() != va.positions.size())
+        throw std::invalid_argument("drawTriangles: normals must be empty or as many as positions");
+    if (!va.colors.empty() && va.colors.size() != va.positions.size())
+        throw std::invalid_argument("drawTriangles: colors must be empty or as many as positions");
+    const std::size_t vertexCount = va.positions.size();
+    for (std::uint32_t i : indices)
+        if (i >= vertexCount) throw std::out_of_range("drawTriangles: index out of range");
+    im.bindTarget(fb);
+    if (im.draws.size() >= kDrawIndexMask) im.flush();
+
+    // Viewport and scissor: GL clips to the frustum; we clip only to a guard band and scissor to
+    // the viewport, which gives the same pixels.
+    const Viewport& vp = state.viewport;
+    PixelRect scissor{std::max(0, vp.x), std::max(0, vp.y), std::min(fb.width, vp.x + vp.width),
+                      std::min(fb.height, vp.y + vp.height)};
+    const std::size_t triangleCount = indices.size() / 3;
+    if (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1 || triangleCount == 0 || vp.width <= 0 || vp.height <= 0) {
+        im.last.trianglesSubmitted += triangleCount;
+        return;
+    }
+
+    VertexSetup vs;
+    vs.modelview = state.modelview;
+    vs.projection = state.projection;
+    vs.normalMatrix = glm::transpose(glm::inverse(glm::mat3(state.modelview)));
+    vs.lighting = state.lighting;
+    vs.normalize = state.normalize;
+    vs.twoSide = state.lighting && state.lightModel.twoSide;
+    if (vs.lighting) vs.lightingSetup = prepareLighting(state);
+    vs.currentColor = state.currentColor;
+    vs.currentNormal = state.currentNormal;
+    vs.enabledPlanes = kClipNear | kClipFar | kClipLeft | kClipRight | kClipBottom | kClipTop;
+    for (int k = 0; k < kMaxClipPlanes; ++k) {
+        vs.userPlanes[k] = state.clipPlanes[k].eyePlane;
+        if (state.clipPlanes[k].enabled) vs.enabledPlanes |= kClipUser0 << k;
+    }
+    vs.scaleX = vp.width * 0.5f;
+    vs.offsetX = vp.x + vp.width * 0.5f;
+    vs.scaleY = vp.height * 0.5f;
+    vs.offsetY = vp.y + vp.height * 0.5f;
+    vs.scaleZ = (vp.depthFar - vp.depthNear) * 0.5f;
+    vs.offsetZ = (vp.depthFar + vp.depthNear) * 0.5f;
+    // Guard band in NDC units: x_w in [vp.x - G, vp.x + width + G].
+    vs.band.xmin = -1.0f - kGuardBandPixels / vs.scaleX;
+    vs.band.xmax = 1.0f + kGuardBandPixels / vs.scaleX;
+    vs.band.ymin = -1.0f - kGuardBandPixels / vs.scaleY;
+    vs.band.ymax = 1.0f + kGuardBandPixels / vs.scaleY;
+
+    const std::uint32_t drawIndex = static_cast<std::uint32_t>(im.draws.size());
+    if (im.vertexBuffers.size() <= drawIndex) im.vertexBuffers.resize(drawIndex + 1);
+    std::vector<ShadedVertex>& shaded = im.vertexBuffers[drawIndex];
+    if (shaded.size() < vertexCount) shaded.resize(vertexCount);
+    if (im.outcodes.size() < vertexCount) im.outcodes.resize(vertexCount);
+
+    // 1. Vertex stage.
+    const int vertexTasks = static_cast<int>((vertexCount + kVerticesPerTask - 1) / kVerticesPerTask);
+    im.pool.run(vertexTasks, [&](int task) {
+        std::size_t begin = static_cast<std::size_t>(task) * kVerticesPerTask;
+        im.shadeVertices(vs, va, shaded, begin, std::min(vertexCount, begin + kVerticesPerTask));
+    });
+
+    // 2. Primitive assembly, clipping, culling, binning: contiguous ranges in submission order.
+    const int ranges = static_cast<int>(std::clamp<std::size_t>(triangleCount / kMinTrianglesPerRange, 1,
+                                                                 static_cast<std::size_t>(im.rangeCount)));
+    im.pool.run(ranges, [&](int range) {
+        std::size_t begin = triangleCount * range / ranges;
+        std::size_t end = triangleCount * (range + 1) / ranges;
+        im.binRange(range, vs, va, state, shaded, indices, begin, end, drawIndex, scissor);
+    });
+
+    DrawRecord rec;
+    rec.fragment.depthTest = state.depthTest;
+    rec.fragment.depthFunc = state.depthFunc;
+    rec.fragment.depthMask = state.depthMask;
+    rec.flat = state.shadeModel == ShadeModel::Flat;
+    rec.twoSide = vs.twoSide;
+    rec.scissor = scissor;
+    rec.vertexBuffer = drawIndex;
+    im.draws.push_back(rec);
+}
+
+void Renderer::Impl::rasterizeTile(int tile) {
+    const int tx = tile % tilesX, ty = tile / tilesX;
+    const PixelRect tileRect{tx * kTileSize, ty * kTileSize, std::min(target->width, (tx + 1) * kTileSize),
+                             std::min(target->height, (ty + 1) * kTileSize)};
+    const TileTarget tt{target->color.data(), target->depth.data(), target->width};
+
+    // Merge the ranges' bins of this tile by (draw index, range): submission order.
+    std::size_t cursor[64] = {};
+    const int ranges = std::min(rangeCount, 64);
+    for (;;) {
+        int best = -1;
+        std::uint32_t bestDraw = 0;
+        for (int r = 0; r < ranges; ++r) {
+            const auto& bin = bins[static_cast<std::size_t>(r) * tileCount() + tile];
+            if (cursor[r] >= bin.size()) continue;
+            std::uint32_t d = bin[cursor[r]].flags & kDrawIndexMask;
+            if (best < 0 || d < bestDraw) {
+                best = r;
+                bestDraw = d;
+            }
+        }
+        if (best < 0) break;
+        const auto& bin = bins[static_cast<std::size_t>(best) * tileCount() + tile];
+        const DrawRecord& draw = draws[bestDraw];
+        const ShadedVertex* drawVertices = vertexBuffers[draw.vertexBuffer].data();
+        const ShadedVertex* extraVertices = extra[best].data();
+        PixelRect clip{std::max(tileRect.x0, draw.scissor.x0), std::max(tileRect.y0, draw.scissor.y0),
+                       std::min(tileRect.x1, draw.scissor.x1), std::min(tileRect.y1, draw.scissor.y1)};
+        std::size_t i = cursor[best];
+        for (; i < bin.size() && (bin[i].flags & kDrawIndexMask) == bestDraw; ++i) {
+            const BinEntry& e = bin[i];
+            const ShadedVertex* v[3];
+            for (int k = 0; k < 3; ++k)
+                v[k] = (e.v[k] & kExtraVertexBit) ? &extraVertices[e.v[k] & ~kExtraVertexBit] : &drawVertices[e.v[k]];
+            const bool back = draw.twoSide && (e.flags & kBackFacingBit);
+            TriangleColors colors;
+            for (int k = 0; k < 3; ++k) colors.c[k] = back ? &v[k]->back : &v[k]->front;
+            colors.flat = draw.flat;
+            colors.provoking = static_cast<int>((e.flags >> kProvokingShift) & 3u);
+            rasterizeTriangle(tt, clip, draw.fragment, *v[0], *v[1], *v[2], colors);
+        }
+        cursor[best] = i;
+    }
+}
+
+void Renderer::Impl::flush() {
+    if (draws.empty()) return;
+    pool.run(tileCount(), [&](int tile) { rasterizeTile(tile); });
+    last = {};
+    for (auto& s : rangeStats) {
+        last.trianglesSubmitted += s.trianglesSubmitted;
+        last.trianglesCulled += s.trianglesCulled;
+        last.trianglesClipped += s.trianglesClipped;
+        last.trianglesBinned += s.trianglesBinned;
+        s = {};
+    }
+    for (auto& b : bins) b.clear();
+    for (auto& e : extra) e.clear();
+    draws.clear();
+}
+
+void Renderer::finish() { impl_->flush(); }
+
+} // namespace facet

@@ -1,0 +1,75 @@
+// raster/renderer.h: the multithreaded triangle pipeline (OpenGL 2.1 spec, chapters 2-4).
+//
+// Contract
+// - drawTriangles() runs the vertex stage (transform, per-vertex lighting, clipping, setup)
+//   at once, in parallel, and bins the result into 64x64 screen tiles in submission order; it
+//   reads the caller's arrays only during the call. Pixels reach the Framebuffer at finish(),
+//   at the next clear(), or when a draw targets another Framebuffer.
+// - The image is a pure function of the calls: bit-identical for every thread count (tiles
+//   have one owner; within a tile primitives run in submission order).
+// - Rasterisation (3.5): vertices snapped to 1/256 pixel, pixel centres at +0.5, top-left fill
+//   rule in GL window coordinates (y up: a "top" edge is a horizontal edge with the triangle
+//   below it, a "left" edge one with the triangle to its right), colours perspective-correct,
+//   depth linear in window space.
+// - A Renderer is not thread-safe: call it from one thread. It owns its worker threads and
+//   keeps its per-frame buffers between frames, so a steady frame loop does not allocate.
+#pragma once
+
+#include "raster/framebuffer.h"
+#include "raster/state.h"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+namespace facet {
+
+// The arrays of one draw, as glVertexPointer/glNormalPointer/glColorPointer give them.
+// normals and colors are either empty (PipelineState::currentNormal/currentColor are used) or
+// exactly as long as positions.
+struct VertexArrays {
+    std::span<const glm::vec3> positions;
+    std::span<const glm::vec3> normals;
+    std::span<const glm::u8vec4> colors;
+};
+
+enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u };
+
+// Counters of the last frame (since the last finish()), for benchmarks and tests.
+struct RenderStats {
+    std::uint64_t trianglesSubmitted = 0;
+    std::uint64_t trianglesCulled = 0;  // by face culling or zero area
+    std::uint64_t trianglesClipped = 0; // went through the polygon clipper
+    std::uint64_t trianglesBinned = 0;  // reached the rasteriser (after clipping)
+};
+
+class Renderer {
+public:
+    // threads = 0: one per hardware thread.
+    explicit Renderer(int threads = 0);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    int threadCount() const;
+
+    // glClear (4.2.3) of the whole framebuffer; bits is a mask of ClearBits.
+    void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f);
+
+    // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
+    // Throws std::out_of_range if an index is not below positions.size().
+    void drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& vertices,
+                       std::span<const std::uint32_t> indices);
+
+    // Rasterises everything queued; afterwards the Framebuffer holds the picture.
+    void finish();
+
+    RenderStats lastFrameStats() const;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace facet

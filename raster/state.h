@@ -1,0 +1,121 @@
+// raster/state.h: the OpenGL 1.x fixed-function state that a draw call reads.
+//
+// Contract
+// - Plain structs with GL's defaults (OpenGL 2.1 spec, tables 6.5-6.46). Nothing here owns
+//   memory or threads; a PipelineState is copied into each draw call, so the caller may change
+//   it right after drawTriangles() returns.
+// - Coordinates are GL's: right-handed eye space looking down -z, window y grows upwards,
+//   depth range [0, 1]. Matrices are glm::mat4 (column-major, as glLoadMatrixf takes them).
+// - Light positions, spot directions and clip planes are stored in EYE space, exactly as GL
+//   stores them after glLight/glClipPlane transformed them by the modelview of that moment.
+//   eyeLightPosition() and eyeClipPlane() do that transformation for callers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+
+namespace facet {
+
+enum class CompareFunc : std::uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+// glEnable(GL_CULL_FACE) + glCullFace: None means culling disabled.
+enum class CullMode : std::uint8_t { None, Back, Front, FrontAndBack };
+enum class FrontFace : std::uint8_t { CCW, CW };
+enum class ShadeModel : std::uint8_t { Flat, Smooth };
+
+// One GL light (2.14.1, table 2.10). Defaults are those of lights 1..7; defaultLight(0) gives
+// light 0 with white diffuse and specular.
+struct Light {
+    bool enabled = false;
+    glm::vec4 ambient{0, 0, 0, 1};
+    glm::vec4 diffuse{0, 0, 0, 1};
+    glm::vec4 specular{0, 0, 0, 1};
+    glm::vec4 position{0, 0, 1, 0}; // eye space; w = 0: directional (direction towards the light)
+    glm::vec3 spotDirection{0, 0, -1}; // eye space
+    float spotExponent = 0;
+    float spotCutoff = 180; // degrees; 180 = not a spotlight
+    float constantAttenuation = 1;
+    float linearAttenuation = 0;
+    float quadraticAttenuation = 0;
+};
+
+Light defaultLight(int index);
+
+// glMaterial (2.14.2, table 2.11).
+struct Material {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+    glm::vec4 specular{0, 0, 0, 1};
+    glm::vec4 emission{0, 0, 0, 1};
+    float shininess = 0; // GL exponent 0..128
+};
+
+// glLightModel (2.14.1, table 2.12).
+struct LightModel {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    bool localViewer = false;
+    bool twoSide = false;
+};
+
+// glViewport + glDepthRange (2.11.1). Window x_w = (x_ndc + 1) * width/2 + x.
+struct Viewport {
+    int x = 0, y = 0, width = 0, height = 0;
+    float depthNear = 0, depthFar = 1;
+};
+
+// glClipPlane (2.12): a point is kept where dot(eyePlane, eyePosition) >= 0.
+struct ClipPlane {
+    bool enabled = false;
+    glm::vec4 eyePlane{0, 0, 0, 0};
+};
+
+constexpr int kMaxLights = 8;
+constexpr int kMaxClipPlanes = 6;
+
+struct PipelineState {
+    glm::mat4 modelview{1.0f};
+    glm::mat4 projection{1.0f};
+    Viewport viewport;
+
+    // Per-fragment operations (4.1).
+    bool depthTest = false;
+    CompareFunc depthFunc = CompareFunc::Less;
+    bool depthMask = true;
+
+    // Primitive assembly (3.5.1).
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;
+    ShadeModel shadeModel = ShadeModel::Smooth;
+
+    // Lighting (2.14). With lighting off the vertex colour is the per-vertex colour array, or
+    // currentColor where the draw has none.
+    bool lighting = false;
+    bool normalize = false; // GL_NORMALIZE
+    // GL_COLOR_MATERIAL with glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): the
+    // per-vertex colour (or currentColor) replaces the materials' ambient and diffuse.
+    bool colorMaterial = false;
+    std::array<Light, kMaxLights> lights{defaultLight(0), defaultLight(1), defaultLight(2), defaultLight(3),
+                                         defaultLight(4), defaultLight(5), defaultLight(6), defaultLight(7)};
+    Material frontMaterial;
+    Material backMaterial;
+    LightModel lightModel;
+    glm::vec4 currentColor{1, 1, 1, 1};
+    glm::vec3 currentNormal{0, 0, 1}; // used when the draw has no normal array
+
+    std::array<ClipPlane, kMaxClipPlanes> clipPlanes{};
+};
+
+// What glLightfv(GL_POSITION, p) stores when the modelview is `modelview` (2.14.1).
+inline glm::vec4 eyeLightPosition(const glm::mat4& modelview, glm::vec4 objectPosition) {
+    return modelview * objectPosition;
+}
+// What glLightfv(GL_SPOT_DIRECTION, d) stores: d transformed by the upper 3x3 of the modelview.
+inline glm::vec3 eyeSpotDirection(const glm::mat4& modelview, glm::vec3 objectDirection) {
+    return glm::mat3(modelview) * objectDirection;
+}
+// What glClipPlane(p) stores: p_eye = p * inverse(M) (2.12).
+inline glm::vec4 eyeClipPlane(const glm::mat4& modelview, glm::vec4 objectPlane) {
+    return objectPlane * glm::inverse(modelview);
+}
+
+} // namespace facet

@@ -1,0 +1,51 @@
+// raster/triangle_raster.h: scan conversion of one triangle into one tile (OpenGL 2.1, 3.5.1).
+//
+// Contract
+// - The three vertices are counter-clockwise in window coordinates (positive area, y up); the
+//   caller orients them. Coverage: a pixel (x, y) is inside when its centre (x + 1/2, y + 1/2)
+//   gives edge functions E >= 0 after the top-left bias (E - 1 on edges that are neither top nor
+//   left), all evaluated exactly in 64-bit integers on the 24.8 grid, so shared edges give
+//   neither cracks nor double hits whatever the order.
+// - Attributes are pure functions of (pixel, triangle): plane equations anchored at vertex 0 and
+//   evaluated from the exact pixel offset, never by increments, so results are independent of
+//   the tile size and of the thread count. Depth is linear in window space; colours are
+//   perspective-correct (plane of c/w divided by the plane of 1/w).
+// - Writes only pixels inside `clip` (the tile intersected with the scissor). Thread-safe as long
+//   as no two calls share a tile.
+#pragma once
+
+#include "raster/shaded_vertex.h"
+#include "raster/state.h"
+
+#include <cstdint>
+
+namespace facet {
+
+struct PixelRect {
+    int x0, y0, x1, y1; // half-open [x0, x1) x [y0, y1)
+};
+
+// Per-fragment state of one draw (4.1).
+struct FragmentState {
+    bool depthTest = false;
+    CompareFunc depthFunc = CompareFunc::Less;
+    bool depthMask = true;
+};
+
+struct TileTarget {
+    std::uint32_t* color; // framebuffer base (row 0 at the bottom)
+    float* depth;
+    int stride;           // pixels per row
+};
+
+struct TriangleColors {
+    const glm::vec4* c[3]; // per-vertex colours (already the facing side's)
+    bool flat;             // true: every fragment gets *c[provoking]
+    int provoking;
+};
+
+void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
+                       const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
+                       const TriangleColors& colors);
+
+} // namespace facet

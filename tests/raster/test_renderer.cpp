@@ -1,0 +1,256 @@
+// Renderer behaviour: thread-count invariance, depth ordering, culling, flat and smooth
+// shading, perspective-correct colours, user clip planes, bad input.
+#include "raster_test_util.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace facet::test {
+namespace {
+
+struct SphereMesh {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<std::uint32_t> indices;
+};
+
+SphereMesh uvSphere(int rings, int segments, float radius) {
+    SphereMesh m;
+    for (int j = 0; j <= rings; ++j) {
+        float theta = float(M_PI) * j / rings;
+        for (int i = 0; i <= segments; ++i) {
+            float phi = 2 * float(M_PI) * i / segments;
+            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            m.positions.push_back(radius * n);
+            m.normals.push_back(n);
+        }
+    }
+    for (int j = 0; j < rings; ++j)
+        for (int i = 0; i < segments; ++i) {
+            std::uint32_t a = j * (segments + 1) + i, b = a + 1, c = a + segments + 1, d = c + 1;
+            m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+        }
+    return m;
+}
+
+PipelineState litCamera(int w, int h) {
+    PipelineState s;
+    s.viewport = {0, 0, w, h};
+    s.projection = glm::perspective(glm::radians(40.0f), float(w) / h, 0.5f, 20.0f);
+    s.modelview = glm::lookAt(glm::vec3(0.5f, 0.8f, 3.2f), glm::vec3(0), glm::vec3(0, 1, 0));
+    s.lighting = true;
+    s.normalize = true;
+    s.lights[0].enabled = true;
+    s.depthTest = true;
+    s.frontMaterial.specular = {0.7f, 0.7f, 0.7f, 1};
+    s.frontMaterial.shininess = 40;
+    s.lightModel.twoSide = true;
+    s.backMaterial.diffuse = {0.9f, 0.2f, 0.2f, 1};
+    return s;
+}
+
+std::vector<std::uint32_t> renderSphereScene(int threads) {
+    const int w = 301, h = 203; // not a multiple of the tile size
+    Renderer r(threads);
+    Framebuffer fb;
+    fb.resize(w, h);
+    SphereMesh sphere = uvSphere(60, 90, 1.0f);
+    PipelineState s = litCamera(w, h);
+    // A user clip plane cuts the sphere open (two-sided lighting shows the inside in red), and
+    // the near plane cuts a second, large sphere around the camera.
+    s.clipPlanes[0] = {true, eyeClipPlane(s.modelview, {0.3f, -1.0f, 0.2f, 0.25f})};
+    r.clear(fb, kClearColor | kClearDepth, {0.1f, 0.2f, 0.3f, 1});
+    r.drawTriangles(fb, s, {sphere.positions, sphere.normals, {}}, sphere.indices);
+    PipelineState s2 = litCamera(w, h);
+    s2.modelview = glm::translate(s2.modelview, glm::vec3(0.5f, 0.8f, 3.0f));
+    s2.shadeModel = ShadeModel::Flat;
+    SphereMesh big = uvSphere(20, 30, 0.7f);
+    r.drawTriangles(fb, s2, {big.positions, big.normals, {}}, big.indices);
+    r.finish();
+    EXPECT_GT(r.lastFrameStats().trianglesClipped, 0u);
+    return fb.color;
+}
+
+TEST(Renderer, ImageIsIdenticalForAnyThreadCount) {
+    auto one = renderSphereScene(1);
+    std::size_t lit = 0;
+    for (auto p : one) lit += p != packRgba8({0.1f, 0.2f, 0.3f, 1});
+    EXPECT_GT(lit, one.size() / 8);
+    for (int t : {2, 3, 8}) EXPECT_TRUE(renderSphereScene(t) == one) << t << " threads";
+}
+
+TEST(Renderer, DepthTestKeepsTheNearerSurfaceInEitherOrder) {
+    const int w = 32, h = 32;
+    TriangleSoup nearQuad, farQuad;
+    nearQuad.add({4, 4}, {28, 4}, {28, 28}, 0.5f); // ortho: z_eye 0.5 -> window z 0.25 (nearer)
+    farQuad.add({0, 0}, {32, 0}, {0, 32}, -0.5f);
+    for (int order = 0; order < 2; ++order) {
+        Renderer r(2);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 1});
+        PipelineState s = windowState(w, h);
+        s.depthTest = true;
+        PipelineState red = s, green = s;
+        red.currentColor = {1, 0, 0, 1};
+        green.currentColor = {0, 1, 0, 1};
+        if (order == 0) {
+            r.drawTriangles(fb, red, {nearQuad.positions, {}, {}}, nearQuad.indices);
+            r.drawTriangles(fb, green, {farQuad.positions, {}, {}}, farQuad.indices);
+        } else {
+            r.drawTriangles(fb, green, {farQuad.positions, {}, {}}, farQuad.indices);
+            r.drawTriangles(fb, red, {nearQuad.positions, {}, {}}, nearQuad.indices);
+        }
+        r.finish();
+        EXPECT_EQ(fb.colorAt(20, 10), packRgba8({1, 0, 0, 1})) << "order " << order;
+        EXPECT_EQ(fb.colorAt(2, 2), packRgba8({0, 1, 0, 1})) << "order " << order;
+        EXPECT_FLOAT_EQ(fb.depthAt(20, 10), 0.25f);
+    }
+}
+
+TEST(Renderer, DepthMaskOffLeavesDepthAndLaterDrawsWin) {
+    const int w = 16, h = 16;
+    TriangleSoup quad;
+    quad.add({0, 0}, {16, 0}, {0, 16}, 0.0f);
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(w, h);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 1}, 0.75f);
+    PipelineState s = windowState(w, h);
+    s.depthTest = true;
+    s.depthMask = false;
+    r.drawTriangles(fb, s, {quad.positions, {}, {}}, quad.indices);
+    r.finish();
+    EXPECT_EQ(fb.colorAt(2, 2), packRgba8({1, 1, 1, 1}));
+    EXPECT_FLOAT_EQ(fb.depthAt(2, 2), 0.75f);
+}
+
+TEST(Renderer, BackFaceCullingAndFrontFace) {
+    const int w = 16, h = 16;
+    TriangleSoup ccw, cw;
+    ccw.add({0, 0}, {16, 0}, {0, 16});
+    cw.add({0, 0}, {0, 16}, {16, 0});
+    auto drawn = [&](const TriangleSoup& t, CullMode cull, FrontFace ff) {
+        Renderer r(1);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor, {0, 0, 0, 0});
+        PipelineState s = windowState(w, h);
+        s.cull = cull;
+        s.frontFace = ff;
+        r.drawTriangles(fb, s, {t.positions, {}, {}}, t.indices);
+        r.finish();
+        return fb.colorAt(2, 2) != 0;
+    };
+    EXPECT_TRUE(drawn(ccw, CullMode::Back, FrontFace::CCW));
+    EXPECT_FALSE(drawn(cw, CullMode::Back, FrontFace::CCW));
+    EXPECT_TRUE(drawn(cw, CullMode::Front, FrontFace::CCW));
+    EXPECT_FALSE(drawn(ccw, CullMode::Front, FrontFace::CCW));
+    EXPECT_TRUE(drawn(cw, CullMode::Back, FrontFace::CW));
+    EXPECT_FALSE(drawn(ccw, CullMode::FrontAndBack, FrontFace::CCW));
+    EXPECT_TRUE(drawn(cw, CullMode::None, FrontFace::CCW));
+}
+
+TEST(Renderer, FlatShadingUsesTheLastVertex) {
+    const int w = 16, h = 16;
+    std::vector<glm::vec3> pos = {{0, 0, 0}, {16, 0, 0}, {0, 16, 0}};
+    std::vector<glm::u8vec4> col = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}};
+    std::vector<std::uint32_t> idx = {0, 1, 2};
+    for (auto mode : {ShadeModel::Flat, ShadeModel::Smooth}) {
+        Renderer r(1);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor, {0, 0, 0, 0});
+        PipelineState s = windowState(w, h);
+        s.shadeModel = mode;
+        r.drawTriangles(fb, s, {pos, {}, col}, idx);
+        r.finish();
+        if (mode == ShadeModel::Flat) {
+            EXPECT_EQ(fb.colorAt(1, 1), packRgba8({0, 0, 1, 1}));
+            EXPECT_EQ(fb.colorAt(10, 2), packRgba8({0, 0, 1, 1}));
+        } else {
+            // Pixel (1,1): centre (1.5, 1.5): weights v1 = 1.5/16, v2 = 1.5/16, v0 = 13/16.
+            glm::u8vec4 c = unpackRgba8(fb.colorAt(1, 1));
+            EXPECT_EQ(c, glm::u8vec4(quantizeUnorm8(13.0f / 16), quantizeUnorm8(1.5f / 16), quantizeUnorm8(1.5f / 16), 255));
+        }
+    }
+}
+
+TEST(Renderer, ColoursArePerspectiveCorrect) {
+    // A quad receding in depth, black at the near edge and white at the far edge. In window space
+    // the projected midpoint (where the colour must be exactly grey 0.5) is not halfway up.
+    const int w = 64, h = 64;
+    PipelineState s;
+    s.viewport = {0, 0, w, h};
+    s.projection = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    std::vector<glm::vec3> pos = {{-1, -1, -1}, {1, -1, -1}, {1, -1, -9}, {-1, -1, -9}};
+    std::vector<glm::u8vec4> col = {{0, 0, 0, 255}, {0, 0, 0, 255}, {255, 255, 255, 255}, {255, 255, 255, 255}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(w, h);
+    r.clear(fb, kClearColor, {1, 0, 0, 1});
+    r.drawTriangles(fb, s, {pos, {}, col}, idx);
+    r.finish();
+    // The 3D midpoint (0, -1, -5) projects to y_ndc = -1/5 -> window y = 25.6: row 25 (centre
+    // 25.5) sees depth just below... compute the exact expected colour at row 25's centre.
+    // Window y = 32 + 32 * (-1 / z) with z the eye depth: z(y) = 32 / (32 - y); colour = (z - 1) / 8.
+    for (int y : {5, 15, 25, 27}) {
+        float yc = y + 0.5f;
+        float z = 32.0f / (32.0f - yc);
+        float want = (z - 1.0f) / 8.0f;
+        glm::u8vec4 c = unpackRgba8(fb.colorAt(32, y));
+        EXPECT_NEAR(c.r, want * 255, 1.01f) << "row " << y;
+    }
+}
+
+TEST(Renderer, UserClipPlaneCutsAlongThePlane) {
+    const int w = 32, h = 32;
+    TriangleSoup quad;
+    quad.add({0, 0}, {32, 0}, {32, 32});
+    quad.add({0, 0}, {32, 32}, {0, 32});
+    PipelineState s = windowState(w, h);
+    s.clipPlanes[3] = {true, eyeClipPlane(s.modelview, {-1, 0, 0, 10.0f})}; // keep x <= 10
+    Renderer r(2);
+    Framebuffer fb;
+    fb.resize(w, h);
+    r.clear(fb, kClearColor, {0, 0, 0, 0});
+    r.drawTriangles(fb, s, {quad.positions, {}, {}}, quad.indices);
+    r.finish();
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) ASSERT_EQ(fb.colorAt(x, y) != 0, x < 10) << x << "," << y;
+}
+
+TEST(Renderer, RejectsBadIndicesAndArrays) {
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(4, 4);
+    std::vector<glm::vec3> pos(3);
+    std::vector<glm::vec3> normals(2);
+    std::vector<std::uint32_t> bad = {0, 1, 3};
+    PipelineState s = windowState(4, 4);
+    EXPECT_THROW(r.drawTriangles(fb, s, {pos, {}, {}}, bad), std::out_of_range);
+    std::vector<std::uint32_t> good = {0, 1, 2};
+    EXPECT_THROW(r.drawTriangles(fb, s, {pos, normals, {}}, good), std::invalid_argument);
+}
+
+TEST(Renderer, ViewportScissorsGuardBandTriangles) {
+    // A triangle much larger than the viewport is drawn only inside the viewport.
+    const int w = 40, h = 30;
+    TriangleSoup big;
+    big.add({-5000, -5000}, {9000, -5000}, {-5000, 9000});
+    PipelineState s = windowState(20, 10);
+    s.viewport = {10, 10, 20, 10};
+    s.projection = glm::ortho(10.0f, 30.0f, 10.0f, 20.0f, -1.0f, 1.0f);
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(w, h);
+    r.clear(fb, kClearColor, {0, 0, 0, 0});
+    r.drawTriangles(fb, s, {big.positions, {}, {}}, big.indices);
+    r.finish();
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            ASSERT_EQ(fb.colorAt(x, y) != 0, x >= 10 && x < 30 && y >= 10 && y < 20) << x << "," << y;
+}
+
+} // namespace
+} // namespace facet::test

@@ -1,0 +1,5 @@
+# Shared test helpers: golden images with diff output.
+add_library(facet_test_support STATIC image_compare.cpp)
+target_include_directories(facet_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(facet_test_support PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(facet_test_support PUBLIC facet_raster facet_formats GTest::gtest)
