@@ -30,6 +30,13 @@ if(FACET_SANITIZE)
     -fno-omit-frame-pointer)
   target_link_options(facet_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(FACET_FUZZ)
+  # Coverage instrumentation and sanitizers for every library; the fuzz targets add the
+  # libFuzzer runtime themselves (tests/fuzz).
+  target_compile_options(facet_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-omit-frame-pointer)
+  target_link_options(facet_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)

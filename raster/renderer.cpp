@@ -64,6 +64,18 @@ struct VertexSetup {
     float scaleX, offsetX, scaleY, offsetY, scaleZ, offsetZ; // viewport transform (2.11.1)
 };
 
+// Matrix products written out, column by column (GLM's are not always inlined in the vertex
+// loop). The vertex stage and the clipper both use these, so their results agree bit for bit.
+inline glm::vec4 transform(const glm::mat4& m, glm::vec3 p) {
+    return m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
+}
+inline glm::vec4 transform(const glm::mat4& m, glm::vec4 p) {
+    return m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3] * p.w;
+}
+inline glm::vec3 transform(const glm::mat3& m, glm::vec3 n) {
+    return m[0] * n.x + m[1] * n.y + m[2] * n.z;
+}
+
 std::int32_t snap(float windowCoordinate) {
     // One rounding function for every vertex: round to nearest on the 1/256 grid.
     return static_cast<std::int32_t>(std::lrint(windowCoordinate * float(kSubpixelOne)));
@@ -143,14 +155,14 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
     const bool haveColors = !va.colors.empty();
     for (std::size_t i = begin; i < end; ++i) {
         const glm::vec3 p = va.positions[i];
-        const glm::vec4 eye = vs.modelview * glm::vec4(p, 1.0f);
-        const glm::vec4 clip = vs.projection * eye;
+        const glm::vec4 eye = transform(vs.modelview, p);
+        const glm::vec4 clip = transform(vs.projection, eye);
         const glm::vec4 color = haveColors ? glm::vec4(va.colors[i]) * (1.0f / 255.0f) : vs.currentColor;
 
         ShadedVertex& sv = out[i];
         if (vs.lighting) {
             // 2.11.3: normals by the inverse transpose of the modelview's upper 3x3.
-            glm::vec3 n = vs.normalMatrix * (haveNormals ? va.normals[i] : vs.currentNormal);
+            glm::vec3 n = transform(vs.normalMatrix, haveNormals ? va.normals[i] : vs.currentNormal);
             if (vs.normalize) {
                 float len = glm::length(n);
                 if (len > 0.0f) n /= len;
@@ -196,8 +208,8 @@ namespace {
 ClipVertex makeClipVertex(const VertexSetup& vs, const VertexArrays& va, const ShadedVertex& sv, std::uint32_t index) {
     // Recomputed from the object position (a pure function, so bit-identical to the vertex stage).
     ClipVertex cv;
-    const glm::vec4 eye = vs.modelview * glm::vec4(va.positions[index], 1.0f);
-    cv.clip = vs.projection * eye;
+    const glm::vec4 eye = transform(vs.modelview, va.positions[index]);
+    cv.clip = transform(vs.projection, eye);
     for (int k = 0; k < kMaxClipPlanes; ++k) cv.userDistance[k] = glm::dot(vs.userPlanes[k], eye);
     cv.colorFront = sv.front;
     cv.colorBack = sv.back;
@@ -399,7 +411,7 @@ void Renderer::Impl::rasterizeTile(int tile) {
     const int tx = tile % tilesX, ty = tile / tilesX;
     const PixelRect tileRect{tx * kTileSize, ty * kTileSize, std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
-    const TileTarget tt{target->color.data(), target->depth.data(), target->width};
+    const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
 
     // Merge the ranges' bins of this tile by (draw index, range): submission order.
     std::size_t cursor[64] = {};

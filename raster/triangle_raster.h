@@ -35,7 +35,8 @@ struct FragmentState {
 struct TileTarget {
     std::uint32_t* color; // framebuffer base (row 0 at the bottom)
     float* depth;
-    int stride;           // pixels per row
+    int stride;           // pixels per row (= framebuffer width)
+    int height;           // rows
 };
 
 struct TriangleColors {

@@ -1,0 +1,13 @@
+# formats/: readers and writers into the scene model. No rasterizer.
+add_library(facet_formats
+  load_error.cpp
+  scene.cpp
+  file_io.cpp
+  mesh_build.cpp
+  stl.cpp
+  image_io.cpp
+)
+target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
+  PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})
+# libstb (Debian) carries the stb_image / stb_image_write implementations.
+target_link_libraries(facet_formats PUBLIC facet_options PRIVATE stb Threads::Threads)

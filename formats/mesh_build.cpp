@@ -1,0 +1,436 @@
+#include "formats/mesh_build.h"
+
+#include "formats/file_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace facet {
+
+PositionWelder::PositionWelder(std::size_t expectedPositions) {
+    std::size_t capacity = 16;
+    while (capacity < expectedPositions * 2) capacity *= 2;
+    reserveHuge(slots, capacity);
+    slots.assign(capacity, kEmpty);
+    mask = capacity - 1;
+    reserveHuge(positions, expectedPositions);
+}
+
+void PositionWelder::grow() {
+    std::size_t capacity = slots.size() * 2;
+    std::vector<std::uint32_t> bigger;
+    reserveHuge(bigger, capacity);
+    bigger.assign(capacity, kEmpty);
+    mask = capacity - 1;
+    for (std::uint32_t i = 0; i < positions.size(); ++i) {
+        std::size_t slot = hash(positions[i]) & mask;
+        while (bigger[slot] != kEmpty) slot = (slot + 1) & mask;
+        bigger[slot] = i;
+    }
+    slots.swap(bigger);
+}
+
+float approxAcos(float x) {
+    x = std::clamp(x, -1.0f, 1.0f);
+    float a = std::fabs(x);
+    float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
+    return x >= 0.0f ? r : 3.14159265f - r;
+}
+
+namespace {
+
+struct FaceNormals {
+    std::vector<glm::vec3> geometric; // unit, or 0 for a degenerate triangle
+    std::vector<glm::vec3> shading;   // unit always
+};
+
+// Unit vector of v computed in double (no overflow for any finite float input), or 0.
+glm::vec3 unitOrZero(glm::dvec3 v) {
+    double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!(len > 0.0) || !std::isfinite(len)) return glm::vec3(0.0f);
+    glm::vec3 u(v / len);
+    float len2 = u.x * u.x + u.y * u.y + u.z * u.z;
+    if (!(len2 > 0.5f)) return glm::vec3(0.0f); // denormal underflow
+    return u;
+}
+
+bool usable(glm::vec3 n) {
+    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) &&
+           (n.x != 0.0f || n.y != 0.0f || n.z != 0.0f);
+}
+
+FaceNormals computeFaceNormals(const MeshBuildInput& in) {
+    const std::size_t triangles = in.indices.size() / 3;
+    FaceNormals faces;
+    reserveHuge(faces.geometric, triangles);
+    reserveHuge(faces.shading, triangles);
+    faces.geometric.resize(triangles);
+    faces.shading.resize(triangles);
+    const bool hints = !in.faceNormals.empty();
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const glm::vec3& a = in.positions[in.indices[3 * t]];
+        const glm::vec3& b = in.positions[in.indices[3 * t + 1]];
+        const glm::vec3& c = in.positions[in.indices[3 * t + 2]];
+        glm::vec3 crossF = glm::cross(b - a, c - a);
+        float len2 = glm::dot(crossF, crossF);
+        glm::dvec3 cross(crossF);
+        glm::vec3 geometric;
+        if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max()) {
+            geometric = crossF / std::sqrt(len2);
+        } else {
+            // Tiny or huge: redo in double so neither underflow nor overflow loses it.
+            cross = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+            geometric = unitOrZero(cross);
+        }
+        glm::vec3 shading = geometric;
+        if (hints) {
+            glm::vec3 hint = in.faceNormals[t];
+            if (usable(hint)) {
+                glm::dvec3 h(hint);
+                bool agrees = glm::dot(h, cross) > 0.0;
+                bool degenerate = geometric == glm::vec3(0.0f);
+                if (agrees || degenerate) {
+                    glm::vec3 u = unitOrZero(h);
+                    if (u != glm::vec3(0.0f)) shading = u;
+                }
+            }
+        }
+        if (shading == glm::vec3(0.0f)) shading = glm::vec3(0.0f, 0.0f, 1.0f);
+        faces.geometric[t] = geometric;
+        faces.shading[t] = shading;
+    }
+    return faces;
+}
+
+glm::u8vec4 cornerColor(const MeshBuildInput& in, std::size_t corner) {
+    if (!in.cornerColors.empty()) return in.cornerColors[corner];
+    return in.faceColors[corner / 3];
+}
+
+Mesh buildFlat(const MeshBuildInput& in, const FaceNormals& faces, bool colors) {
+    const std::size_t corners = in.indices.size();
+    Mesh mesh;
+    reserveHuge(mesh.positions, corners);
+    reserveHuge(mesh.normals, corners);
+    reserveHuge(mesh.indices, corners);
+    mesh.positions.resize(corners);
+    mesh.normals.resize(corners);
+    mesh.indices.resize(corners);
+    if (colors) {
+        reserveHuge(mesh.colors, corners);
+        mesh.colors.resize(corners);
+    }
+    for (std::size_t c = 0; c < corners; ++c) {
+        mesh.positions[c] = in.positions[in.indices[c]];
+        mesh.normals[c] = faces.shading[c / 3];
+        mesh.indices[c] = static_cast<std::uint32_t>(c);
+        if (colors) mesh.colors[c] = cornerColor(in, c);
+    }
+    return mesh;
+}
+
+// What makes an output vertex distinct at one position: its normal's bits and its colour.
+struct VertexKey {
+    std::uint32_t nx, ny, nz, rgba;
+    auto operator<=>(const VertexKey&) const = default;
+};
+
+std::uint32_t zeroFreeBits(float f) { return std::bit_cast<std::uint32_t>(f == 0.0f ? 0.0f : f); }
+
+// Scratch memory for one position's fan of corners, grown on demand and reused.
+struct FanScratch {
+    std::vector<std::uint32_t> parent;      // union-find over local corner numbers
+    std::vector<std::uint32_t> next, prev;  // the other two positions of each corner's triangle
+    std::vector<std::uint32_t> firstOfKey, vertexOfKey, order, emitted;
+    std::vector<std::uint64_t> edgeEntries; // (other position << 32) | local corner
+    std::vector<glm::vec3> sums;            // per root: weighted sum of shading normals
+    std::vector<glm::vec3> normals;         // per local corner: final normal
+    std::vector<std::pair<VertexKey, std::uint32_t>> keys; // per local corner
+};
+
+constexpr std::uint32_t kNext[3] = {1, 2, 0};
+constexpr std::uint32_t kPrev[3] = {2, 0, 1};
+// Fans up to this degree use quadratic pair tests and linear key search (fast for the
+// typical 4-8); bigger ones sort, so no fan costs more than O(d log d).
+constexpr std::uint32_t kSmallFan = 16;
+
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    return i;
+}
+
+void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = findRoot(parent, a);
+    b = findRoot(parent, b);
+    if (a == b) return;
+    if (a < b) parent[b] = a; // smallest local index is the root: deterministic
+    else parent[a] = b;
+}
+
+Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors) {
+    const std::size_t positionCount = in.positions.size();
+    const std::size_t corners = in.indices.size();
+
+    // Corners around each position (CSR): offsets[p] .. offsets[p + 1] in fan, ascending.
+    std::vector<std::uint32_t> offsets(positionCount + 1, 0);
+    for (std::uint32_t index : in.indices) ++offsets[index + 1];
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::vector<std::uint32_t> fan;
+    reserveHuge(fan, corners);
+    fan.resize(corners);
+    {
+        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+        for (std::size_t c = 0; c < corners; ++c)
+            fan[fill[in.indices[c]]++] = static_cast<std::uint32_t>(c);
+    }
+
+    const bool explicitNormals = !in.cornerNormals.empty();
+    const float crease = in.creaseAngleDegrees;
+    const float cosCrease =
+        crease >= 180.0f ? -2.0f : static_cast<float>(std::cos(double(crease) * std::numbers::pi / 180.0));
+    auto compatible = [&](std::uint32_t faceA, std::uint32_t faceB) {
+        const glm::vec3& a = faces.geometric[faceA];
+        const glm::vec3& b = faces.geometric[faceB];
+        if (a == glm::vec3(0.0f) || b == glm::vec3(0.0f)) return false;
+        return a.x * b.x + a.y * b.y + a.z * b.z > cosCrease;
+    };
+
+    std::vector<std::uint32_t> outIndices;
+    reserveHuge(outIndices, corners);
+    outIndices.resize(corners);
+
+    // Output vertices of a range of positions; indices get range-local numbers first.
+    struct Part {
+        std::vector<glm::vec3> positions, normals;
+        std::vector<glm::u8vec4> colors;
+    };
+    auto processRange = [&](std::size_t pBegin, std::size_t pEnd, Part& mesh) {
+    std::uint32_t* const indicesOut = outIndices.data();
+    const std::size_t bound = offsets[pEnd] - offsets[pBegin];
+    reserveHuge(mesh.positions, bound);
+    reserveHuge(mesh.normals, bound);
+    if (colors) reserveHuge(mesh.colors, bound);
+    FanScratch s;
+    for (std::size_t p = pBegin; p < pEnd; ++p) {
+        const std::uint32_t begin = offsets[p];
+        const std::uint32_t degree = offsets[p + 1] - begin;
+        if (degree == 0) continue;
+        const std::uint32_t* fanCorners = fan.data() + begin;
+        if (s.normals.size() < degree) {
+            for (auto* v : {&s.parent, &s.next, &s.prev, &s.firstOfKey, &s.vertexOfKey, &s.order,
+                            &s.emitted})
+                v->resize(degree);
+            s.edgeEntries.resize(2 * std::size_t(degree));
+            s.sums.resize(degree);
+            s.normals.resize(degree);
+            s.keys.resize(degree);
+        }
+
+        if (explicitNormals) {
+            for (std::uint32_t i = 0; i < degree; ++i) {
+                std::uint32_t c = fanCorners[i];
+                glm::vec3 n = usable(in.cornerNormals[c])
+                                  ? unitOrZero(glm::dvec3(in.cornerNormals[c]))
+                                  : glm::vec3(0.0f);
+                s.normals[i] = n == glm::vec3(0.0f) ? faces.shading[c / 3] : n;
+            }
+        } else {
+            // Smoothing groups: unite corners whose triangles share an edge at p and agree.
+            for (std::uint32_t i = 0; i < degree; ++i) {
+                std::uint32_t c = fanCorners[i];
+                std::uint32_t t = c / 3, k = c % 3;
+                s.next[i] = in.indices[3 * t + kNext[k]];
+                s.prev[i] = in.indices[3 * t + kPrev[k]];
+                s.parent[i] = i;
+            }
+            auto tryUnite = [&](std::uint32_t i, std::uint32_t j) {
+                if (i != j && compatible(fanCorners[i] / 3, fanCorners[j] / 3))
+                    unite(s.parent, i, j);
+            };
+            if (degree <= kSmallFan) {
+                // Every pair that shares an edge (either direction: a flipped neighbour shares
+                // it too, and its normal then decides).
+                for (std::uint32_t i = 0; i < degree; ++i)
+                    for (std::uint32_t j = i + 1; j < degree; ++j)
+                        if (s.next[i] == s.prev[j] || s.prev[i] == s.next[j] ||
+                            s.next[i] == s.next[j] || s.prev[i] == s.prev[j])
+                            tryUnite(i, j);
+            } else {
+                // Large fans (poles, non-manifold edges): sort the edges by their other end and
+                // unite along runs, first-to-each and neighbour-to-neighbour: O(d log d).
+                for (std::uint32_t i = 0; i < degree; ++i) {
+                    s.edgeEntries[2 * i] = std::uint64_t(s.next[i]) << 32 | i;
+                    s.edgeEntries[2 * i + 1] = std::uint64_t(s.prev[i]) << 32 | i;
+                }
+                const std::size_t entries = 2 * std::size_t(degree);
+                std::sort(s.edgeEntries.begin(), s.edgeEntries.begin() + entries);
+                for (std::size_t runBegin = 0; runBegin < entries;) {
+                    std::size_t runEnd = runBegin + 1;
+                    std::uint32_t other = std::uint32_t(s.edgeEntries[runBegin] >> 32);
+                    while (runEnd < entries &&
+                           std::uint32_t(s.edgeEntries[runEnd] >> 32) == other)
+                        ++runEnd;
+                    for (std::size_t b = runBegin + 1; b < runEnd; ++b) {
+                        tryUnite(std::uint32_t(s.edgeEntries[runBegin]),
+                                 std::uint32_t(s.edgeEntries[b]));
+                        tryUnite(std::uint32_t(s.edgeEntries[b - 1]),
+                                 std::uint32_t(s.edgeEntries[b]));
+                    }
+                    runBegin = runEnd;
+                }
+            }
+
+            // Angle-weighted sum of shading normals per group (float: it is only a weight;
+            // a non-finite or zero weight counts as 0, and a zero sum falls back below).
+            const glm::vec3 here = in.positions[p];
+            for (std::uint32_t i = 0; i < degree; ++i) s.sums[i] = glm::vec3(0.0f);
+            for (std::uint32_t i = 0; i < degree; ++i) {
+                glm::vec3 e1 = in.positions[s.next[i]] - here;
+                glm::vec3 e2 = in.positions[s.prev[i]] - here;
+                float len2 = glm::dot(e1, e1) * glm::dot(e2, e2);
+                float weight = 0.0f;
+                if (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) {
+                    float cosine = glm::dot(e1, e2) / std::sqrt(len2);
+                    if (cosine == cosine) weight = approxAcos(cosine);
+                }
+                s.sums[findRoot(s.parent, i)] += weight * faces.shading[fanCorners[i] / 3];
+            }
+            for (std::uint32_t i = 0; i < degree; ++i) {
+                std::uint32_t root = findRoot(s.parent, i);
+                if (root == i) {
+                    glm::vec3 sum = s.sums[i];
+                    float len2 = glm::dot(sum, sum);
+                    glm::vec3 n(0.0f);
+                    if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max())
+                        n = sum / std::sqrt(len2);
+                    else
+                        n = unitOrZero(glm::dvec3(sum));
+                    s.sums[i] = n == glm::vec3(0.0f) ? faces.shading[fanCorners[i] / 3] : n;
+                }
+                s.normals[i] = s.sums[root];
+            }
+        }
+
+        // One output vertex per distinct (normal, colour) at this position, numbered in the
+        // order of their first corner.
+        for (std::uint32_t i = 0; i < degree; ++i) {
+            const glm::vec3& n = s.normals[i];
+            std::uint32_t rgba = 0;
+            if (colors) rgba = std::bit_cast<std::uint32_t>(cornerColor(in, fanCorners[i]));
+            s.keys[i] = {VertexKey{zeroFreeBits(n.x), zeroFreeBits(n.y), zeroFreeBits(n.z), rgba},
+                         i};
+        }
+        auto emit = [&](std::uint32_t i) {
+            mesh.positions.push_back(in.positions[p]);
+            mesh.normals.push_back(s.normals[i]);
+            if (colors) mesh.colors.push_back(cornerColor(in, fanCorners[i]));
+            return static_cast<std::uint32_t>(mesh.positions.size() - 1);
+        };
+        if (degree <= kSmallFan) {
+            std::uint32_t distinct = 0; // s.firstOfKey[0..distinct): local corner of each key
+            for (std::uint32_t i = 0; i < degree; ++i) {
+                std::uint32_t d = 0;
+                while (d < distinct && !(s.keys[s.firstOfKey[d]].first == s.keys[i].first)) ++d;
+                if (d == distinct) {
+                    s.firstOfKey[distinct++] = i;
+                    s.vertexOfKey[d] = emit(i);
+                }
+                indicesOut[fanCorners[i]] = s.vertexOfKey[d];
+            }
+        } else {
+            // Sort by key, then number the keys by their first corner.
+            std::sort(s.keys.begin(), s.keys.begin() + degree);
+            std::uint32_t distinct = 0;
+            for (std::uint32_t j = 0; j < degree; ++j) {
+                if (j == 0 || s.keys[j].first != s.keys[j - 1].first) {
+                    s.firstOfKey[distinct] = s.keys[j].second; // smallest i: sorted after key
+                    ++distinct;
+                }
+                s.vertexOfKey[j] = distinct - 1; // key number of sorted entry j
+            }
+            // Emit keys in the order of their first corner.
+            for (std::uint32_t d = 0; d < distinct; ++d) s.order[d] = d;
+            std::sort(s.order.begin(), s.order.begin() + distinct,
+                      [&](std::uint32_t a, std::uint32_t b) {
+                          return s.firstOfKey[a] < s.firstOfKey[b];
+                      });
+            for (std::uint32_t d = 0; d < distinct; ++d)
+                s.emitted[s.order[d]] = emit(s.firstOfKey[s.order[d]]);
+            for (std::uint32_t j = 0; j < degree; ++j)
+                indicesOut[fanCorners[s.keys[j].second]] = s.emitted[s.vertexOfKey[j]];
+        }
+    }
+    };
+
+    // Two halves (by corner count) on two threads when the mesh is big enough to pay for it;
+    // each half numbers its vertices from 0, the second is shifted after: same result as one
+    // thread, bit for bit.
+    const unsigned threads =
+        corners >= 300000 && std::thread::hardware_concurrency() >= 2 ? 2u : 1u;
+    std::size_t split = positionCount;
+    if (threads == 2)
+        split = std::size_t(std::lower_bound(offsets.begin(), offsets.end(), offsets.back() / 2) -
+                            offsets.begin());
+    split = std::min(split, positionCount);
+    Part first, second;
+    if (threads == 2) {
+        std::thread worker([&] { processRange(split, positionCount, second); });
+        processRange(0, split, first);
+        worker.join();
+    } else {
+        processRange(0, positionCount, first);
+    }
+
+    Mesh mesh;
+    mesh.positions = std::move(first.positions);
+    mesh.normals = std::move(first.normals);
+    mesh.colors = std::move(first.colors);
+    const auto shift = static_cast<std::uint32_t>(mesh.positions.size());
+    if (!second.positions.empty()) {
+        mesh.positions.insert(mesh.positions.end(), second.positions.begin(), second.positions.end());
+        mesh.normals.insert(mesh.normals.end(), second.normals.begin(), second.normals.end());
+        mesh.colors.insert(mesh.colors.end(), second.colors.begin(), second.colors.end());
+        for (std::size_t c = offsets[split]; c < corners; ++c) outIndices[fan[c]] += shift;
+    }
+    mesh.indices = std::move(outIndices);
+    return mesh;
+}
+
+} // namespace
+
+Mesh buildDisplayMesh(const MeshBuildInput& in) {
+    const std::size_t corners = in.indices.size();
+    const std::size_t triangles = corners / 3;
+    auto fail = [](const std::string& what) {
+        throw std::invalid_argument("buildDisplayMesh: " + what);
+    };
+    if (corners % 3 != 0) fail("indices is not a multiple of 3");
+    if (corners > 0xFFFFFFF0u) fail("too many triangles for 32-bit indices");
+    if (!in.faceNormals.empty() && in.faceNormals.size() != triangles)
+        fail("faceNormals needs one normal per triangle");
+    if (!in.faceColors.empty() && in.faceColors.size() != triangles)
+        fail("faceColors needs one colour per triangle");
+    if (!in.cornerColors.empty() && in.cornerColors.size() != corners)
+        fail("cornerColors needs one colour per index");
+    if (!in.cornerNormals.empty() && in.cornerNormals.size() != corners)
+        fail("cornerNormals needs one normal per index");
+    for (std::uint32_t index : in.indices)
+        if (index >= in.positions.size()) fail("index out of range");
+
+    FaceNormals faces = computeFaceNormals(in);
+    const bool colors = !in.faceColors.empty() || !in.cornerColors.empty();
+    if (in.cornerNormals.empty() && !(in.creaseAngleDegrees > 0.0f))
+        return buildFlat(in, faces, colors);
+    return buildSmooth(in, faces, colors);
+}
+
+} // namespace facet

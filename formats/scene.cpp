@@ -1,0 +1,77 @@
+#include "formats/scene.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace facet {
+
+void Bounds::extend(glm::vec3 p) {
+    if (empty) {
+        min = max = p;
+        empty = false;
+        return;
+    }
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+}
+
+void Bounds::extend(const Bounds& b) {
+    if (b.empty) return;
+    extend(b.min);
+    extend(b.max);
+}
+
+std::size_t Scene::triangleCount() const {
+    std::size_t count = 0;
+    for (const Shape& shape : shapes)
+        if (shape.mesh < meshes.size()) count += meshes[shape.mesh].triangleCount();
+    return count;
+}
+
+Bounds sceneBounds(const Scene& scene) {
+    Bounds bounds;
+    for (const Shape& shape : scene.shapes) {
+        if (shape.mesh >= scene.meshes.size()) continue;
+        const Mesh& mesh = scene.meshes[shape.mesh];
+        if (shape.transform == glm::mat4(1.0f)) {
+            for (const glm::vec3& p : mesh.positions) bounds.extend(p);
+        } else {
+            // Every vertex, not the 8 corners of the mesh box: a rotated box would be loose.
+            for (const glm::vec3& p : mesh.positions) {
+                glm::vec4 q = shape.transform * glm::vec4(p, 1.0f);
+                bounds.extend(glm::vec3(q) / q.w);
+            }
+        }
+    }
+    return bounds;
+}
+
+void checkMesh(const Mesh& mesh) {
+    auto fail = [](const std::string& what) { throw std::logic_error("checkMesh: " + what); };
+    const std::size_t n = mesh.positions.size();
+    if (mesh.normals.size() != n)
+        fail(std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) +
+             " positions");
+    if (!mesh.colors.empty() && mesh.colors.size() != n)
+        fail(std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) +
+             " positions");
+    if (mesh.indices.size() % 3 != 0)
+        fail(std::to_string(mesh.indices.size()) + " indices is not a multiple of 3");
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+        if (mesh.indices[i] >= n)
+            fail("index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
+                 ", not below " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            fail("position " + std::to_string(i) + " is not finite");
+        const glm::vec3& v = mesh.normals[i];
+        float len2 = v.x * v.x + v.y * v.y + v.z * v.z;
+        if (!(std::fabs(len2 - 1.0f) <= 1e-4f))
+            fail("normal " + std::to_string(i) + " is not unit length (length^2 " +
+                 std::to_string(len2) + ")");
+    }
+}
+
+} // namespace facet

@@ -1,0 +1,7 @@
+# tests/formats: the readers (STL now, VRML later), the scene model, welding and normals, PNG I/O.
+facet_add_gtest(test_formats unit
+  SOURCES test_stl.cpp test_mesh_build.cpp test_scene.cpp test_image_io.cpp
+  LIBS facet_formats)
+facet_add_corpus_gtest(test_formats_corpus
+  SOURCES test_formats_corpus.cpp
+  LIBS facet_formats)

@@ -1,0 +1,170 @@
+// tests/formats/test_mesh_build.cpp: PositionWelder and buildDisplayMesh on hand-made inputs.
+#include "formats/mesh_build.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace facet {
+namespace {
+
+TEST(PositionWelder, ExactMatchOnlyAndGrowth) {
+    PositionWelder w(1); // tiny on purpose: grows many times
+    std::vector<std::uint32_t> first;
+    for (int i = 0; i < 5000; ++i) first.push_back(w.add(glm::vec3(float(i), float(i % 7), 0.5f)));
+    for (int i = 0; i < 5000; ++i) EXPECT_EQ(first[i], std::uint32_t(i));
+    for (int i = 0; i < 5000; ++i) EXPECT_EQ(w.add(glm::vec3(float(i), float(i % 7), 0.5f)), first[i]);
+    EXPECT_EQ(w.positions.size(), 5000u);
+    EXPECT_EQ(w.add(glm::vec3(0, 0, std::nextafter(0.5f, 1.0f))), 5000u); // one ulp apart
+    EXPECT_EQ(w.add(glm::vec3(-0.0f, 0.0f, 0.5f)), 0u);                   // -0 == +0
+    EXPECT_FALSE(std::signbit(w.positions[0].x));
+}
+
+TEST(ApproxAcos, WithinTolerance) {
+    for (int i = -1000; i <= 1000; ++i) {
+        float x = i / 1000.0f;
+        EXPECT_NEAR(approxAcos(x), std::acos(x), 7e-5f) << x;
+    }
+    EXPECT_NEAR(approxAcos(2.0f), 0.0f, 1e-6f);
+}
+
+MeshBuildInput quad(const std::vector<glm::vec3>& p, const std::vector<std::uint32_t>& idx) {
+    MeshBuildInput in;
+    in.positions = p;
+    in.indices = idx;
+    return in;
+}
+
+TEST(BuildDisplayMesh, FoldedQuadSplitsAtTheCrease) {
+    // Two triangles sharing edge 0-1, folded by 90 degrees.
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 0, -1}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 1, 0, 3};
+    MeshBuildInput in = quad(p, idx);
+    in.creaseAngleDegrees = 60;
+    Mesh sharp = buildDisplayMesh(in);
+    checkMesh(sharp);
+    EXPECT_EQ(sharp.positions.size(), 6u);
+    in.creaseAngleDegrees = 91;
+    Mesh smooth = buildDisplayMesh(in);
+    EXPECT_EQ(smooth.positions.size(), 4u);
+    // Shared vertices: the angle-weighted mean of (0,0,1) and (0,-1,0), equal weights (45+45).
+    const glm::vec3 n = smooth.normals[smooth.indices[0]];
+    EXPECT_NEAR(n.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(n.y, -std::sqrt(0.5f), 1e-6f);
+    EXPECT_NEAR(n.z, std::sqrt(0.5f), 1e-6f);
+    EXPECT_EQ(smooth.normals[smooth.indices[2]], glm::vec3(0, 0, 1));
+    EXPECT_EQ(smooth.normals[smooth.indices[5]], glm::vec3(0, -1, 0));
+}
+
+TEST(BuildDisplayMesh, FlippedNeighbourDoesNotSmooth) {
+    // Coplanar, but the second triangle winds the other way: normals opposite, never merged.
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 0, 3, 2};
+    MeshBuildInput in = quad(p, idx);
+    in.creaseAngleDegrees = 179;
+    Mesh m = buildDisplayMesh(in);
+    EXPECT_EQ(m.positions.size(), 6u);
+    EXPECT_EQ(m.normals[m.indices[0]], glm::vec3(0, 0, 1));
+    EXPECT_EQ(m.normals[m.indices[3]], glm::vec3(0, 0, -1));
+}
+
+TEST(BuildDisplayMesh, TrianglesTouchingAtAVertexOnlyStaySeparate) {
+    // Two coplanar triangles meeting at position 0 without a shared edge: no smoothing link,
+    // but equal normals and colours, so they share the output vertex.
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 0, 3, 4};
+    Mesh m = buildDisplayMesh(quad(p, idx));
+    EXPECT_EQ(m.positions.size(), 5u);
+}
+
+TEST(BuildDisplayMesh, CornerNormalsAndColours) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
+    std::vector<glm::vec3> normals = {{0, 0, 2}, {0, 0, 1}, {0, 0, 1},
+                                      {0, 0, 1}, {0, 0, 0}, {0, 1, 1}};
+    std::vector<glm::u8vec4> colors(6, glm::u8vec4(1, 2, 3, 4));
+    MeshBuildInput in = quad(p, idx);
+    in.cornerNormals = normals;
+    in.cornerColors = colors;
+    Mesh m = buildDisplayMesh(in);
+    checkMesh(m);
+    // Position 0: (0,0,2) and (0,0,1) normalise to the same: 1 vertex. Position 2: explicit
+    // (0,0,1) and zero (falls back to the face normal (0,0,1)): 1 vertex. Position 3: (0,1,1).
+    EXPECT_EQ(m.positions.size(), 4u);
+    EXPECT_EQ(m.normals[m.indices[0]], glm::vec3(0, 0, 1));
+    EXPECT_NEAR(m.normals[m.indices[5]].y, std::sqrt(0.5f), 1e-6f);
+    for (auto c : m.colors) EXPECT_EQ(c, glm::u8vec4(1, 2, 3, 4));
+    colors[3] = glm::u8vec4(9, 9, 9, 9); // corner 3 is position 0 in the second triangle
+    m = buildDisplayMesh(in);
+    EXPECT_EQ(m.positions.size(), 5u);
+    EXPECT_EQ(m.colors[m.indices[3]], glm::u8vec4(9, 9, 9, 9));
+    EXPECT_EQ(m.colors[m.indices[0]], glm::u8vec4(1, 2, 3, 4));
+}
+
+TEST(BuildDisplayMesh, UnusedPositionsAreDropped) {
+    std::vector<glm::vec3> p = {{5, 5, 5}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    std::vector<std::uint32_t> idx = {1, 2, 3};
+    Mesh m = buildDisplayMesh(quad(p, idx));
+    EXPECT_EQ(m.positions.size(), 3u);
+}
+
+TEST(BuildDisplayMesh, HugeAndTinyCoordinatesGiveUnitNormals) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {3e38f, 0, 0}, {0, 3e38f, 0},
+                                {0, 0, 1e-30f}, {1e-30f, 0, 1e-30f}, {0, 1e-30f, 1e-30f}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 3, 4, 5};
+    Mesh m = buildDisplayMesh(quad(p, idx));
+    checkMesh(m);
+    for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+}
+
+TEST(BuildDisplayMesh, LargeTorusTakesTheTwoThreadPathWithTheSameRules) {
+    // 300 x 300 quads = 180000 triangles: above the two-thread threshold. Smooth everywhere
+    // (adjacent faces differ by 1.2 degrees): one vertex per position, normals radial.
+    const int n = 300;
+    std::vector<glm::vec3> p;
+    std::vector<glm::vec3> expectedNormal;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / n;
+            p.emplace_back(float((4 + std::cos(v)) * std::cos(u)),
+                           float((4 + std::cos(v)) * std::sin(u)), float(std::sin(v)));
+            expectedNormal.emplace_back(float(std::cos(v) * std::cos(u)),
+                                        float(std::cos(v) * std::sin(u)), float(std::sin(v)));
+        }
+    std::vector<std::uint32_t> idx;
+    auto at = [&](int i, int j) { return std::uint32_t((i % n) * n + (j % n)); };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (std::uint32_t k : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
+                                    at(i + 1, j + 1), at(i, j + 1)})
+                idx.push_back(k);
+    Mesh m = buildDisplayMesh(quad(p, idx));
+    checkMesh(m);
+    ASSERT_EQ(m.positions.size(), std::size_t(n * n));
+    // Output order follows the input positions, across the split between the threads.
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        ASSERT_EQ(m.positions[i], p[i]);
+        EXPECT_NEAR(glm::dot(m.normals[i], expectedNormal[i]), 1.0f, 1e-5f) << i;
+    }
+    for (std::size_t c = 0; c < idx.size(); ++c) ASSERT_EQ(m.indices[c], idx[c]);
+    Mesh again = buildDisplayMesh(quad(p, idx));
+    EXPECT_EQ(again.normals, m.normals);
+}
+
+TEST(BuildDisplayMesh, RejectsInconsistentInput) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    std::vector<std::uint32_t> bad = {0, 1, 3};
+    EXPECT_THROW(buildDisplayMesh(quad(p, bad)), std::invalid_argument);
+    std::vector<std::uint32_t> partial = {0, 1};
+    EXPECT_THROW(buildDisplayMesh(quad(p, partial)), std::invalid_argument);
+    std::vector<std::uint32_t> ok = {0, 1, 2};
+    MeshBuildInput in = quad(p, ok);
+    std::vector<glm::vec3> twoNormals(2);
+    in.faceNormals = twoNormals;
+    EXPECT_THROW(buildDisplayMesh(in), std::invalid_argument);
+}
+
+} // namespace
+} // namespace facet
