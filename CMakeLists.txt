@@ -24,7 +24,9 @@ set(FACET_ARCH "native" CACHE STRING "Value for -march")
 add_library(facet_options INTERFACE)
 target_compile_options(facet_options INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align
-  -ffp-contract=off -fno-fast-math -march=${FACET_ARCH})
+  -ffp-contract=off -fno-fast-math -march=${FACET_ARCH}
+  # 8-lane vectors cross no library boundary, so the ABI note about them is noise.
+  -Wno-psabi)
 if(FACET_SANITIZE)
   target_compile_options(facet_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)

@@ -57,44 +57,174 @@ LightingSetup prepareLighting(const PipelineState& state) {
     return setup;
 }
 
+namespace {
+
+// The light vector, attenuation x spot factor and half vector of one light at V; false when the
+// spot cone excludes V (spot_i = 0).
+inline bool lightGeometry(const LightingSetup& setup, const LitLight& l, glm::vec3 V, glm::vec3 toEye, glm::vec3& L,
+                          glm::vec3& H, float& factor) {
+    factor = 1.0f;
+    if (l.positional) {
+        glm::vec3 d = l.position - V;
+        float dist = glm::length(d);
+        L = d / dist;
+        if (l.attenuated) factor = 1.0f / (l.k0 + l.k1 * dist + l.k2 * dist * dist);
+        if (l.spot) {
+            float cosAngle = glm::dot(-L, l.spotDirection);
+            if (cosAngle < l.spotCosCutoff) return false;
+            factor *= l.spotExponent == 0.0f ? 1.0f : std::pow(cosAngle > 0 ? cosAngle : 0.0f, l.spotExponent);
+        }
+        H = glm::normalize(L + toEye);
+    } else {
+        L = l.direction;
+        H = setup.localViewer ? glm::normalize(L + toEye) : l.halfVectorInfinite;
+    }
+    return true;
+}
+
+// One light's contribution to one side, given n.L and n.H for that side's normal.
+inline glm::vec3 lightTerm(const LitSide& side, const LitLight& l, bool cm, glm::vec3 cmColor, float nl, float nh) {
+    glm::vec3 term = cm ? cmColor * l.lightAmbient : l.ambient;
+    if (nl > 0.0f) {
+        term += nl * (cm ? cmColor * l.lightDiffuse : l.diffuse);
+        if (nh > 0.0f) term += std::pow(nh, side.shininess) * l.specular;
+    }
+    return term;
+}
+
+inline glm::vec4 finish(const LitSide& side, bool cm, glm::vec4 vertexColor, glm::vec3 c) {
+    float alpha = cm ? vertexColor.a : side.alpha;
+    return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(alpha)};
+}
+
+} // namespace
+
 glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 V, glm::vec3 n, glm::vec4 vertexColor) {
     // GL_COLOR_MATERIAL(GL_AMBIENT_AND_DIFFUSE): the colour stands for a_m and d_m (2.14.3).
     const bool cm = setup.colorMaterial;
     const glm::vec3 cmColor(vertexColor);
     glm::vec3 c = cm ? side.emission + cmColor * side.sceneAmbient : side.base;
-    glm::vec3 toEye{0, 0, 1};
-    if (setup.localViewer) toEye = glm::normalize(-V);
+    const glm::vec3 toEye = setup.localViewer ? glm::normalize(-V) : glm::vec3(0, 0, 1);
     for (int k = 0; k < setup.lightCount; ++k) {
         const LitLight& l = side.lights[k];
-        glm::vec3 L;
-        float factor = 1.0f;
+        glm::vec3 L, H;
+        float factor;
+        if (!lightGeometry(setup, l, V, toEye, L, H, factor)) continue;
+        c += factor * lightTerm(side, l, cm, cmColor, glm::dot(n, L), glm::dot(n, H));
+    }
+    return finish(side, cm, vertexColor, c);
+}
+
+void litColorsTwoSided(const LightingSetup& setup, glm::vec3 V, glm::vec3 n, glm::vec4 vertexColor, glm::vec4& front,
+                       glm::vec4& back) {
+    const bool cm = setup.colorMaterial;
+    const glm::vec3 cmColor(vertexColor);
+    glm::vec3 cf = cm ? setup.front.emission + cmColor * setup.front.sceneAmbient : setup.front.base;
+    glm::vec3 cb = cm ? setup.back.emission + cmColor * setup.back.sceneAmbient : setup.back.base;
+    const glm::vec3 toEye = setup.localViewer ? glm::normalize(-V) : glm::vec3(0, 0, 1);
+    for (int k = 0; k < setup.lightCount; ++k) {
+        // Geometry depends on the light only (front and back share position, direction, spot).
+        glm::vec3 L, H;
+        float factor;
+        if (!lightGeometry(setup, setup.front.lights[k], V, toEye, L, H, factor)) continue;
+        const float nl = glm::dot(n, L), nh = glm::dot(n, H);
+        cf += factor * lightTerm(setup.front, setup.front.lights[k], cm, cmColor, nl, nh);
+        cb += factor * lightTerm(setup.back, setup.back.lights[k], cm, cmColor, -nl, -nh);
+    }
+    front = finish(setup.front, cm, vertexColor, cf);
+    back = finish(setup.back, cm, vertexColor, cb);
+}
+
+namespace {
+
+inline VF dot3(const Lanes3& a, const Lanes3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline VF dot3(const Lanes3& a, glm::vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Lanes3 normalize3(const Lanes3& v) {
+    const VF inv = 1.0f / sqrtLanes(dot3(v, v));
+    return {v.x * inv, v.y * inv, v.z * inv};
+}
+inline VF clampLanes(VF v) {
+    v = v > 0.0f ? v : 0.0f;
+    return v < 1.0f ? v : 1.0f;
+}
+
+// Adds one side's term of one light: ambient, and where n.L > 0 diffuse and (n.H > 0) specular.
+inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const Lanes4& vc, VF factor, VF nl, VF nh,
+                         Lanes3& c) {
+    const VI lit = nl > 0.0f;
+    const VF diffuseScale = select(lit, nl, VF{});
+    Lanes3 term;
+    if (cm) {
+        term.x = vc.r * l.lightAmbient.r + diffuseScale * (vc.r * l.lightDiffuse.r);
+        term.y = vc.g * l.lightAmbient.g + diffuseScale * (vc.g * l.lightDiffuse.g);
+        term.z = vc.b * l.lightAmbient.b + diffuseScale * (vc.b * l.lightDiffuse.b);
+    } else {
+        term.x = l.ambient.r + diffuseScale * l.diffuse.r;
+        term.y = l.ambient.g + diffuseScale * l.diffuse.g;
+        term.z = l.ambient.b + diffuseScale * l.diffuse.b;
+    }
+    if (l.specular != glm::vec3(0.0f)) {
+        const VI shiny = lit & (nh > 0.0f);
+        if (anyLane(shiny)) {
+            const VF s = select(shiny, powLanes(select(shiny, nh, VF{}), VF{} + side.shininess), VF{});
+            term.x += s * l.specular.r;
+            term.y += s * l.specular.g;
+            term.z += s * l.specular.b;
+        }
+    }
+    c.x += factor * term.x;
+    c.y += factor * term.y;
+    c.z += factor * term.z;
+}
+
+inline Lanes3 sideBase(const LitSide& side, bool cm, const Lanes4& vc) {
+    if (!cm) return {VF{} + side.base.r, VF{} + side.base.g, VF{} + side.base.b};
+    return {side.emission.r + vc.r * side.sceneAmbient.r, side.emission.g + vc.g * side.sceneAmbient.g,
+            side.emission.b + vc.b * side.sceneAmbient.b};
+}
+
+inline Lanes4 finishLanes(const LitSide& side, bool cm, const Lanes4& vc, const Lanes3& c) {
+    return {clampLanes(c.x), clampLanes(c.y), clampLanes(c.z), clampLanes(cm ? vc.a : VF{} + side.alpha)};
+}
+
+} // namespace
+
+void litColorsLanes(const LightingSetup& setup, const Lanes3& V, const Lanes3& n, const Lanes4& vc, bool twoSide,
+                    Lanes4& front, Lanes4& back) {
+    const bool cm = setup.colorMaterial;
+    Lanes3 cf = sideBase(setup.front, cm, vc);
+    Lanes3 cb = twoSide ? sideBase(setup.back, cm, vc) : cf;
+    Lanes3 toEye{VF{}, VF{}, VF{} + 1.0f};
+    if (setup.localViewer) toEye = normalize3({-V.x, -V.y, -V.z});
+    for (int k = 0; k < setup.lightCount; ++k) {
+        const LitLight& l = setup.front.lights[k];
+        Lanes3 L, H;
+        VF factor = VF{} + 1.0f;
         if (l.positional) {
-            glm::vec3 d = l.position - V;
-            float dist = glm::length(d);
-            L = d / dist;
+            const Lanes3 d{l.position.x - V.x, l.position.y - V.y, l.position.z - V.z};
+            const VF dist = sqrtLanes(dot3(d, d));
+            L = {d.x / dist, d.y / dist, d.z / dist};
             if (l.attenuated) factor = 1.0f / (l.k0 + l.k1 * dist + l.k2 * dist * dist);
             if (l.spot) {
-                float cosAngle = glm::dot(-L, l.spotDirection);
-                if (cosAngle < l.spotCosCutoff) continue; // outside the cone: spot_i = 0
-                factor *= l.spotExponent == 0.0f ? 1.0f : std::pow(cosAngle > 0 ? cosAngle : 0.0f, l.spotExponent);
+                const VF cosAngle = -dot3(L, l.spotDirection);
+                const VI inside = cosAngle >= l.spotCosCutoff;
+                if (!anyLane(inside)) continue;
+                if (l.spotExponent != 0.0f)
+                    factor *= powLanes(select(cosAngle > 0.0f, cosAngle, VF{}), VF{} + l.spotExponent);
+                factor = select(inside, factor, VF{});
             }
+            H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
         } else {
-            L = l.direction;
+            L = {VF{} + l.direction.x, VF{} + l.direction.y, VF{} + l.direction.z};
+            if (setup.localViewer) H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
+            else H = {VF{} + l.halfVectorInfinite.x, VF{} + l.halfVectorInfinite.y, VF{} + l.halfVectorInfinite.z};
         }
-        glm::vec3 ambient = cm ? cmColor * l.lightAmbient : l.ambient;
-        glm::vec3 term = ambient;
-        float nl = glm::dot(n, L);
-        if (nl > 0.0f) {
-            glm::vec3 diffuse = cm ? cmColor * l.lightDiffuse : l.diffuse;
-            term += nl * diffuse;
-            glm::vec3 H = (l.positional || setup.localViewer) ? glm::normalize(L + toEye) : l.halfVectorInfinite;
-            float nh = glm::dot(n, H);
-            if (nh > 0.0f) term += std::pow(nh, side.shininess) * l.specular;
-        }
-        c += factor * term;
+        const VF nl = dot3(n, L), nh = dot3(n, H);
+        addLightTerm(setup.front, l, cm, vc, factor, nl, nh, cf);
+        if (twoSide) addLightTerm(setup.back, setup.back.lights[k], cm, vc, factor, -nl, -nh, cb);
     }
-    float alpha = cm ? vertexColor.a : side.alpha;
-    return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(alpha)};
+    front = finishLanes(setup.front, cm, vc, cf);
+    back = twoSide ? finishLanes(setup.back, cm, vc, cb) : front;
 }
 
 } // namespace facet

@@ -13,6 +13,7 @@
 // - Each channel of the result is clamped to [0, 1] (2.14.8); alpha is the diffuse alpha.
 #pragma once
 
+#include "raster/simd.h"
 #include "raster/state.h"
 
 #include <array>
@@ -53,5 +54,22 @@ LightingSetup prepareLighting(const PipelineState& state);
 // facing the side being lit; vertexColor: the colorMaterial colour (ignored otherwise).
 glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 eyePosition, glm::vec3 normal,
                    glm::vec4 vertexColor);
+
+// Both sides at once for two-sided lighting (2.14.1): the back is lit with -normal and the back
+// material. Equal to litColor() for each side, but L, H, attenuation and spot are computed once.
+void litColorsTwoSided(const LightingSetup& setup, glm::vec3 eyePosition, glm::vec3 normal, glm::vec4 vertexColor,
+                       glm::vec4& front, glm::vec4& back);
+
+// Eight vertices at once, lane k being vertex k (what the vertex stage uses). The same equation;
+// the exponents go through powLanes (relative error < 2e-6 against pow()). With twoSide, `back`
+// gets the back side's colour (lit with -normal and the back material).
+struct Lanes3 {
+    VF x, y, z;
+};
+struct Lanes4 {
+    VF r, g, b, a;
+};
+void litColorsLanes(const LightingSetup& setup, const Lanes3& eyePosition, const Lanes3& normal,
+                    const Lanes4& vertexColor, bool twoSide, Lanes4& front, Lanes4& back);
 
 } // namespace facet

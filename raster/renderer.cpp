@@ -10,6 +10,7 @@
 
 #include "raster/clipper.h"
 #include "raster/lighting.h"
+#include "raster/simd.h"
 #include "raster/shaded_vertex.h"
 #include "raster/thread_pool.h"
 #include "raster/triangle_raster.h"
@@ -151,54 +152,91 @@ void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float dept
 
 void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
                                    std::size_t begin, std::size_t end) {
+    // Eight vertices per step (raster/simd.h), lane k = vertex i + k. A short last step repeats its
+    // last vertex in the spare lanes and stores only the real ones.
     const bool haveNormals = !va.normals.empty();
     const bool haveColors = !va.colors.empty();
-    for (std::size_t i = begin; i < end; ++i) {
-        const glm::vec3 p = va.positions[i];
-        const glm::vec4 eye = transform(vs.modelview, p);
-        const glm::vec4 clip = transform(vs.projection, eye);
-        const glm::vec4 color = haveColors ? glm::vec4(va.colors[i]) * (1.0f / 255.0f) : vs.currentColor;
+    const glm::mat4& M = vs.modelview;
+    const glm::mat4& P = vs.projection;
+    const glm::mat3& N = vs.normalMatrix;
+    for (std::size_t i = begin; i < end; i += kLanes) {
+        const int count = static_cast<int>(std::min<std::size_t>(kLanes, end - i));
+        Lanes3 p, n;
+        Lanes4 color;
+        for (int k = 0; k < kLanes; ++k) {
+            const std::size_t v = i + std::min(k, count - 1);
+            const glm::vec3 pos = va.positions[v];
+            p.x[k] = pos.x;
+            p.y[k] = pos.y;
+            p.z[k] = pos.z;
+            const glm::vec3 nor = haveNormals ? va.normals[v] : vs.currentNormal;
+            n.x[k] = nor.x;
+            n.y[k] = nor.y;
+            n.z[k] = nor.z;
+            const glm::vec4 c = haveColors ? glm::vec4(va.colors[v]) * (1.0f / 255.0f) : vs.currentColor;
+            color.r[k] = c.r;
+            color.g[k] = c.g;
+            color.b[k] = c.b;
+            color.a[k] = c.a;
+        }
+        // eye = M p, clip = P eye, column by column: the lane form of transform() (2.11).
+        const VF ex = M[0].x * p.x + M[1].x * p.y + M[2].x * p.z + M[3].x;
+        const VF ey = M[0].y * p.x + M[1].y * p.y + M[2].y * p.z + M[3].y;
+        const VF ez = M[0].z * p.x + M[1].z * p.y + M[2].z * p.z + M[3].z;
+        const VF ew = M[0].w * p.x + M[1].w * p.y + M[2].w * p.z + M[3].w;
+        const VF cx = P[0].x * ex + P[1].x * ey + P[2].x * ez + P[3].x * ew;
+        const VF cy = P[0].y * ex + P[1].y * ey + P[2].y * ez + P[3].y * ew;
+        const VF cz = P[0].z * ex + P[1].z * ey + P[2].z * ez + P[3].z * ew;
+        const VF cw = P[0].w * ex + P[1].w * ey + P[2].w * ez + P[3].w * ew;
 
-        ShadedVertex& sv = out[i];
+        Lanes4 front, back;
         if (vs.lighting) {
             // 2.11.3: normals by the inverse transpose of the modelview's upper 3x3.
-            glm::vec3 n = transform(vs.normalMatrix, haveNormals ? va.normals[i] : vs.currentNormal);
+            Lanes3 ne{N[0].x * n.x + N[1].x * n.y + N[2].x * n.z, N[0].y * n.x + N[1].y * n.y + N[2].y * n.z,
+                      N[0].z * n.x + N[1].z * n.y + N[2].z * n.z};
             if (vs.normalize) {
-                float len = glm::length(n);
-                if (len > 0.0f) n /= len;
+                const VF len = sqrtLanes(ne.x * ne.x + ne.y * ne.y + ne.z * ne.z);
+                const VI nonzero = len > 0.0f;
+                const VF inv = 1.0f / select(nonzero, len, VF{} + 1.0f);
+                ne = {ne.x * inv, ne.y * inv, ne.z * inv};
             }
-            const glm::vec3 V(eye);
-            sv.front = litColor(vs.lightingSetup, vs.lightingSetup.front, V, n, color);
-            sv.back = vs.twoSide ? litColor(vs.lightingSetup, vs.lightingSetup.back, V, -n, color) : sv.front;
+            litColorsLanes(vs.lightingSetup, {ex, ey, ez}, ne, color, vs.twoSide, front, back);
         } else {
-            glm::vec4 c = glm::clamp(color, glm::vec4(0.0f), glm::vec4(1.0f));
-            sv.front = c;
-            sv.back = c;
+            auto clamp01 = [](VF v) {
+                v = v > 0.0f ? v : 0.0f;
+                return v < 1.0f ? v : 1.0f;
+            };
+            front = {clamp01(color.r), clamp01(color.g), clamp01(color.b), clamp01(color.a)};
+            back = front;
         }
 
-        // Outcode against near/far, the guard band and the user planes (2.12).
-        std::uint16_t code = 0;
-        if (clip.z < -clip.w || !(clip.w > 0.0f)) code |= kClipNear;
-        if (clip.z > clip.w) code |= kClipFar;
-        if (clip.x < vs.band.xmin * clip.w) code |= kClipLeft;
-        if (clip.x > vs.band.xmax * clip.w) code |= kClipRight;
-        if (clip.y < vs.band.ymin * clip.w) code |= kClipBottom;
-        if (clip.y > vs.band.ymax * clip.w) code |= kClipTop;
+        // Outcodes against near/far, the guard band and the user planes (2.12).
+        VI code = (cz < -cw) | ~(cw > 0.0f);
+        code = (code & std::int32_t(kClipNear)) | ((cz > cw) & std::int32_t(kClipFar));
+        code |= ((cx < vs.band.xmin * cw) & std::int32_t(kClipLeft)) | ((cx > vs.band.xmax * cw) & std::int32_t(kClipRight));
+        code |= ((cy < vs.band.ymin * cw) & std::int32_t(kClipBottom)) | ((cy > vs.band.ymax * cw) & std::int32_t(kClipTop));
         for (int k = 0; k < kMaxClipPlanes; ++k)
-            if ((vs.enabledPlanes >> (6 + k) & 1u) && glm::dot(vs.userPlanes[k], eye) < 0.0f)
-                code |= static_cast<std::uint16_t>(kClipUser0 << k);
-        outcodes[i] = code;
+            if (vs.enabledPlanes >> (6 + k) & 1u) {
+                const glm::vec4& q = vs.userPlanes[k];
+                const VF d = q.x * ex + q.y * ey + q.z * ez + q.w * ew; // = planeDistance()
+                code |= (d < 0.0f) & static_cast<std::int32_t>(kClipUser0 << k);
+            }
 
-        if (code == 0) {
-            // 2.11.1: NDC = clip / w, then the viewport transform; snapped once.
-            const float invW = 1.0f / clip.w;
-            sv.x = snap(clip.x * invW * vs.scaleX + vs.offsetX);
-            sv.y = snap(clip.y * invW * vs.scaleY + vs.offsetY);
-            sv.z = clip.z * invW * vs.scaleZ + vs.offsetZ;
-            sv.invW = invW;
-        } else {
-            sv.x = sv.y = 0;
-            sv.z = sv.invW = 0;
+        // 2.11.1: NDC = clip / w, then the viewport transform; snapped once (meaningful only where
+        // the outcode is 0, the other lanes are never read).
+        const VF invW = 1.0f / cw;
+        const VI wx = roundToInt((cx * invW * vs.scaleX + vs.offsetX) * float(kSubpixelOne));
+        const VI wy = roundToInt((cy * invW * vs.scaleY + vs.offsetY) * float(kSubpixelOne));
+        const VF wz = cz * invW * vs.scaleZ + vs.offsetZ;
+        for (int k = 0; k < count; ++k) {
+            ShadedVertex& sv = out[i + k];
+            outcodes[i + k] = static_cast<std::uint16_t>(code[k]);
+            sv.x = wx[k];
+            sv.y = wy[k];
+            sv.z = wz[k];
+            sv.invW = invW[k];
+            sv.front = {front.r[k], front.g[k], front.b[k], front.a[k]};
+            sv.back = {back.r[k], back.g[k], back.b[k], back.a[k]};
         }
     }
 }
@@ -210,7 +248,10 @@ ClipVertex makeClipVertex(const VertexSetup& vs, const VertexArrays& va, const S
     ClipVertex cv;
     const glm::vec4 eye = transform(vs.modelview, va.positions[index]);
     cv.clip = transform(vs.projection, eye);
-    for (int k = 0; k < kMaxClipPlanes; ++k) cv.userDistance[k] = glm::dot(vs.userPlanes[k], eye);
+    for (int k = 0; k < kMaxClipPlanes; ++k) {
+        const glm::vec4& q = vs.userPlanes[k];
+        cv.userDistance[k] = q.x * eye.x + q.y * eye.y + q.z * eye.z + q.w * eye.w;
+    }
     cv.colorFront = sv.front;
     cv.colorBack = sv.back;
     return cv;

@@ -1,12 +1,10 @@
 #include "raster/triangle_raster.h"
 
 #include "raster/framebuffer.h"
+#include "raster/simd.h"
 
 #include <algorithm>
 #include <cstring>
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 #include <type_traits>
 
 namespace facet {
@@ -35,7 +33,9 @@ Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) {
 
 struct Plane {
     float a0, ax, ay; // value at vertex 0, gradient per pixel
-    float at(float fx, float fy) const { return a0 + ax * fx + ay * fy; }
+    // One evaluation order everywhere (scalar and lanes, every walker): (a0 + ay*fy) + ax*fx, so
+    // the per-row part can be computed once per stamp row without changing a single bit.
+    float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
 };
 
 inline bool depthPasses(CompareFunc f, float z, float stored) {
@@ -52,23 +52,27 @@ inline bool depthPasses(CompareFunc f, float z, float stored) {
     return false;
 }
 
-// Eight pixels at a time with GCC vector extensions: the compiler maps them onto whatever SIMD the
-// target has (AVX-512, AVX2 or SSE pairs). Lane arithmetic is the scalar arithmetic, operation for
-// operation, so the result does not depend on the vector width.
-constexpr int kLanes = 8;
+// Eight pixels at a time (raster/simd.h): a stamp of 4 x 2 pixels.
 constexpr int kStampW = 4, kStampH = 2;
-typedef float VF __attribute__((vector_size(32)));
-typedef std::int32_t VI __attribute__((vector_size(32)));
-typedef std::int64_t VL __attribute__((vector_size(64)));
 
-inline bool anyLane(VI m) {
-#if defined(__AVX__)
-    return !_mm256_testz_si256(reinterpret_cast<__m256i>(m), reinterpret_cast<__m256i>(m));
-#else
-    std::int32_t any = 0;
-    for (int k = 0; k < kLanes; ++k) any |= m[k];
-    return any != 0;
-#endif
+const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
+
+
+// A stamp's two rows of 4 pixels as one 8-lane vector. The halves are combined in registers
+// (a shuffle), not through memory: a 32-byte load of two 16-byte stores stalls store forwarding.
+template <typename V8, typename V4, typename T>
+inline V8 loadStamp(const T* row0, const T* row1) {
+    V4 lo, hi;
+    std::memcpy(&lo, row0, 16);
+    std::memcpy(&hi, row1, 16);
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+template <typename V8, typename V4, typename T>
+inline void storeStamp(V8 v, T* row0, T* row1) {
+    const V4 lo = __builtin_shufflevector(v, v, 0, 1, 2, 3);
+    const V4 hi = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    std::memcpy(row0, &lo, 16);
+    std::memcpy(row1, &hi, 16);
 }
 
 inline VI depthPassMask(CompareFunc f, VF z, VF stored) {
@@ -85,11 +89,17 @@ inline VI depthPassMask(CompareFunc f, VF z, VF stored) {
     return VI{};
 }
 
-// quantizeUnorm8 on 8 lanes: NaN and negatives to 0, >= 1 to 255, else trunc(c * 255 + 0.5).
-inline VI quantizeLanes(VF c) {
-    c = c > 0.0f ? c : 0.0f;
-    c = c < 1.0f ? c : 1.0f;
-    return __builtin_convertvector(c * 255.0f + 0.5f, VI);
+// The colour planes carry c * 255 (2.14.9's scale folded into the set-up), so quantisation is
+// clamp to [0, 255], then trunc(v + 0.5): round(c * 255) as quantizeUnorm8, NaN to 0.
+inline VI quantizeLanes(VF v) {
+    v = v > 0.0f ? v : 0.0f;
+    v = v < 255.0f ? v : 255.0f;
+    return __builtin_convertvector(v + 0.5f, VI);
+}
+inline std::uint32_t quantize255(float v) {
+    v = v > 0.0f ? v : 0.0f;
+    v = v < 255.0f ? v : 255.0f;
+    return static_cast<std::uint32_t>(v + 0.5f);
 }
 
 // The plane equations of one triangle, built only when a chunk first needs them: most micro
@@ -106,7 +116,10 @@ struct TriangleShading {
     // Filled by the need*() functions below before any use (left uninitialised on purpose: this
     // struct is built for every triangle in every tile).
     float dx1, dy1, dx2, dy2, invDet;
-    Plane pz, pw, pc[4];
+    Plane pz;
+    Plane colorPlanes[5]; // 1/w, then r/w, g/w, b/w, a/w
+    bool uniformColor, uniformAlpha;
+    std::uint32_t alphaBits;
     std::uint32_t flatColor;
 
     Plane plane(float a0, float a1, float a2) const {
@@ -136,14 +149,28 @@ struct TriangleShading {
         if (haveColor) return;
         needGeometry();
         haveColor = true;
-        if (colors.flat) {
-            flatColor = packRgba8(*colors.c[colors.provoking]);
+        const glm::vec4 &c0 = *colors.c[0], &c1 = *colors.c[1], &c2 = *colors.c[2];
+        // Flat shading, or one colour at all three vertices (a CAD face lit by a directional light,
+        // a colour without lighting): every fragment gets that colour, round(c * 255) exactly.
+        uniformColor = colors.flat || (c0 == c1 && c1 == c2);
+        if (uniformColor) {
+            flatColor = packRgba8(colors.flat ? *colors.c[colors.provoking] : c0);
             return;
         }
-        // Perspective-correct (3.5.1, eq. 3.9): c/w and 1/w are linear in window space.
-        pw = plane(v0.invW, v1.invW, v2.invW);
-        const glm::vec4 &c0 = *colors.c[0], &c1 = *colors.c[1], &c2 = *colors.c[2];
-        for (int k = 0; k < 4; ++k) pc[k] = plane(c0[k] * v0.invW, c1[k] * v1.invW, c2[k] * v2.invW);
+        // Perspective-correct (3.5.1, eq. 3.9): 1/w and c/w are linear in window space. The five
+        // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does exactly
+        // the scalar plane() arithmetic.
+        const VF one = VF{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
+        const VF two = VF{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
+        const VF three = VF{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
+        const VF a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
+        const VF d1 = a1 - a0, d2 = a2 - a0;
+        const VF ax = (d1 * dy2 - d2 * dy1) * invDet;
+        const VF ay = (d2 * dx1 - d1 * dx2) * invDet;
+        for (int k = 0; k < 5; ++k) colorPlanes[k] = Plane{a0[k], ax[k], ay[k]};
+        // Alpha is usually the same at all three vertices (opaque CAD parts): then it is constant.
+        uniformAlpha = c0.a == c1.a && c1.a == c2.a;
+        alphaBits = std::uint32_t(quantizeUnorm8(c0.a)) << 24;
     }
 };
 
@@ -167,125 +194,226 @@ void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* dept
     }
     sh.needColor();
     std::uint32_t out = sh.flatColor;
-    if (!sh.colors.flat) {
-        const float w = 1.0f / sh.pw.at(fx, fy);
-        out = std::uint32_t(quantizeUnorm8(sh.pc[0].at(fx, fy) * w)) |
-              std::uint32_t(quantizeUnorm8(sh.pc[1].at(fx, fy) * w)) << 8 |
-              std::uint32_t(quantizeUnorm8(sh.pc[2].at(fx, fy) * w)) << 16 |
-              std::uint32_t(quantizeUnorm8(sh.pc[3].at(fx, fy) * w)) << 24;
+    if (!sh.uniformColor) {
+        const float w = 1.0f / sh.colorPlanes[0].at(fx, fy);
+        out = quantize255(sh.colorPlanes[1].at(fx, fy) * w) | quantize255(sh.colorPlanes[2].at(fx, fy) * w) << 8 |
+              quantize255(sh.colorPlanes[3].at(fx, fy) * w) << 16 |
+              (sh.uniformAlpha ? sh.alphaBits : quantize255(sh.colorPlanes[4].at(fx, fy) * w) << 24);
     }
     colorRow[px] = out;
 }
 
-// Pixels are walked in 4x2 stamps (8 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
+// Pixels are shaded in 4x2 stamps (8 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
 // to multiples of 4 in x and 2 in y, so a stamp never crosses a tile boundary (tiles are 64x64):
 // its lanes are loaded, blended under the coverage & depth mask and stored back without touching
-// another thread's pixels. Edge values are exact integers in lanes of type VE (32- or 64-bit).
-template <typename VE>
-void walkStamps(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
-    using Lane = std::remove_reference_t<decltype(VE{}[0])>;
+// another thread's pixels.
+const VI kStampDX = {0, 1, 2, 3, 0, 1, 2, 3};
+const VI kStampDY = {0, 0, 0, 0, 1, 1, 1, 1};
+const VF kStampFX = {0, 256, 512, 768, 0, 256, 512, 768}; // lane offsets on the 1/256 grid
+const VF kStampFY = {0, 0, 0, 0, 256, 256, 256, 256};
+static_assert(kSubpixelOne == 256);
+
+// A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
+__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, VI mask) {
+    const int stride = t.target.stride;
+    for (int k = 0; k < kLanes; ++k)
+        if (mask[k]) {
+            const int py = sy + k / kStampW;
+            const float fy = float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
+                             (1.0f / kSubpixelOne);
+            shadePixel(t, sx + k % kStampW, t.target.color + std::size_t(py) * stride,
+                       t.target.depth + std::size_t(py) * stride, fy);
+        }
+}
+
+// The parts of the plane equations that depend only on the stamp row: fy and a0 + ay * fy for
+// depth (base[0]) and the five colour planes (base[1..5]).
+struct StampRow {
+    VF fy;
+    VF base[6];
+};
+
+inline VF stampRowFy(const TriangleShading& sh, int sy) {
+    // fy = (py * 256 + 128 - y0) / 256 from the exact integers, as in the scalar path.
+    return (kStampFY + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
+}
+inline VF rowBase(const Plane& p, VF fy) { return p.a0 + p.ay * fy; }
+
+// Depth test, colour and write of the covered lanes `mask` of the stamp at (sx, sy).
+// Eager: the caller built every plane and `row` already (large triangles). Otherwise planes are
+// built on first need and the row part is computed here (small triangles).
+template <bool Eager>
+__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, VI mask, const StampRow* row) {
     TriangleShading& sh = t.shading;
     const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
+    const int stride = t.target.stride;
+    if (sy + 1 >= t.target.height || sx + kStampW > stride) {
+        shadeStampByPixel(t, sx, sy, mask);
+        return;
+    }
+    if (!Eager) sh.needGeometry();
+    // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is exact.
+    const VF fx = (kStampFX + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
+    VF fy{};
+    if (!Eager) fy = stampRowFy(sh, sy);
+    const std::size_t offset = std::size_t(sy) * stride + sx;
+    float* d0 = t.target.depth + offset;
+    float* d1 = d0 + stride;
+    if (t.fragment.depthTest) {
+        if (!Eager) sh.needDepth();
+        const VF z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
+        const VF stored = loadStamp<VF, VF4>(d0, d1);
+        mask &= depthPassMask(t.fragment.depthFunc, z, stored);
+        if (!anyLane(mask)) return;
+        if (t.fragment.depthMask) storeStamp<VF, VF4>(mask ? z : stored, d0, d1);
+    }
+    if (!Eager) sh.needColor();
+    VI out;
+    if (sh.uniformColor) {
+        out = VI{} + static_cast<std::int32_t>(sh.flatColor);
+    } else {
+        const Plane* cp = sh.colorPlanes;
+        auto at = [&](int k) { return (Eager ? row->base[1 + k] : rowBase(cp[k], fy)) + cp[k].ax * fx; };
+        const VF w = 1.0f / at(0);
+        out = quantizeLanes(at(1) * w) | quantizeLanes(at(2) * w) << 8 | quantizeLanes(at(3) * w) << 16;
+        if (sh.uniformAlpha) out |= static_cast<std::int32_t>(sh.alphaBits);
+        else out |= quantizeLanes(at(4) * w) << 24;
+    }
+    std::uint32_t* c0 = t.target.color + offset;
+    std::uint32_t* c1 = c0 + stride;
+    const VI old = loadStamp<VI, VI4>(c0, c1);
+    storeStamp<VI, VI4>(mask ? out : old, c0, c1);
+}
+
+// Edge values of a stamp's 8 lanes at the pixel centres of the stamp at (sx, sy).
+template <typename VE>
+inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out) {
+    using Lane = std::remove_reference_t<decltype(VE{}[0])>;
+    const VE dxE = __builtin_convertvector(kStampDX, VE), dyE = __builtin_convertvector(kStampDY, VE);
+    out = Lane(e.a * cx + e.b * cy + e.c) + (dxE * Lane(e.a) + dyE * Lane(e.b)) * Lane(kSubpixelOne);
+}
+
+// Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
+// the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row,
+// each stamp row stopping after its run of covered stamps (a triangle is convex).
+void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+    const int half = kSubpixelOne / 2;
     const int sx0 = t.px0 & ~(kStampW - 1), sxLast = t.px1 & ~(kStampW - 1);
     const int sy0 = t.py0 & ~(kStampH - 1), syLast = t.py1 & ~(kStampH - 1);
     const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
     const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
-    const VE dxE = {0, 1, 2, 3, 0, 1, 2, 3};
-    const VE dyE = {0, 0, 0, 0, 1, 1, 1, 1};
-    // (Written out, not a helper returning VE: a 64-byte vector return changes the ABI without AVX-512.)
-    VE row0 = Lane(e0.a * cx + e0.b * cy + e0.c) + (dxE * Lane(e0.a) + dyE * Lane(e0.b)) * Lane(kSubpixelOne);
-    VE row1 = Lane(e1.a * cx + e1.b * cy + e1.c) + (dxE * Lane(e1.a) + dyE * Lane(e1.b)) * Lane(kSubpixelOne);
-    VE row2 = Lane(e2.a * cx + e2.b * cy + e2.c) + (dxE * Lane(e2.a) + dyE * Lane(e2.b)) * Lane(kSubpixelOne);
-    const Lane stepX0 = Lane(e0.a * kSubpixelOne * kStampW), stepX1 = Lane(e1.a * kSubpixelOne * kStampW),
-               stepX2 = Lane(e2.a * kSubpixelOne * kStampW);
-    const Lane stepY0 = Lane(e0.b * kSubpixelOne * kStampH), stepY1 = Lane(e1.b * kSubpixelOne * kStampH),
-               stepY2 = Lane(e2.b * kSubpixelOne * kStampH);
-    const VI dx = {0, 1, 2, 3, 0, 1, 2, 3};
-    const VI dy = {0, 0, 0, 0, 1, 1, 1, 1};
-    const VF fxLane = __builtin_convertvector(dx * kSubpixelOne, VF);
-    const VF fyLane = __builtin_convertvector(dy * kSubpixelOne, VF);
+    VI row0, row1, row2;
+    stampEdges(e0, cx, cy, row0);
+    stampEdges(e1, cx, cy, row1);
+    stampEdges(e2, cx, cy, row2);
+    const std::int32_t stepX0 = std::int32_t(e0.a * kSubpixelOne * kStampW);
+    const std::int32_t stepX1 = std::int32_t(e1.a * kSubpixelOne * kStampW);
+    const std::int32_t stepX2 = std::int32_t(e2.a * kSubpixelOne * kStampW);
+    const std::int32_t stepY0 = std::int32_t(e0.b * kSubpixelOne * kStampH);
+    const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * kStampH);
+    const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * kStampH);
     // Only the outer stamps can hold lanes outside [px0, px1] x [py0, py1].
-    const VI firstX = dx >= t.px0 - sx0, lastX = dx <= t.px1 - sxLast;
-    const VI firstY = dy >= t.py0 - sy0, lastY = dy <= t.py1 - syLast;
+    const VI firstX = kStampDX >= t.px0 - sx0, lastX = kStampDX <= t.px1 - sxLast;
+    const VI firstY = kStampDY >= t.py0 - sy0, lastY = kStampDY <= t.py1 - syLast;
 
     for (int sy = sy0; sy <= t.py1; sy += kStampH) {
-        VE w0 = row0, w1 = row1, w2 = row2;
+        VI w0 = row0, w1 = row1, w2 = row2;
         row0 += stepY0;
         row1 += stepY1;
         row2 += stepY2;
         VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
-        // fy = (py * 256 + 128 - y0) / 256 from the exact integer, as in the scalar path.
-        const VF fy = (fyLane + float(std::int64_t(sy) * kSubpixelOne + half - sh.v0.y)) * inv256;
-        std::uint32_t* color0 = t.target.color + std::size_t(sy) * t.target.stride;
-        float* depth0 = t.target.depth + std::size_t(sy) * t.target.stride;
-        const bool lastRowOfBuffer = sy + 1 >= t.target.height;
         bool started = false;
         for (int sx = sx0; sx <= t.px1; sx += kStampW) {
-            VI mask;
-            if constexpr (sizeof(Lane) == 4) mask = (w0 | w1 | w2) >= 0;
-            else mask = __builtin_convertvector((w0 | w1 | w2) >= 0, VI);
+            VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
             w1 += stepX1;
             w2 += stepX2;
-            mask &= rowMask;
             if (sx == sx0) mask &= firstX;
             if (sx == sxLast) mask &= lastX;
             if (!anyLane(mask)) {
-                if (started) break; // a convex triangle meets a run of stamps in each stamp row
+                if (started) break;
                 continue;
             }
             started = true;
-            if (lastRowOfBuffer || sx + kStampW > t.target.stride) {
-                // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
-                for (int k = 0; k < kLanes; ++k)
-                    if (mask[k]) {
-                        const int py = sy + k / kStampW;
-                        const float fyk = float(std::int64_t(py) * kSubpixelOne + half - sh.v0.y) * inv256;
-                        shadePixel(t, sx + k % kStampW, t.target.color + std::size_t(py) * t.target.stride,
-                                   t.target.depth + std::size_t(py) * t.target.stride, fyk);
-                    }
-                continue;
+            shadeStamp<false>(t, sx, sy, mask, nullptr);
+        }
+    }
+}
+
+// Large triangles: 8x8 blocks classified by the exact 64-bit edge values at their corner pixel
+// centres (an edge function is linear, so its extremes over a block are at corners). Blocks
+// outside an edge are skipped; blocks inside all three edges are shaded with no edge test; the
+// rest are tested stamp by stamp with 64-bit lanes.
+void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+    constexpr int kBlock = 8;
+    constexpr int kMaxBlocks = 64 / kBlock; // per tile row
+    const int half = kSubpixelOne / 2;
+    const Edge* edges[3] = {&e0, &e1, &e2};
+    // Per edge: the offset from a block's (x0, y0) corner value to its minimum and maximum.
+    std::int64_t toMin[3], toMax[3];
+    for (int k = 0; k < 3; ++k) {
+        const std::int64_t ax = edges[k]->a * (kBlock - 1) * kSubpixelOne;
+        const std::int64_t by = edges[k]->b * (kBlock - 1) * kSubpixelOne;
+        toMin[k] = std::min<std::int64_t>(ax, 0) + std::min<std::int64_t>(by, 0);
+        toMax[k] = std::max<std::int64_t>(ax, 0) + std::max<std::int64_t>(by, 0);
+    }
+    TriangleShading& sh = t.shading;
+    // A large triangle nearly always writes pixels: build its planes once, up front.
+    sh.needDepth();
+    sh.needColor();
+    const int bx0 = t.px0 & ~(kBlock - 1), by0 = t.py0 & ~(kBlock - 1);
+    const int blockCount = ((t.px1 & ~(kBlock - 1)) - bx0) / kBlock + 1;
+    // The lanes of [px0, px1] x [py0, py1] within an 8-aligned column or row of stamps.
+    const VI xMask = VI{} - 1;
+
+    for (int by = by0; by <= t.py1; by += kBlock) {
+        // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
+        std::uint8_t kind[kMaxBlocks];
+        bool any = false;
+        const std::int64_t cy = std::int64_t(by) * kSubpixelOne + half;
+        for (int i = 0; i < blockCount; ++i) {
+            const std::int64_t cx = std::int64_t(bx0 + i * kBlock) * kSubpixelOne + half;
+            bool outside = false, inside = true;
+            for (int k = 0; k < 3; ++k) {
+                const std::int64_t corner = edges[k]->a * cx + edges[k]->b * cy + edges[k]->c;
+                outside |= corner + toMax[k] < 0;
+                inside &= corner + toMin[k] >= 0;
             }
-            sh.needGeometry();
-            const VF fx = (fxLane + float(std::int64_t(sx) * kSubpixelOne + half - sh.v0.x)) * inv256;
-            float* d0 = depth0 + sx;
-            float* d1 = d0 + t.target.stride;
-            if (t.fragment.depthTest) {
-                sh.needDepth();
-                const VF z = sh.pz.a0 + sh.pz.ax * fx + sh.pz.ay * fy;
-                VF stored;
-                std::memcpy(&stored, d0, 16);
-                std::memcpy(reinterpret_cast<char*>(&stored) + 16, d1, 16);
-                mask &= depthPassMask(t.fragment.depthFunc, z, stored);
-                if (!anyLane(mask)) continue;
-                if (t.fragment.depthMask) {
-                    VF newDepth = mask ? z : stored;
-                    std::memcpy(d0, &newDepth, 16);
-                    std::memcpy(d1, reinterpret_cast<const char*>(&newDepth) + 16, 16);
+            kind[i] = outside ? 0 : (inside ? 2 : 1);
+            any |= !outside;
+        }
+        if (!any) continue;
+        for (int sy = std::max(by, t.py0 & ~(kStampH - 1)); sy < by + kBlock && sy <= t.py1; sy += kStampH) {
+            StampRow row;
+            row.fy = stampRowFy(sh, sy);
+            row.base[0] = rowBase(sh.pz, row.fy);
+            for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+            const VI y = kStampDY + sy;
+            const VI yMask = (y >= t.py0) & (y <= t.py1);
+            for (int i = 0; i < blockCount; ++i) {
+                if (kind[i] == 0) continue;
+                const int bx = bx0 + i * kBlock;
+                for (int sx = std::max(bx, t.px0 & ~(kStampW - 1)); sx < bx + kBlock && sx <= t.px1; sx += kStampW) {
+                    VI mask = yMask & xMask;
+                    if (sx < t.px0 || sx + kStampW - 1 > t.px1) {
+                        const VI x = kStampDX + sx;
+                        mask &= (x >= t.px0) & (x <= t.px1);
+                    }
+                    if (kind[i] == 1) {
+                        const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + half;
+                        const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + half;
+                        VL w0, w1, w2;
+                        stampEdges(e0, scx, scy, w0);
+                        stampEdges(e1, scx, scy, w1);
+                        stampEdges(e2, scx, scy, w2);
+                        mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, VI);
+                    }
+                    if (anyLane(mask)) shadeStamp<true>(t, sx, sy, mask, &row);
                 }
             }
-            sh.needColor();
-            VI out;
-            if (sh.colors.flat) {
-                out = VI{} + static_cast<std::int32_t>(sh.flatColor);
-            } else {
-                const VF w = 1.0f / (sh.pw.a0 + sh.pw.ax * fx + sh.pw.ay * fy);
-                out = quantizeLanes((sh.pc[0].a0 + sh.pc[0].ax * fx + sh.pc[0].ay * fy) * w) |
-                      quantizeLanes((sh.pc[1].a0 + sh.pc[1].ax * fx + sh.pc[1].ay * fy) * w) << 8 |
-                      quantizeLanes((sh.pc[2].a0 + sh.pc[2].ax * fx + sh.pc[2].ay * fy) * w) << 16 |
-                      quantizeLanes((sh.pc[3].a0 + sh.pc[3].ax * fx + sh.pc[3].ay * fy) * w) << 24;
-            }
-            std::uint32_t* c0 = color0 + sx;
-            std::uint32_t* c1 = c0 + t.target.stride;
-            VI old;
-            std::memcpy(&old, c0, 16);
-            std::memcpy(reinterpret_cast<char*>(&old) + 16, c1, 16);
-            VI result = mask ? out : old;
-            std::memcpy(c0, &result, 16);
-            std::memcpy(c1, reinterpret_cast<const char*>(&result) + 16, 16);
         }
     }
 }
@@ -310,11 +438,9 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const Fr
     const Edge e2 = makeEdge(v0, v1); // weight of v2
     TriangleShading shading(v0, v1, v2, colors);
     const ChunkWalk walk{target, fragment, shading, px0, px1, py0, py1};
-    // 32-bit edge lanes when every value the chunks can meet fits (vertex box <= 64 pixels each
-    // way: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31), 64-bit lanes otherwise.
     const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;
-    if (small) walkStamps<VI>(walk, e0, e1, e2);
-    else walkStamps<VL>(walk, e0, e1, e2);
+    if (small) walkSmall(walk, e0, e1, e2);
+    else walkLarge(walk, e0, e1, e2);
 }
 
 } // namespace facet

@@ -146,3 +146,39 @@ TEST(Lighting, BackSideOfHeadlightGetsAmbientOnly) {
 
 } // namespace
 } // namespace facet
+
+namespace facet {
+namespace {
+
+TEST(Lighting, TwoSidedEqualsEachSideAlone) {
+    PipelineState s;
+    s.lights[0].enabled = true;
+    s.lights[3].enabled = true;
+    s.lights[3].diffuse = {0.5f, 0.7f, 1, 1};
+    s.lights[3].specular = {1, 1, 1, 1};
+    s.lights[3].position = {1, 1, 1, 1};
+    s.lights[3].spotCutoff = 60;
+    s.lights[3].spotDirection = {-1, -1, -2};
+    s.frontMaterial = brass();
+    s.backMaterial.diffuse = {0.1f, 0.9f, 0.3f, 0.5f};
+    s.backMaterial.specular = {0.5f, 0.5f, 0.5f, 1};
+    s.backMaterial.shininess = 12;
+    for (bool cm : {false, true}) {
+        s.colorMaterial = cm;
+        LightingSetup setup = prepareLighting(s);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> u(-1, 1);
+        for (int i = 0; i < 500; ++i) {
+            glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+            glm::vec3 V(u(rng), u(rng), -2 + u(rng));
+            glm::vec4 vc(0.3f, 0.6f, 0.9f, 0.7f);
+            glm::vec4 f, b;
+            litColorsTwoSided(setup, V, n, vc, f, b);
+            ASSERT_EQ(f, litColor(setup, setup.front, V, n, vc));
+            ASSERT_EQ(b, litColor(setup, setup.back, V, -n, vc));
+        }
+    }
+}
+
+} // namespace
+} // namespace facet

@@ -1,0 +1,91 @@
+// raster/simd.h: the 8-lane vector types of the pipeline's hot loops.
+//
+// Contract
+// - GCC vector extensions: the compiler maps them onto the target's SIMD (AVX-512, AVX2, or SSE
+//   pairs). Lane arithmetic is IEEE single precision with no contraction (-ffp-contract=off) and
+//   no approximate reciprocals, so a lane computes exactly what the scalar code would, whatever the
+//   vector width or the CPU.
+// - Helpers here are pure functions; functions returning vectors are inline (a vector return
+//   through a call would change the ABI between AVX-512 and other builds).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+namespace facet {
+
+constexpr int kLanes = 8;
+typedef float VF __attribute__((vector_size(32)));
+typedef std::int32_t VI __attribute__((vector_size(32)));
+typedef std::int64_t VL __attribute__((vector_size(64)));
+typedef float VF4 __attribute__((vector_size(16)));
+typedef std::int32_t VI4 __attribute__((vector_size(16)));
+
+inline bool anyLane(VI m) {
+#if defined(__AVX__)
+    return !_mm256_testz_si256(reinterpret_cast<__m256i>(m), reinterpret_cast<__m256i>(m));
+#else
+    std::int32_t any = 0;
+    for (int k = 0; k < kLanes; ++k) any |= m[k];
+    return any != 0;
+#endif
+}
+
+inline VF select(VI mask, VF a, VF b) { return mask ? a : b; }
+
+inline VF sqrtLanes(VF v) {
+#if defined(__AVX__)
+    return reinterpret_cast<VF>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+#else
+    VF r;
+    for (int k = 0; k < kLanes; ++k) r[k] = std::sqrt(v[k]);
+    return r;
+#endif
+}
+
+// Round to nearest, ties to even (the default rounding mode), as std::lrint does per lane.
+inline VI roundToInt(VF v) {
+#if defined(__AVX__)
+    return reinterpret_cast<VI>(_mm256_cvtps_epi32(reinterpret_cast<__m256>(v)));
+#else
+    VI r;
+    for (int k = 0; k < kLanes; ++k) r[k] = static_cast<std::int32_t>(std::lrint(v[k]));
+    return r;
+#endif
+}
+
+// x^y for x >= 0, y >= 0, as exp2(y * log2(x)) with polynomials: relative error below 2e-6 for
+// the exponents GL allows (0..128), deterministic on every CPU (IEEE operations only). 0^y = 0 for
+// y > 0 and x^0 = 1, as pow().
+inline VF powLanes(VF x, VF y) {
+    const VI bits = reinterpret_cast<VI>(x);
+    VI e = ((bits >> 23) & 0xff) - 127;
+    VF m = reinterpret_cast<VF>((bits & 0x7fffff) | 0x3f800000); // [1, 2)
+    const VI big = m > 1.41421356f;
+    m = select(big, m * 0.5f, m);
+    e -= big; // big is -1 where true
+    // log2(m) = 2/ln2 * atanh(t), t = (m - 1) / (m + 1), |t| <= 0.1716.
+    const VF t = (m - 1.0f) / (m + 1.0f);
+    const VF t2 = t * t;
+    const VF series = t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
+    const VF log2x = __builtin_convertvector(e, VF) + series * 2.88539008f; // 2 / ln 2
+    VF z = y * log2x;
+    z = z < 126.0f ? z : 126.0f;
+    const VI underflow = z < -126.0f;
+    z = z > -126.0f ? z : -126.0f;
+    // 2^z = 2^i * 2^f, f in [0, 1): 2^f = e^(f ln2) by its Taylor series to the 7th power.
+    VF fi = __builtin_convertvector(__builtin_convertvector(z, VI), VF); // trunc
+    fi = select(fi > z, fi - 1.0f, fi);                                   // floor
+    const VF f = (z - fi) * 0.693147181f;
+    const VF p = 1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+    const VI scale = (__builtin_convertvector(fi, VI) + 127) << 23;
+    VF r = p * reinterpret_cast<VF>(scale);
+    r = select(underflow | (x <= 0.0f), VF{}, r);
+    return select(y == 0.0f, VF{} + 1.0f, r);
+}
+
+} // namespace facet
