@@ -6,8 +6,16 @@ add_library(facet_formats
   mesh_build.cpp
   stl.cpp
   image_io.cpp
+  gzip.cpp
+  vrml_tokenizer.cpp
+  vrml_parser.cpp
+  vrml_build.cpp
+  vrml1.cpp
+  vrml2.cpp
+  vrml.cpp
+  model_file.cpp
 )
 target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
   PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 # libstb (Debian) carries the stb_image / stb_image_write implementations.
-target_link_libraries(facet_formats PUBLIC facet_options PRIVATE stb Threads::Threads)
+target_link_libraries(facet_formats PUBLIC facet_options PRIVATE stb Threads::Threads ZLIB::ZLIB)

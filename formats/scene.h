@@ -35,6 +35,9 @@ struct SceneMaterial {
     glm::vec4 specular{0, 0, 0, 1};
     glm::vec4 emission{0, 0, 0, 1};
     float shininess = 0; // GL exponent 0..128
+    // false: draw without lighting, colour = diffuse (VRML97 Appearance without a Material,
+    // ISO/IEC 14772-1 4.14.2: "lighting is off", unlit white or the Color node's colours).
+    bool lit = true;
 };
 
 // One drawn instance of a mesh.
@@ -42,6 +45,53 @@ struct Shape {
     std::uint32_t mesh = 0;
     std::optional<std::uint32_t> material; // index into Scene::materials; none: the viewer's default
     glm::mat4 transform{1.0f};            // object -> model (world) coordinates
+    // true: the file says the surface is closed and seen only from the front (VRML97
+    // IndexedFaceSet solid TRUE, VRML 1.0 ShapeHints SOLID + known ordering): back faces may be
+    // culled. false: both sides are visible (two-sided). STL leaves it false.
+    bool solid = false;
+};
+
+// A light source from the file, in world coordinates (VRML97 6.16 DirectionalLight,
+// 6.37 PointLight, 6.45 SpotLight; VRML 1.0 DirectionalLight/PointLight/SpotLight).
+struct SceneLight {
+    enum class Kind { Directional, Point, Spot };
+    Kind kind = Kind::Directional;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;        // 0..1
+    float ambientIntensity = 0.0f; // 0..1
+    glm::vec3 position{0.0f};      // Point, Spot (world)
+    glm::vec3 direction{0, 0, -1}; // Directional, Spot (world, unit)
+    glm::vec3 attenuation{1, 0, 0}; // constant, linear, quadratic (Point, Spot)
+    float radius = 100.0f;          // Point, Spot: reach in world units (VRML97; 0 = unbounded)
+    float beamWidth = 1.570796f;    // Spot, radians
+    float cutOffAngle = 0.785398f;  // Spot, radians
+    bool on = true;
+    bool global = true; // VRML97 DirectionalLight lights only its group: false for those
+};
+
+// A camera from the file (VRML97 6.53 Viewpoint, VRML 1.0 PerspectiveCamera).
+struct SceneViewpoint {
+    std::string description;
+    glm::mat4 cameraToWorld{1.0f}; // camera at the origin looking down -Z, +Y up, into world
+    float fieldOfView = 0.785398f; // radians (VRML97: the smaller of the two view angles)
+};
+
+// Linear fog (VRML97 6.19 Fog): fogType "LINEAR" or "EXPONENTIAL", visibilityRange in
+// world units (0: no fog).
+struct SceneFog {
+    glm::vec3 color{1.0f};
+    bool exponential = false;
+    float visibilityRange = 0.0f;
+};
+
+// Lines and points the file draws (VRML IndexedLineSet, PointSet): stored, not yet drawn.
+struct SceneLines {
+    std::vector<glm::vec3> positions;  // object coordinates
+    std::vector<glm::u8vec4> colors;   // empty, or one per position
+    std::vector<std::uint32_t> indices; // 2 per segment (lines); empty for points
+    glm::mat4 transform{1.0f};
+    std::optional<std::uint32_t> material;
+    bool points = false;
 };
 
 struct Bounds {
@@ -60,6 +110,13 @@ struct Scene {
     std::vector<SceneMaterial> materials;
     std::vector<Shape> shapes;
     std::vector<std::string> warnings; // non-fatal problems, already formatted with file and place
+    // What VRML files carry besides shapes (empty for STL).
+    std::vector<SceneLight> lights;
+    std::vector<SceneViewpoint> viewpoints; // in file order; the first is the initial one
+    std::vector<SceneLines> lines;          // IndexedLineSet / PointSet geometry
+    std::optional<glm::vec3> background;    // VRML97 Background.skyColor[0]
+    std::optional<SceneFog> fog;
+    std::optional<bool> headlight;          // VRML97 NavigationInfo.headlight; none: not said
 
     std::size_t triangleCount() const; // over shapes (instances count once per use)
 };

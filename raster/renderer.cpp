@@ -372,8 +372,9 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
     if (!va.colors.empty() && va.colors.size() != va.positions.size())
         throw std::invalid_argument("drawTriangles: colors must be empty or as many as positions");
     const std::size_t vertexCount = va.positions.size();
-    for (std::uint32_t i : indices)
-        if (i >= vertexCount) throw std::out_of_range("drawTriangles: index out of range");
+    std::uint32_t maxIndex = 0;
+    for (std::uint32_t i : indices) maxIndex = std::max(maxIndex, i); // vectorises, unlike an early exit
+    if (!indices.empty() && maxIndex >= vertexCount) throw std::out_of_range("drawTriangles: index out of range");
     im.bindTarget(fb);
     if (im.draws.size() >= kDrawIndexMask) im.flush();
 

@@ -295,8 +295,7 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 }
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
-// the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row,
-// each stamp row stopping after its run of covered stamps (a triangle is convex).
+// the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
 void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     const int half = kSubpixelOne / 2;
     const int sx0 = t.px0 & ~(kStampW - 1), sxLast = t.px1 & ~(kStampW - 1);
@@ -325,7 +324,6 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
-        bool started = false;
         for (int sx = sx0; sx <= t.px1; sx += kStampW) {
             VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
@@ -333,11 +331,9 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             w2 += stepX2;
             if (sx == sx0) mask &= firstX;
             if (sx == sxLast) mask &= lastX;
-            if (!anyLane(mask)) {
-                if (started) break;
-                continue;
-            }
-            started = true;
+            // No early exit after the covered run: a thin sliver can cover centres at both ends of
+            // a 2-row strip and none in between.
+            if (!anyLane(mask)) continue;
             shadeStamp<false>(t, sx, sy, mask, nullptr);
         }
     }
@@ -438,6 +434,22 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const Fr
     const Edge e2 = makeEdge(v0, v1); // weight of v2
     TriangleShading shading(v0, v1, v2, colors);
     const ChunkWalk walk{target, fragment, shading, px0, px1, py0, py1};
+    // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels, tested one by one
+    // with the same exact edge values, without the stamp set-up.
+    if ((px1 - px0 + 1) * (py1 - py0 + 1) <= 4) {
+        for (int py = py0; py <= py1; ++py) {
+            const std::int64_t cy = std::int64_t(py) * kSubpixelOne + half;
+            const float fy = float(py * kSubpixelOne + half - v0.y) * (1.0f / kSubpixelOne);
+            for (int px = px0; px <= px1; ++px) {
+                const std::int64_t cx = std::int64_t(px) * kSubpixelOne + half;
+                if (((e0.a * cx + e0.b * cy + e0.c) | (e1.a * cx + e1.b * cy + e1.c) | (e2.a * cx + e2.b * cy + e2.c)) < 0)
+                    continue;
+                const std::size_t row = std::size_t(py) * target.stride;
+                shadePixel(walk, px, target.color + row, target.depth + row, fy);
+            }
+        }
+        return;
+    }
     const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;
     if (small) walkSmall(walk, e0, e1, e2);
     else walkLarge(walk, e0, e1, e2);

@@ -18,3 +18,4 @@ function(facet_add_fuzzer name seeds)
 endfunction()
 
 facet_add_fuzzer(fuzz_stl "${PROJECT_SOURCE_DIR}/tests/data/stl")
+facet_add_fuzzer(fuzz_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml")

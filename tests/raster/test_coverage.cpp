@@ -166,3 +166,81 @@ TEST(Coverage, FloorCutByTheNearPlaneHasNoCracks) {
 
 } // namespace
 } // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+// Reference coverage written straight from 3.5.1: snapped vertices, exact edge functions at pixel
+// centres, top-left rule, with none of the renderer's stamps, blocks or fast paths.
+std::vector<int> referenceCoverage(int w, int h, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+    std::int64_t X[3] = {std::llround(a.x * 256), std::llround(b.x * 256), std::llround(c.x * 256)};
+    std::int64_t Y[3] = {std::llround(a.y * 256), std::llround(b.y * 256), std::llround(c.y * 256)};
+    std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    std::vector<int> out(static_cast<std::size_t>(w) * h, 0);
+    if (area == 0) return out;
+    if (area < 0) {
+        std::swap(X[1], X[2]);
+        std::swap(Y[1], Y[2]);
+    }
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool inside = true;
+            for (int e = 0; e < 3; ++e) {
+                int i = (e + 1) % 3, j = (e + 2) % 3;
+                std::int64_t ea = Y[i] - Y[j], eb = X[j] - X[i];
+                std::int64_t v = ea * (x * 256 + 128 - X[i]) + eb * (y * 256 + 128 - Y[i]);
+                bool topLeft = ea > 0 || (ea == 0 && eb < 0);
+                inside &= topLeft ? v >= 0 : v > 0;
+            }
+            out[y * w + x] = inside;
+        }
+    return out;
+}
+
+TEST(Coverage, RandomTrianglesMatchTheReferenceRule) {
+    // Window size a power of two and vertices on the 1/256 grid: the ortho mapping is exact, so
+    // the renderer snaps to exactly these coordinates.
+    const int w = 256, h = 128;
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> coordX(-20 * 256, 276 * 256), coordY(-20 * 256, 148 * 256);
+    std::uniform_int_distribution<int> small(-6 * 256, 6 * 256), kind(0, 3);
+    Renderer r(2);
+    PipelineState s = windowState(w, h);
+    Framebuffer fb;
+    fb.resize(w, h);
+    for (int t = 0; t < 1500; ++t) {
+        glm::dvec2 p[3];
+        glm::dvec2 base(coordX(rng) / 256.0, coordY(rng) / 256.0);
+        for (auto& q : p) {
+            switch (kind(rng)) {
+            case 0: q = {coordX(rng) / 256.0, coordY(rng) / 256.0}; break;   // anything, up to large
+            case 1: q = base + glm::dvec2(small(rng), small(rng)) / 256.0; break; // small, micro
+            case 2: q = base + glm::dvec2(small(rng), small(rng) / 16) / 256.0; break; // slivers
+            default: q = base + glm::dvec2(small(rng) / 8, small(rng) / 8) / 256.0; break; // sub-pixel
+            }
+        }
+        std::vector<glm::vec3> pos = {{p[0], 0}, {p[1], 0}, {p[2], 0}};
+        std::vector<std::uint32_t> idx = {0, 1, 2};
+        r.clear(fb, kClearColor, {0, 0, 0, 0});
+        r.drawTriangles(fb, s, {pos, {}, {}}, idx);
+        r.finish();
+        std::vector<int> want = referenceCoverage(w, h, p[0], p[1], p[2]);
+        for (int i = 0; i < w * h; ++i)
+            ASSERT_EQ(fb.color[i] != 0, want[i] == 1)
+                << "triangle " << t << " (" << p[0].x << "," << p[0].y << ") (" << p[1].x << "," << p[1].y << ") ("
+                << p[2].x << "," << p[2].y << ") pixel " << i % w << "," << i / w;
+    }
+}
+
+TEST(Coverage, ThinSliverKeepsBothEndsOfAStampRow) {
+    // Found in the sample bracket: a sliver covering (107,76) and (112,77) and no centre between.
+    TriangleSoup soup;
+    soup.add({113.57020f, 77.69929f}, {106.74994f, 76.51575f}, {106.78511f, 76.34964f});
+    Renderer r(1);
+    auto hits = hitCounts(r, windowState(200, 150), 200, 150, soup.positions, soup.indices);
+    EXPECT_EQ(hits[76 * 200 + 107], 1);
+    EXPECT_EQ(hits[77 * 200 + 112], 1);
+}
+
+} // namespace
+} // namespace facet::test

@@ -1,0 +1,14 @@
+# Benchmarks (Google Benchmark). Figures are ratios against a baseline measured in the same run.
+find_package(benchmark REQUIRED)
+# bench_raster: facet frames, and Mesa llvmpipe frames of the same scenes (FACET_MESA).
+# bench_stl: STL parsing and welding.
+# (targets are added by the raster/conformance and formats work)
+add_executable(bench_stl bench_stl.cpp)
+target_link_libraries(bench_stl PRIVATE facet_formats benchmark::benchmark benchmark::benchmark_main)
+
+# bench_raster (tests/conformance work): facet vs Mesa llvmpipe frame times, same run.
+if(TARGET facet_osmesa_reference)
+  add_executable(bench_raster bench_raster.cpp)
+  target_link_libraries(bench_raster PRIVATE facet_raster facet_test_scenes facet_osmesa_reference
+    benchmark::benchmark)
+endif()

@@ -1,0 +1,50 @@
+#include "formats/model_file.h"
+
+#include "formats/file_io.h"
+#include "formats/gzip.h"
+#include "formats/load_error.h"
+#include "formats/vrml_tokenizer.h"
+
+#include <string_view>
+
+namespace facet {
+
+ModelFormat detectModelFormat(std::span<const std::byte> data) {
+    if (isGzip(data)) return ModelFormat::Gzip;
+    std::string_view text(reinterpret_cast<const char*>(data.data()), data.size());
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+    vrml::Header header;
+    if (vrml::parseHeader(text, header))
+        return header.version == vrml::Version::V1 ? ModelFormat::Vrml1 : ModelFormat::Vrml2;
+    return ModelFormat::Stl;
+}
+
+Scene readModel(std::span<const std::byte> data, const std::string& name,
+                const ModelOptions& options) {
+    std::vector<std::byte> inflated;
+    if (detectModelFormat(data) == ModelFormat::Gzip) {
+        inflated = gunzip(data, name, options.vrml.maxInflatedBytes);
+        data = inflated;
+        if (detectModelFormat(data) == ModelFormat::Gzip)
+            throw LoadError(name, SourcePlace{}, "gzip inside gzip is not read");
+    }
+    switch (detectModelFormat(data)) {
+    case ModelFormat::Vrml1:
+    case ModelFormat::Vrml2: return readVrml(data, name, options.vrml);
+    default: return readStl(data, name, options.stl);
+    }
+}
+
+Scene readModelFile(const std::string& path, const ModelOptions& options) {
+    FileBytes file;
+    try {
+        file = readWholeFile(path);
+    } catch (const std::runtime_error& e) {
+        std::string message = e.what();
+        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
+        throw LoadError(path, SourcePlace{}, message);
+    }
+    return readModel(file.bytes(), path, options);
+}
+
+} // namespace facet

@@ -1,0 +1,147 @@
+#include "formats/vrml.h"
+
+#include "formats/file_io.h"
+#include "formats/gzip.h"
+#include "formats/load_error.h"
+#include "formats/vrml_build.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace facet {
+
+namespace {
+
+std::string_view asText(std::span<const std::byte> data) {
+    return {reinterpret_cast<const char*>(data.data()), data.size()};
+}
+
+vrml::ParseLimits limitsOf(const VrmlOptions& options) {
+    vrml::ParseLimits limits;
+    limits.maxDepth = options.maxNestingDepth;
+    return limits;
+}
+
+// Parses `data` and adds its content to b.scene under `matrix`; returns the version.
+vrml::Version readInto(vrml::Builder& b, std::span<const std::byte> data, const glm::mat4& matrix) {
+    std::vector<std::byte> inflated;
+    if (isGzip(data)) {
+        inflated = gunzip(data, b.name, b.options.maxInflatedBytes);
+        data = inflated;
+    }
+    std::string_view text = asText(data);
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3); // UTF-8 BOM
+    vrml::Parsed parsed = vrml::parse(text, b.name, b.scene.warnings, limitsOf(b.options));
+    if (parsed.version == vrml::Version::V1) vrml::buildVrml1(b, parsed.roots, matrix);
+    else vrml::buildVrml2(b, parsed.roots, matrix);
+    return parsed.version;
+}
+
+std::string directoryOf(const std::string& name) {
+    std::filesystem::path p(name);
+    return p.has_parent_path() ? p.parent_path().string() : std::string(".");
+}
+
+} // namespace
+
+namespace vrml {
+
+void addInline(Builder& b, const std::vector<std::string>& urls, const glm::mat4& matrix,
+               const Node& at) {
+    if (!b.options.allowInline) {
+        b.warn(at, at.type + " '" + urls[0] + "' not loaded (Inline is disabled)");
+        return;
+    }
+    if (int(b.inlineStack.size()) > b.options.maxInlineDepth) {
+        b.warn(at, at.type + " '" + urls[0] + "' not loaded: Inline nesting deeper than " +
+                       std::to_string(b.options.maxInlineDepth));
+        return;
+    }
+    const std::string base = b.inlineStack.size() > 1 || b.options.baseDirectory.empty()
+                                 ? directoryOf(b.name)
+                                 : b.options.baseDirectory;
+    std::string reasons;
+    for (const std::string& url : urls) {
+        std::string path = url;
+        if (path.starts_with("file://")) path.erase(0, 7);
+        if (path.find("://") != std::string::npos) {
+            reasons += " '" + url + "': not a local file;";
+            continue;
+        }
+        if (auto hash = path.find('#'); hash != std::string::npos) path.erase(hash);
+        std::filesystem::path full = std::filesystem::path(path).is_absolute()
+                                         ? std::filesystem::path(path)
+                                         : std::filesystem::path(base) / path;
+        std::error_code ec;
+        auto status = std::filesystem::status(full, ec);
+        if (ec || !std::filesystem::is_regular_file(status)) {
+            reasons += " '" + full.string() + "': no such regular file;";
+            continue;
+        }
+        auto size = std::filesystem::file_size(full, ec);
+        if (ec || size > b.options.maxInlineBytes) {
+            reasons += " '" + full.string() + "': larger than the Inline size limit;";
+            continue;
+        }
+        std::string canonical = std::filesystem::weakly_canonical(full, ec).string();
+        if (ec) canonical = full.string();
+        for (const std::string& open : b.inlineStack)
+            if (open == canonical) {
+                b.warn(at, at.type + " '" + url + "' includes itself (cycle): not loaded again");
+                return;
+            }
+        FileBytes bytes;
+        try {
+            bytes = readWholeFile(full.string());
+        } catch (const std::runtime_error& e) {
+            reasons += std::string(" ") + e.what() + ";";
+            continue;
+        }
+        std::string outerName = b.name;
+        b.name = full.string();
+        b.inlineStack.push_back(canonical);
+        try {
+            readInto(b, bytes.bytes(), matrix);
+        } catch (const LoadError& e) {
+            // An unreadable inline file drops only its own content.
+            b.name = outerName;
+            b.inlineStack.pop_back();
+            b.warn(at, at.type + " '" + url + "' not loaded: " + e.what());
+            return;
+        }
+        b.name = outerName;
+        b.inlineStack.pop_back();
+        return;
+    }
+    if (!reasons.empty()) reasons.pop_back();
+    b.warn(at, at.type + " not loaded:" + reasons);
+}
+
+} // namespace vrml
+
+Scene readVrml(std::span<const std::byte> data, const std::string& name,
+               const VrmlOptions& options) {
+    Scene scene;
+    vrml::Builder b{scene, name, options, {}, options.maxShapes, false, {}};
+    std::error_code ec;
+    std::string canonical = std::filesystem::weakly_canonical(name, ec).string();
+    b.inlineStack.push_back(ec ? name : canonical);
+    vrml::Version version = readInto(b, data, glm::mat4(1.0f));
+    scene.format = version == vrml::Version::V1 ? "vrml1" : "vrml2";
+    for (const Mesh& mesh : scene.meshes) checkMesh(mesh);
+    return scene;
+}
+
+Scene readVrmlFile(const std::string& path, const VrmlOptions& options) {
+    FileBytes file;
+    try {
+        file = readWholeFile(path);
+    } catch (const std::runtime_error& e) {
+        std::string message = e.what();
+        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
+        throw LoadError(path, SourcePlace{}, message);
+    }
+    return readVrml(file.bytes(), path, options);
+}
+
+} // namespace facet

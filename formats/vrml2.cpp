@@ -1,0 +1,421 @@
+// VRML97 (ISO/IEC 14772-1:1997) node tree -> Scene. Node semantics from chapter 6 of the
+// standard; section numbers beside each node.
+#include "formats/vrml_build.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <algorithm>
+#include <map>
+
+namespace facet::vrml {
+
+namespace {
+
+struct Reader2 {
+    Builder& b;
+    std::map<const Node*, std::optional<std::uint32_t>> meshes;    // geometry -> mesh
+    std::map<const Node*, std::optional<std::uint32_t>> materials; // appearance -> material
+    std::map<const Node*, SceneLines> lineTemplates;
+    bool haveNavigation = false;
+
+    void children(const Node& n, const glm::mat4& m, int depth) {
+        for (const NodePtr& c : getNodes(n, "children")) traverse(c.get(), m, depth + 1);
+    }
+
+    void traverse(const Node* n, const glm::mat4& m, int depth) {
+        if (!n || depth > b.options.maxNestingDepth + 64) return;
+        const std::string& t = n->type;
+        if (t == "Transform") {
+            // 6.52: P' = T x C x R x SR x S x -SR x -C x P
+            glm::vec3 T = getVec3(b, *n, "translation", glm::vec3(0));
+            glm::vec3 C = getVec3(b, *n, "center", glm::vec3(0));
+            glm::vec4 R = getRotation(b, *n, "rotation", {0, 0, 1, 0});
+            glm::vec3 S = getVec3(b, *n, "scale", glm::vec3(1));
+            glm::vec4 SR = getRotation(b, *n, "scaleOrientation", {0, 0, 1, 0});
+            glm::mat4 sr = rotationMatrix(SR);
+            glm::mat4 local = glm::translate(glm::mat4(1.0f), T) *
+                              glm::translate(glm::mat4(1.0f), C) * rotationMatrix(R) * sr *
+                              glm::scale(glm::mat4(1.0f), S) * glm::transpose(sr) *
+                              glm::translate(glm::mat4(1.0f), -C);
+            children(*n, m * local, depth);
+        } else if (t == "Group" || t == "Billboard" || t == "Collision" || t == "Anchor") {
+            // 6.20, 6.6, 6.8, 6.2: grouping; Billboard's rotation depends on the viewer and is
+            // not applied, Collision's proxy is never drawn.
+            children(*n, m, depth);
+        } else if (t == "Switch") {
+            // 6.46: whichChoice < 0 or >= the number of choices: nothing is drawn.
+            std::vector<NodePtr> choice = getNodes(*n, "choice");
+            int which = getInt(*n, "whichChoice", -1);
+            if (which >= 0 && std::size_t(which) < choice.size())
+                traverse(choice[std::size_t(which)].get(), m, depth + 1);
+        } else if (t == "LOD") {
+            // 6.26: the first (most detailed) level.
+            std::vector<NodePtr> level = getNodes(*n, "level");
+            if (!level.empty()) traverse(level[0].get(), m, depth + 1);
+        } else if (t == "Inline") {
+            const Value* url = n->find("url");
+            if (url && !url->strings.empty()) addInline(b, url->strings, m, *n);
+        } else if (t == "Shape") {
+            shape(*n, m);
+        } else if (t == "DirectionalLight" || t == "PointLight" || t == "SpotLight") {
+            light(*n, m);
+        } else if (t == "Viewpoint") {
+            // 6.53: position 0 0 10, orientation 0 0 1 0, fieldOfView pi/4.
+            SceneViewpoint v;
+            v.description = getWord(*n, "description", "");
+            glm::vec3 position = getVec3(b, *n, "position", {0, 0, 10});
+            glm::vec4 orientation = getRotation(b, *n, "orientation", {0, 0, 1, 0});
+            v.cameraToWorld = m * glm::translate(glm::mat4(1.0f), position) *
+                              rotationMatrix(orientation);
+            v.fieldOfView = getClamped(b, *n, "fieldOfView", 0.785398f, 1e-6f, 3.141592f);
+            b.scene.viewpoints.push_back(v);
+        } else if (t == "NavigationInfo") {
+            // 6.29: the first one is bound; headlight TRUE.
+            if (!haveNavigation) {
+                haveNavigation = true;
+                b.scene.headlight = getBool(b, *n, "headlight", true);
+            }
+        } else if (t == "Background") {
+            // 6.5: skyColor default 0 0 0; the first one is bound.
+            if (!b.scene.background) b.scene.background = getColor(b, *n, "skyColor", glm::vec3(0));
+        } else if (t == "Fog") {
+            // 6.19: color 1 1 1, fogType "LINEAR", visibilityRange 0 (no fog).
+            if (!b.scene.fog) {
+                SceneFog f;
+                f.color = getColor(b, *n, "color", glm::vec3(1));
+                f.exponential = getWord(*n, "fogType", "LINEAR") == "EXPONENTIAL";
+                f.visibilityRange = getFloat(b, *n, "visibilityRange", 0.0f);
+                if (f.visibilityRange < 0) f.visibilityRange = 0;
+                b.scene.fog = f;
+            }
+        }
+        // Everything else (sensors, interpolators, Script, WorldInfo, Sound, ...) draws
+        // nothing; unknown types were reported by the parser.
+    }
+
+    void light(const Node& n, const glm::mat4& m) {
+        // 6.16 DirectionalLight, 6.37 PointLight, 6.45 SpotLight.
+        SceneLight l;
+        l.kind = n.type == "DirectionalLight" ? SceneLight::Kind::Directional
+                 : n.type == "PointLight"     ? SceneLight::Kind::Point
+                                              : SceneLight::Kind::Spot;
+        l.ambientIntensity = getClamped(b, n, "ambientIntensity", 0.0f, 0.0f, 1.0f);
+        l.color = getColor(b, n, "color", glm::vec3(1));
+        l.intensity = getClamped(b, n, "intensity", 1.0f, 0.0f, 1.0f);
+        l.on = getBool(b, n, "on", true);
+        l.direction = transformDirection(m, getVec3(b, n, "direction", {0, 0, -1}));
+        l.position = transformPoint(m, getVec3(b, n, "location", glm::vec3(0)));
+        l.attenuation = getVec3(b, n, "attenuation", {1, 0, 0});
+        l.radius = getFloat(b, n, "radius", 100.0f);
+        l.beamWidth = getClamped(b, n, "beamWidth", 1.570796f, 0.0f, 1.570796f);
+        l.cutOffAngle = getClamped(b, n, "cutOffAngle", 0.785398f, 0.0f, 1.570796f);
+        l.global = l.kind != SceneLight::Kind::Directional;
+        b.scene.lights.push_back(l);
+    }
+
+    std::optional<std::uint32_t> material(const Node* appearance) {
+        auto it = materials.find(appearance);
+        if (it != materials.end()) return it->second;
+        const Node* mat = appearance ? getNode(*appearance, "material") : nullptr;
+        SceneMaterial sm;
+        if (mat && mat->type == "Material") {
+            // 6.27: ambientIntensity 0.2, diffuseColor 0.8, emissiveColor 0, shininess 0.2,
+            // specularColor 0, transparency 0. GL: ambient = ambientIntensity * diffuse,
+            // shininess exponent = shininess * 128, alpha = 1 - transparency.
+            glm::vec3 diffuse = getColor(b, *mat, "diffuseColor", glm::vec3(0.8f));
+            float ambient = getClamped(b, *mat, "ambientIntensity", 0.2f, 0.0f, 1.0f);
+            float alpha = 1.0f - getClamped(b, *mat, "transparency", 0.0f, 0.0f, 1.0f);
+            sm.name = mat->defName;
+            sm.diffuse = glm::vec4(diffuse, alpha);
+            sm.ambient = glm::vec4(diffuse * ambient, 1.0f);
+            sm.specular = glm::vec4(getColor(b, *mat, "specularColor", glm::vec3(0)), 1.0f);
+            sm.emission = glm::vec4(getColor(b, *mat, "emissiveColor", glm::vec3(0)), 1.0f);
+            sm.shininess = getClamped(b, *mat, "shininess", 0.2f, 0.0f, 1.0f) * 128.0f;
+        } else {
+            // 4.14.2 / 6.3: no Material: lighting off, the object is white (or its colours).
+            sm.name = "unlit";
+            sm.diffuse = glm::vec4(1.0f);
+            sm.ambient = glm::vec4(0, 0, 0, 1);
+            sm.lit = false;
+        }
+        std::optional<std::uint32_t> index = b.addMaterial(sm);
+        materials[appearance] = index;
+        return index;
+    }
+
+    void shape(const Node& n, const glm::mat4& m) {
+        // 6.41 Shape.
+        const Node* geometry = getNode(n, "geometry");
+        if (!geometry) return;
+        const Node* appearance = getNode(n, "appearance");
+        const std::string& g = geometry->type;
+        if (g == "IndexedLineSet" || g == "PointSet") {
+            auto it = lineTemplates.find(geometry);
+            if (it == lineTemplates.end())
+                it = lineTemplates.emplace(geometry, lines(*geometry)).first;
+            if (it->second.positions.empty() || !b.takeShape(n)) return;
+            SceneLines l = it->second;
+            l.transform = m;
+            l.material = material(appearance);
+            b.scene.lines.push_back(std::move(l));
+            return;
+        }
+        auto it = meshes.find(geometry);
+        if (it == meshes.end()) it = meshes.emplace(geometry, mesh(*geometry)).first;
+        if (!it->second || !b.takeShape(n)) return;
+        Shape s;
+        s.mesh = *it->second;
+        s.material = material(appearance);
+        s.transform = m;
+        s.solid = g == "IndexedFaceSet" || g == "ElevationGrid" || g == "Extrusion"
+                      ? getBool(b, *geometry, "solid", true)
+                      : true;
+        b.scene.shapes.push_back(s);
+    }
+
+    std::optional<std::uint32_t> addMesh(Mesh mesh) {
+        if (mesh.indices.empty()) return std::nullopt;
+        b.scene.meshes.push_back(std::move(mesh));
+        return static_cast<std::uint32_t>(b.scene.meshes.size() - 1);
+    }
+
+    std::optional<std::uint32_t> mesh(const Node& g) {
+        const int seg = std::max(3, b.options.circleSegments);
+        if (g.type == "IndexedFaceSet") return addMesh(faceSet(g));
+        if (g.type == "Box") {
+            // 6.4: size 2 2 2.
+            glm::vec3 size = getVec3(b, g, "size", glm::vec3(2));
+            return addMesh(soupToMesh(boxSoup(glm::max(size, glm::vec3(0)))));
+        }
+        if (g.type == "Sphere") // 6.44: radius 1.
+            return addMesh(soupToMesh(sphereSoup(getFloat(b, g, "radius", 1.0f), seg)));
+        if (g.type == "Cone") // 6.11: bottomRadius 1, height 2, side TRUE, bottom TRUE.
+            return addMesh(soupToMesh(coneSoup(getFloat(b, g, "bottomRadius", 1.0f),
+                                               getFloat(b, g, "height", 2.0f),
+                                               getBool(b, g, "side", true),
+                                               getBool(b, g, "bottom", true), seg)));
+        if (g.type == "Cylinder") // 6.12: radius 1, height 2, bottom side top TRUE.
+            return addMesh(soupToMesh(cylinderSoup(
+                getFloat(b, g, "radius", 1.0f), getFloat(b, g, "height", 2.0f),
+                getBool(b, g, "side", true), getBool(b, g, "top", true),
+                getBool(b, g, "bottom", true), seg)));
+        if (g.type == "ElevationGrid") return addMesh(elevationGrid(g));
+        if (g.type == "Text" || g.type == "Extrusion") {
+            b.warn(g, g.type + " is not supported yet: not drawn");
+            return std::nullopt;
+        }
+        if (!g.type.empty()) b.warn(g, "'" + g.type + "' is not a geometry node: not drawn");
+        return std::nullopt;
+    }
+
+    std::vector<glm::u8vec4> colorList(const Node* colorNode) {
+        std::vector<glm::u8vec4> out;
+        if (!colorNode) return out;
+        for (glm::vec3 c : getVec3List(b, *colorNode, "color")) out.push_back(toColor8(c));
+        return out;
+    }
+
+    // 6.23 IndexedFaceSet.
+    Mesh faceSet(const Node& g) {
+        std::vector<glm::vec3> points;
+        if (const Node* coord = getNode(g, "coord")) points = getVec3List(b, *coord, "point");
+        std::span<const double> coordIndex = getNumbers(g, "coordIndex");
+        const bool ccw = getBool(b, g, "ccw", true);
+        Triangulation tri =
+            triangulateFaces(points, coordIndex, ccw, getBool(b, g, "convex", true));
+        if (tri.badFaces > 0) {
+            const Value* v = g.find("coordIndex");
+            b.warn(v->line, v->column,
+                   std::to_string(tri.badFaces) + " of " + std::to_string(tri.faceCount) +
+                       " face(s) have a coordIndex outside the " +
+                       std::to_string(points.size()) + " coordinates or a non-finite point: dropped");
+        }
+        auto faceOfCorner = [&](std::size_t t) { return tri.faces[t / 3]; };
+        auto indexAt = [](std::span<const double> list, std::size_t i) -> long long {
+            if (i >= list.size()) return -1;
+            double d = list[i];
+            return (d >= 0 && d < 4294967296.0) ? static_cast<long long>(d) : -1;
+        };
+
+        // Normals: per vertex through normalIndex (or coordIndex), per face through
+        // normalIndex (or in order). Without a Normal node: creaseAngle.
+        std::vector<glm::vec3> cornerNormals;
+        if (const Node* normalNode = getNode(g, "normal")) {
+            std::vector<glm::vec3> normals = getVec3List(b, *normalNode, "vector");
+            std::span<const double> normalIndex = getNumbers(g, "normalIndex");
+            const bool perVertex = getBool(b, g, "normalPerVertex", true);
+            cornerNormals.resize(tri.corners.size());
+            std::size_t bad = 0;
+            for (std::size_t k = 0; k < tri.corners.size(); ++k) {
+                std::uint32_t corner = tri.corners[k];
+                long long i = perVertex
+                                  ? (normalIndex.empty() ? indexAt(coordIndex, corner)
+                                                         : indexAt(normalIndex, corner))
+                                  : (normalIndex.empty() ? faceOfCorner(k)
+                                                         : indexAt(normalIndex, faceOfCorner(k)));
+                if (i >= 0 && std::size_t(i) < normals.size()) cornerNormals[k] = normals[std::size_t(i)];
+                else ++bad;
+            }
+            if (bad > 0) {
+                const Value* v = g.find("normalIndex");
+                if (!v) v = g.find("coordIndex");
+                b.warn(v ? v->line : g.line, v ? v->column : g.column,
+                       std::to_string(bad) + " corner(s) have no valid normal (normalIndex or "
+                                             "Normal too short): computed ones used there");
+            }
+        }
+        std::vector<glm::u8vec4> cornerColors;
+        if (const Node* colorNode = getNode(g, "color")) {
+            std::vector<glm::u8vec4> colors = colorList(colorNode);
+            std::span<const double> colorIndex = getNumbers(g, "colorIndex");
+            const bool perVertex = getBool(b, g, "colorPerVertex", true);
+            cornerColors.resize(tri.corners.size());
+            std::size_t bad = 0;
+            for (std::size_t k = 0; k < tri.corners.size(); ++k) {
+                std::uint32_t corner = tri.corners[k];
+                long long i = perVertex
+                                  ? (colorIndex.empty() ? indexAt(coordIndex, corner)
+                                                        : indexAt(colorIndex, corner))
+                                  : (colorIndex.empty() ? faceOfCorner(k)
+                                                        : indexAt(colorIndex, faceOfCorner(k)));
+                if (i >= 0 && std::size_t(i) < colors.size()) cornerColors[k] = colors[std::size_t(i)];
+                else {
+                    cornerColors[k] = glm::u8vec4(255);
+                    ++bad;
+                }
+            }
+            if (bad > 0) {
+                const Value* v = g.find("colorIndex");
+                if (!v) v = g.find("coordIndex");
+                b.warn(v ? v->line : g.line, v ? v->column : g.column,
+                       std::to_string(bad) +
+                           " corner(s) have no valid colour (colorIndex or Color too short): "
+                           "white used there");
+            }
+        }
+        // Weld the coordinates the triangles use.
+        PositionWelder welder(points.size());
+        std::vector<std::uint32_t> remap(points.size(), PositionWelder::kEmpty);
+        std::vector<std::uint32_t> indices(tri.corners.size());
+        for (std::size_t k = 0; k < tri.corners.size(); ++k) {
+            auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
+            if (remap[p] == PositionWelder::kEmpty) remap[p] = welder.add(points[p]);
+            indices[k] = remap[p];
+        }
+        MeshBuildInput in;
+        in.positions = welder.positions;
+        in.indices = indices;
+        in.cornerNormals = cornerNormals;
+        in.cornerColors = cornerColors;
+        // creaseAngle in radians, default 0 (flat).
+        in.creaseAngleDegrees =
+            getClamped(b, g, "creaseAngle", 0.0f, 0.0f, 1e9f) * float(180.0 / 3.14159265358979);
+        return buildDisplayMesh(in);
+    }
+
+    // 6.18 ElevationGrid: heights on an xDimension x zDimension grid in the y = 0 plane.
+    Mesh elevationGrid(const Node& g) {
+        const int nx = getInt(g, "xDimension", 0), nz = getInt(g, "zDimension", 0);
+        const float dx = getFloat(b, g, "xSpacing", 1.0f), dz = getFloat(b, g, "zSpacing", 1.0f);
+        std::span<const double> height = getNumbers(g, "height");
+        if (nx < 2 || nz < 2) return {};
+        if (height.size() < std::size_t(nx) * std::size_t(nz)) {
+            b.warn(g, "ElevationGrid height has " + std::to_string(height.size()) +
+                          " values, needs xDimension * zDimension = " +
+                          std::to_string(std::size_t(nx) * std::size_t(nz)) + ": not drawn");
+            return {};
+        }
+        std::vector<glm::vec3> points;
+        for (int z = 0; z < nz; ++z)
+            for (int x = 0; x < nx; ++x)
+                points.emplace_back(float(x) * dx, float(height[std::size_t(z * nx + x)]),
+                                    float(z) * dz);
+        // Quads (x, z), (x, z+1), (x+1, z+1), (x+1, z): counter-clockwise seen from +y.
+        for (const glm::vec3& p : points)
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                b.warn(g, "ElevationGrid point not finite (height or spacing too large): not drawn");
+                return {};
+            }
+        std::vector<std::uint32_t> indices;
+        const bool ccw = getBool(b, g, "ccw", true);
+        for (int z = 0; z + 1 < nz; ++z)
+            for (int x = 0; x + 1 < nx; ++x) {
+                auto at = [&](int i, int k) { return std::uint32_t(k * nx + i); };
+                std::uint32_t q[4] = {at(x, z), at(x, z + 1), at(x + 1, z + 1), at(x + 1, z)};
+                if (!ccw) std::swap(q[1], q[3]);
+                indices.insert(indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+            }
+        PositionWelder welder(points.size());
+        for (std::uint32_t& i : indices) i = welder.add(points[i]);
+        MeshBuildInput in;
+        in.positions = welder.positions;
+        in.indices = indices;
+        in.creaseAngleDegrees =
+            getClamped(b, g, "creaseAngle", 0.0f, 0.0f, 1e9f) * float(180.0 / 3.14159265358979);
+        return buildDisplayMesh(in);
+    }
+
+    // 6.24 IndexedLineSet, 6.36 PointSet.
+    SceneLines lines(const Node& g) {
+        SceneLines l;
+        l.points = g.type == "PointSet";
+        std::vector<glm::vec3> points;
+        if (const Node* coord = getNode(g, "coord")) points = getVec3List(b, *coord, "point");
+        std::vector<glm::u8vec4> colors = colorList(getNode(g, "color"));
+        if (l.points) {
+            l.positions = points;
+            if (colors.size() >= points.size() && !colors.empty())
+                l.colors.assign(colors.begin(), colors.begin() + std::ptrdiff_t(points.size()));
+            return l;
+        }
+        std::span<const double> coordIndex = getNumbers(g, "coordIndex");
+        std::span<const double> colorIndex = getNumbers(g, "colorIndex");
+        const bool perVertex = getBool(b, g, "colorPerVertex", true);
+        std::size_t polyline = 0, bad = 0;
+        long long previous = -1;
+        glm::u8vec4 previousColor(255);
+        for (std::size_t i = 0; i < coordIndex.size(); ++i) {
+            double d = coordIndex[i];
+            if (d == -1.0) {
+                previous = -1;
+                ++polyline;
+                continue;
+            }
+            if (!(d >= 0 && d < double(points.size()))) {
+                ++bad;
+                previous = -1;
+                continue;
+            }
+            glm::u8vec4 color(255);
+            if (!colors.empty()) {
+                double ci = perVertex ? (colorIndex.empty() ? d : (i < colorIndex.size() ? colorIndex[i] : -1))
+                                      : (colorIndex.empty() ? double(polyline)
+                                                            : (polyline < colorIndex.size() ? colorIndex[polyline] : -1));
+                if (ci >= 0 && ci < double(colors.size())) color = colors[std::size_t(ci)];
+            }
+            if (previous >= 0) {
+                auto base = static_cast<std::uint32_t>(l.positions.size());
+                l.positions.push_back(points[std::size_t(previous)]);
+                l.positions.push_back(points[std::size_t(d)]);
+                l.colors.push_back(previousColor);
+                l.colors.push_back(color);
+                l.indices.insert(l.indices.end(), {base, base + 1});
+            }
+            previous = static_cast<long long>(d);
+            previousColor = color;
+        }
+        if (colors.empty()) l.colors.clear();
+        if (bad > 0) b.warn(g, std::to_string(bad) + " coordIndex value(s) outside the coordinates: skipped");
+        return l;
+    }
+};
+
+} // namespace
+
+void buildVrml2(Builder& b, const std::vector<NodePtr>& roots, const glm::mat4& matrix) {
+    Reader2 reader{b, {}, {}, {}, false};
+    for (const NodePtr& n : roots) reader.traverse(n.get(), matrix, 0);
+}
+
+} // namespace facet::vrml

@@ -1,0 +1,100 @@
+// formats/vrml_build.h: what the VRML 1.0 and VRML97 readers share when they turn the parsed
+// node tree (formats/vrml_parser.h) into a Scene: value access with defaults and clamping,
+// material de-duplication, polygon triangulation, primitive tessellation, warnings, Inline.
+//
+// Contract
+// - Value accessors take the spec default when the field is absent or has too few numbers
+//   (a short value is a warning). Clamped values warn once per field place.
+// - triangulateFaces(): coordIndex polygons (ended by -1 or the end) -> triangles given as
+//   corner numbers (positions in coordIndex), each with its face number. A face with an index
+//   outside the coordinates is dropped (counted); faces with fewer than 3 corners are dropped
+//   silently (VRML97 6.23: they are "undefined"). Convex polygons become a fan; others are ear
+//   clipped in their plane (Newell normal), so concave outlines come out right.
+// - Thread-safety: one Builder per read.
+#pragma once
+
+#include "formats/mesh_build.h"
+#include "formats/scene.h"
+#include "formats/vrml.h"
+#include "formats/vrml_parser.h"
+
+#include <glm/glm.hpp>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace facet::vrml {
+
+struct Builder {
+    Scene& scene;
+    std::string name; // the file being read (changes inside Inline)
+    const VrmlOptions& options;
+    std::vector<std::string> inlineStack; // canonical paths of the files being read
+    std::size_t shapesLeft = 0;
+    bool shapeLimitWarned = false;
+    std::map<std::vector<float>, std::uint32_t> materialIndex; // de-duplication
+
+    void warn(std::uint32_t line, std::uint32_t column, const std::string& message);
+    void warn(const Node& node, const std::string& message) {
+        warn(node.line, node.column, message);
+    }
+    std::uint32_t addMaterial(const SceneMaterial& material);
+    // false when the instance limit is reached (warned once).
+    bool takeShape(const Node& at);
+};
+
+// --- values ---------------------------------------------------------------------------------
+float getFloat(Builder& b, const Node& node, const char* field, float fallback);
+// Clamped into [lo, hi] with a warning "FIELD VALUE out of range [lo, hi]: clamped".
+float getClamped(Builder& b, const Node& node, const char* field, float fallback, float lo,
+                 float hi);
+glm::vec3 getVec3(Builder& b, const Node& node, const char* field, glm::vec3 fallback);
+glm::vec3 getColor(Builder& b, const Node& node, const char* field, glm::vec3 fallback);
+glm::vec4 getRotation(Builder& b, const Node& node, const char* field, glm::vec4 fallback);
+bool getBool(Builder& b, const Node& node, const char* field, bool fallback);
+std::string getWord(const Node& node, const char* field, const std::string& fallback);
+int getInt(const Node& node, const char* field, int fallback);
+const Node* getNode(const Node& node, const char* field); // first node of an SF/MFNode field
+std::vector<NodePtr> getNodes(const Node& node, const char* field);
+std::vector<glm::vec3> getVec3List(Builder& b, const Node& node, const char* field);
+std::span<const double> getNumbers(const Node& node, const char* field);
+
+// --- math -----------------------------------------------------------------------------------
+glm::mat4 rotationMatrix(glm::vec4 axisAngle); // identity for a zero axis
+glm::vec3 transformPoint(const glm::mat4& m, glm::vec3 p);
+glm::vec3 transformDirection(const glm::mat4& m, glm::vec3 d); // normalised
+glm::u8vec4 toColor8(glm::vec3 c, float alpha = 1.0f);
+
+// --- geometry -------------------------------------------------------------------------------
+struct Triangulation {
+    std::vector<std::uint32_t> corners; // 3 per triangle: positions in coordIndex
+    std::vector<std::uint32_t> faces;   // one per triangle: the face number
+    std::size_t faceCount = 0;          // faces in coordIndex (including dropped ones)
+    std::size_t badFaces = 0;           // dropped: index out of range or non-finite point
+};
+Triangulation triangulateFaces(std::span<const glm::vec3> points,
+                               std::span<const double> coordIndex, bool ccw, bool convexHint);
+
+// Triangles with explicit per-corner normals -> display mesh (positions welded).
+struct TriangleSoup {
+    std::vector<glm::vec3> positions; // 3 per triangle
+    std::vector<glm::vec3> normals;   // 3 per triangle
+};
+Mesh soupToMesh(const TriangleSoup& soup);
+
+TriangleSoup boxSoup(glm::vec3 size);
+TriangleSoup sphereSoup(float radius, int segments);
+TriangleSoup coneSoup(float bottomRadius, float height, bool side, bool bottom, int segments);
+TriangleSoup cylinderSoup(float radius, float height, bool side, bool top, bool bottom,
+                          int segments);
+
+// --- readers (vrml1.cpp, vrml2.cpp) and Inline (vrml.cpp) -------------------------------------
+void buildVrml1(Builder& b, const std::vector<NodePtr>& roots, const glm::mat4& matrix);
+void buildVrml2(Builder& b, const std::vector<NodePtr>& roots, const glm::mat4& matrix);
+// Reads `url` relative to the current file and adds its content under `matrix`.
+void addInline(Builder& b, const std::vector<std::string>& urls, const glm::mat4& matrix,
+               const Node& at);
+
+} // namespace facet::vrml

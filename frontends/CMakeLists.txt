@@ -1,0 +1,29 @@
+# frontends/: the CLI, the SDL window and the viewer logic both share.
+
+# facet_viewer: camera, material presets, scene -> draw calls. Shared by `facet` and the window.
+add_library(facet_viewer
+  camera.cpp
+  materials.cpp
+  scene_draw.cpp
+  progress.cpp
+)
+target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
+
+# facet_cli: the subcommands, as a library so that tests run them in-process.
+add_library(facet_cli render_command.cpp)
+target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
+target_link_libraries(facet_cli PUBLIC facet_viewer)
+
+add_executable(facet main.cpp)
+target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
+
+# The project's sample model, generated (tools/make_sample.cpp) and checked in:
+#   ninja sample   rewrites samples/bracket.stl
+add_executable(facet_make_sample ${PROJECT_SOURCE_DIR}/tools/make_sample.cpp)
+target_include_directories(facet_make_sample PRIVATE ${GLM_INCLUDE_DIR})
+target_link_libraries(facet_make_sample PRIVATE facet_options)
+add_custom_target(sample
+  COMMAND facet_make_sample ${PROJECT_SOURCE_DIR}/samples/bracket.stl
+  COMMENT "Generating samples/bracket.stl"
+  VERBATIM)

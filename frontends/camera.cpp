@@ -1,0 +1,232 @@
+#include "frontends/camera.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace facet {
+
+namespace {
+
+std::string lowercase(std::string_view text) {
+    std::string s(text);
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+constexpr float kClipMargin = 0.01f; // of the radius, on both near and far
+
+// Any unit vector perpendicular to `direction` (which is unit length), preferring `wanted`.
+glm::vec3 perpendicularUp(glm::vec3 direction, glm::vec3 wanted, glm::vec3 fallback) {
+    auto usable = [&](glm::vec3 v) {
+        float len = glm::length(v);
+        return len > 0 && glm::length(glm::cross(direction, v / len)) > 1e-3f;
+    };
+    if (usable(wanted)) return wanted;
+    if (usable(fallback)) return fallback;
+    for (glm::vec3 axis : {glm::vec3(0, 1, 0), glm::vec3(0, 0, 1), glm::vec3(1, 0, 0)})
+        if (usable(axis)) return axis;
+    return glm::vec3(0, 1, 0); // unreachable for a unit direction
+}
+
+} // namespace
+
+std::optional<UpAxis> parseUpAxis(std::string_view text) {
+    std::string s = lowercase(text);
+    if (s.size() == 1) s = "+" + s;
+    if (s == "+x") return UpAxis::PosX;
+    if (s == "-x") return UpAxis::NegX;
+    if (s == "+y") return UpAxis::PosY;
+    if (s == "-y") return UpAxis::NegY;
+    if (s == "+z") return UpAxis::PosZ;
+    if (s == "-z") return UpAxis::NegZ;
+    return std::nullopt;
+}
+
+std::string upAxisName(UpAxis up) {
+    switch (up) {
+    case UpAxis::PosX:
+        return "+X";
+    case UpAxis::NegX:
+        return "-X";
+    case UpAxis::PosY:
+        return "+Y";
+    case UpAxis::NegY:
+        return "-Y";
+    case UpAxis::PosZ:
+        return "+Z";
+    case UpAxis::NegZ:
+        return "-Z";
+    }
+    return "+Y";
+}
+
+std::optional<ViewName> parseViewName(std::string_view text) {
+    std::string s = lowercase(text);
+    if (s == "front") return ViewName::Front;
+    if (s == "back") return ViewName::Back;
+    if (s == "top") return ViewName::Top;
+    if (s == "bottom") return ViewName::Bottom;
+    if (s == "left") return ViewName::Left;
+    if (s == "right") return ViewName::Right;
+    if (s == "iso" || s == "isometric") return ViewName::Iso;
+    return std::nullopt;
+}
+
+std::string viewNameString(ViewName view) {
+    switch (view) {
+    case ViewName::Front:
+        return "front";
+    case ViewName::Back:
+        return "back";
+    case ViewName::Top:
+        return "top";
+    case ViewName::Bottom:
+        return "bottom";
+    case ViewName::Left:
+        return "left";
+    case ViewName::Right:
+        return "right";
+    case ViewName::Iso:
+        return "iso";
+    }
+    return "front";
+}
+
+ModelFrame modelFrame(UpAxis up) {
+    glm::vec3 u, f;
+    switch (up) {
+    case UpAxis::PosY:
+        u = {0, 1, 0}, f = {0, 0, 1};
+        break;
+    case UpAxis::NegY:
+        u = {0, -1, 0}, f = {0, 0, 1};
+        break;
+    case UpAxis::PosZ:
+        u = {0, 0, 1}, f = {0, -1, 0};
+        break;
+    case UpAxis::NegZ:
+        u = {0, 0, -1}, f = {0, -1, 0};
+        break;
+    case UpAxis::PosX:
+        u = {1, 0, 0}, f = {0, 0, 1};
+        break;
+    case UpAxis::NegX:
+        u = {-1, 0, 0}, f = {0, 0, 1};
+        break;
+    }
+    return {glm::cross(u, f), u, f};
+}
+
+ViewDirection viewDirection(ViewName view, UpAxis up) {
+    ModelFrame m = modelFrame(up);
+    switch (view) {
+    case ViewName::Front:
+        return {m.toward, m.up};
+    case ViewName::Back:
+        return {-m.toward, m.up};
+    case ViewName::Right:
+        return {m.right, m.up};
+    case ViewName::Left:
+        return {-m.right, m.up};
+    case ViewName::Top:
+        return {m.up, -m.toward};
+    case ViewName::Bottom:
+        return {-m.up, m.toward};
+    case ViewName::Iso:
+        return {glm::normalize(m.right + m.up + m.toward), m.up};
+    }
+    return {m.toward, m.up};
+}
+
+BoundingSphere boundingSphere(const Bounds& bounds) {
+    if (bounds.empty) return {glm::vec3(0), 1.0f};
+    BoundingSphere s{bounds.center(), 0.5f * glm::length(bounds.size())};
+    if (!(s.radius > 0)) {
+        // A single point: any radius shows it; keep it on the scale of the coordinates so that
+        // far/near stay representable.
+        float magnitude =
+            std::max({std::abs(s.center.x), std::abs(s.center.y), std::abs(s.center.z)});
+        s.radius = magnitude > 0 ? magnitude * 1e-3f : 1.0f;
+    }
+    return s;
+}
+
+void fitClippingRange(Camera& camera, const BoundingSphere& sphere) {
+    glm::vec3 viewDir = glm::normalize(camera.focalPoint - camera.position);
+    float depth = glm::dot(sphere.center - camera.position, viewDir); // of the centre, eye space
+    float margin = kClipMargin * sphere.radius;
+    float farPlane = depth + sphere.radius + margin;
+    if (!(farPlane > 0)) farPlane = sphere.radius; // the model is behind the eye: nothing to see
+    float nearPlane = depth - sphere.radius - margin;
+    nearPlane = std::max(nearPlane, farPlane * 1e-4f);
+    camera.nearPlane = nearPlane;
+    camera.farPlane = farPlane;
+}
+
+Camera fitCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
+                 float aspect) {
+    BoundingSphere sphere = boundingSphere(bounds);
+    ViewDirection dir = viewDirection(view, up);
+    // The sphere fits a cone of half-angle a when radius <= distance * sin(a); the viewport's
+    // narrower half-angle decides (horizontal: tan(h) = aspect * tan(fovy / 2)).
+    float halfVertical = glm::radians(viewAngleDegrees) * 0.5f;
+    float halfHorizontal = std::atan(aspect * std::tan(halfVertical));
+    float halfAngle = std::min(halfVertical, halfHorizontal);
+    float distance = sphere.radius / std::sin(halfAngle);
+
+    Camera camera;
+    camera.focalPoint = sphere.center;
+    camera.position = sphere.center + dir.towardEye * distance;
+    camera.viewUp = dir.viewUp;
+    camera.viewAngle = viewAngleDegrees;
+    fitClippingRange(camera, sphere);
+    return camera;
+}
+
+Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const CameraOverrides& o,
+                     float aspect) {
+    float viewAngle = o.viewAngle.value_or(30.0f);
+    Camera fitted = fitCamera(bounds, view, up, viewAngle, aspect);
+    Camera camera = fitted;
+    if (o.position && o.focalPoint) {
+        camera.position = *o.position;
+        camera.focalPoint = *o.focalPoint;
+    } else if (o.focalPoint) {
+        camera.focalPoint = *o.focalPoint;
+        camera.position = *o.focalPoint + (fitted.position - fitted.focalPoint);
+    } else if (o.position) {
+        camera.position = *o.position;
+    }
+    if (camera.position == camera.focalPoint) // a position at the box centre: look along the view
+        camera.focalPoint = camera.position - (fitted.position - fitted.focalPoint);
+
+    glm::vec3 viewDir = glm::normalize(camera.focalPoint - camera.position);
+    glm::vec3 wantedUp = o.viewUp.value_or(fitted.viewUp);
+    ViewDirection fallback = viewDirection(view, up);
+    // Looking straight down the view's up axis: the view's own "top" up is the natural choice.
+    glm::vec3 alternative = glm::length(glm::cross(viewDir, fallback.viewUp)) > 1e-3f
+                                ? fallback.viewUp
+                                : viewDirection(ViewName::Top, up).viewUp;
+    camera.viewUp = perpendicularUp(viewDir, wantedUp, alternative);
+
+    if (o.clippingRange) {
+        camera.nearPlane = o.clippingRange->x;
+        camera.farPlane = o.clippingRange->y;
+    } else {
+        fitClippingRange(camera, boundingSphere(bounds));
+    }
+    return camera;
+}
+
+glm::mat4 viewMatrix(const Camera& camera) {
+    return glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+}
+
+glm::mat4 projectionMatrix(const Camera& camera, float aspect) {
+    return glm::perspective(glm::radians(camera.viewAngle), aspect, camera.nearPlane,
+                            camera.farPlane);
+}
+
+} // namespace facet

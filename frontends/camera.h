@@ -1,0 +1,108 @@
+// frontends/camera.h: the viewer's camera: standard views, the up axis, fitting a bounding box,
+// and the gluLookAt / gluPerspective matrices (f3d's --camera-* options mean the same things).
+//
+// Contract
+// - A Camera is gluLookAt(position, focalPoint, viewUp) * gluPerspective(viewAngle, aspect,
+//   nearPlane, farPlane); viewAngle is the VERTICAL field of view in degrees. The matrices are
+//   glm::lookAt / glm::perspective, which equal the GLU formulas (GLU 1.3 spec, 4.1 and 4.2;
+//   the tests check that against the formulas written out).
+// - Model frame for an up axis. Each --up value names the model axis that points up on the
+//   screen (U) and fixes the axis pointing from the model towards the viewer of the front
+//   view (F); right (R) = U x F, so (R, U, F) is right-handed like GL's eye (x, y, z):
+//       up   U    F (front viewer)   R
+//       +Y   +Y   +Z                 +X   (GL: the front view looks along -Z, from +Z)
+//       -Y   -Y   +Z                 -X
+//       +Z   +Z   -Y                 +X   (CAD: the front view looks along +Y, from -Y)
+//       -Z   -Z   -Y                 -X
+//       +X   +X   +Z                 -Y
+//       -X   -X   +Z                 +Y
+//   A negative axis is the positive one turned 180 degrees about the view direction.
+// - Views: the direction from the focal point towards the eye, and the screen-up vector:
+//       front  F, up U       back   -F, up U
+//       right  R, up U       left   -R, up U
+//       top    U, up -F      bottom -U, up F   (top: the front edge at the bottom of the screen)
+//       iso    normalize(R + U + F), up U      (front-right-top corner towards the viewer)
+// - fitCamera(): the focal point is the bounding-box centre; the eye is at the distance where
+//   the bounding sphere (centre, half diagonal) fits inside both the vertical and the
+//   horizontal field of view; near/far enclose the sphere with a 1 % margin (near > 0).
+// - Free functions, no state: thread-safe.
+#pragma once
+
+#include "formats/scene.h"
+
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace facet {
+
+enum class UpAxis { PosX, NegX, PosY, NegY, PosZ, NegZ };
+enum class ViewName { Front, Back, Top, Bottom, Left, Right, Iso };
+
+// "+Z", "Z", "z", "-y", ...; nullopt when it is not one of the six axes.
+std::optional<UpAxis> parseUpAxis(std::string_view text);
+std::string upAxisName(UpAxis up); // "+Z"
+std::optional<ViewName> parseViewName(std::string_view text);
+std::string viewNameString(ViewName view);
+
+struct ModelFrame {
+    glm::vec3 right;  // R
+    glm::vec3 up;     // U
+    glm::vec3 toward; // F: from the model towards the viewer of the front view
+};
+ModelFrame modelFrame(UpAxis up);
+
+struct ViewDirection {
+    glm::vec3 towardEye; // unit vector from the focal point to the eye
+    glm::vec3 viewUp;
+};
+ViewDirection viewDirection(ViewName view, UpAxis up);
+
+struct Camera {
+    glm::vec3 position{0, 0, 1};
+    glm::vec3 focalPoint{0, 0, 0};
+    glm::vec3 viewUp{0, 1, 0};
+    float viewAngle = 30.0f; // vertical field of view, degrees, in (0, 180)
+    float nearPlane = 0.1f;
+    float farPlane = 100.0f;
+};
+
+struct BoundingSphere {
+    glm::vec3 center{0};
+    float radius = 1.0f;
+};
+// The sphere around the box (half its diagonal); an empty or zero-size box gives radius 1
+// (or a small multiple of the coordinates' magnitude), so that a camera can still be placed.
+BoundingSphere boundingSphere(const Bounds& bounds);
+
+// aspect = width / height.
+Camera fitCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
+                 float aspect);
+
+// near/far enclosing the sphere as seen along the camera's view direction, 1 % margin.
+// When the eye is inside (or close to) the sphere, near is far * 1e-4 (what is in front of
+// it is clipped; that is unavoidable).
+void fitClippingRange(Camera& camera, const BoundingSphere& sphere);
+
+// What the user gave on the command line; unset fields come from the fitted camera.
+struct CameraOverrides {
+    std::optional<glm::vec3> position;
+    std::optional<glm::vec3> focalPoint;
+    std::optional<glm::vec3> viewUp;
+    std::optional<float> viewAngle;
+    std::optional<glm::vec2> clippingRange; // near, far
+};
+// Fitted camera, then the overrides. A focal point alone moves the fitted eye with it (same
+// direction and distance); a position alone looks at the box centre (or, placed at the centre,
+// along the view's direction). A view-up parallel to
+// the view direction is replaced by the view's own up (or another axis perpendicular to the
+// view direction). Without a clipping range, near/far are fitted to the sphere as seen from
+// the final camera.
+Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const CameraOverrides& o,
+                     float aspect);
+
+glm::mat4 viewMatrix(const Camera& camera);                     // gluLookAt
+glm::mat4 projectionMatrix(const Camera& camera, float aspect); // gluPerspective
+
+} // namespace facet

@@ -1,0 +1,97 @@
+// frontends/render_command.h: `facet render MODEL -o OUT.png`, an offscreen picture of a model.
+//
+// Contract
+// - addRenderCommand() registers the `render` subcommand on a CLI11 app; the option names
+//   follow f3d (--resolution, --background-color, --camera-*, --up, ...). After the app parsed,
+//   makeRenderRequest() checks what CLI11 cannot (cross-option rules) and returns the request,
+//   throwing CLI::ValidationError otherwise.
+// - Exit codes: 0 success (and --help), 1 bad input (unreadable or unknown model, the PNG
+//   cannot be written; the message names the file), 2 bad command line.
+// - The PNG goes through facet::writePng (temporary file + rename): a failed run leaves an
+//   existing picture untouched. stdout gets "wrote OUT (WxH)"; --benchmark N prints
+//   "frame ms: min A median B max C" on stderr.
+// - Not thread-safe by itself; runRender() uses the Renderer's own worker threads.
+#pragma once
+
+#include "formats/stl.h"
+#include "frontends/camera.h"
+#include "frontends/scene_draw.h"
+
+#include <CLI/CLI.hpp>
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace facet {
+
+// What CLI11 writes into; the CLI::Option pointers tell which options were given.
+struct RenderCommandLine {
+    std::string model;
+    std::string output;
+    std::array<int, 2> resolution{1000, 600};
+    std::array<float, 3> backgroundColor{0.2f, 0.2f, 0.2f};
+    std::array<float, 3> cameraPosition{0, 0, 0};
+    std::array<float, 3> cameraFocalPoint{0, 0, 0};
+    std::array<float, 3> cameraViewUp{0, 1, 0};
+    float cameraViewAngle = 30.0f;
+    std::array<float, 2> cameraClippingRange{0, 0};
+    std::string up = "+Y";
+    std::string view = "front";
+    std::string material = "default";
+    std::array<float, 3> color{0.8f, 0.8f, 0.8f};
+    std::string shading = "smooth";
+    std::string lighting = "two-sided";
+    std::string cull = "none";
+    float creaseAngle = 60.0f;
+    std::string stlColor = "auto";
+    int threads = 0;
+    int benchmark = 0;
+
+    CLI::Option* cameraPositionOption = nullptr;
+    CLI::Option* cameraFocalPointOption = nullptr;
+    CLI::Option* cameraViewUpOption = nullptr;
+    CLI::Option* cameraViewAngleOption = nullptr;
+    CLI::Option* cameraClippingRangeOption = nullptr;
+    CLI::Option* materialOption = nullptr;
+    CLI::Option* colorOption = nullptr;
+};
+
+struct RenderRequest {
+    std::string model;
+    std::string output; // empty only with benchmark > 0
+    int width = 1000;
+    int height = 600;
+    UpAxis up = UpAxis::PosY;
+    ViewName view = ViewName::Front;
+    CameraOverrides camera;
+    DrawSettings draw;
+    StlOptions stl;
+    int threads = 0;
+    int benchmark = 0;
+};
+
+// The `render` subcommand; `line` must outlive the parse.
+CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line);
+
+// Throws CLI::ValidationError for combinations CLI11 does not check.
+RenderRequest makeRenderRequest(const RenderCommandLine& line);
+
+// Loads, renders, writes; returns the exit code (0 or 1) and prints messages to out / err.
+int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err);
+
+// CLI11's message for a parse error on `err` (help text on `out`); returns 0 for --help,
+// 2 for every real error.
+int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
+                       std::ostream& err);
+
+// `facet ARGS...` restricted to the render subcommand (args without the program name):
+// parse, validate, run. For tests, and what main() does for `render`.
+int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
+                         std::ostream& err);
+
+// Loads a model by its extension (.stl, any case). Throws LoadError / std::runtime_error
+// with the file named.
+Scene loadModel(const std::string& path, const StlOptions& stl);
+
+} // namespace facet

@@ -1,0 +1,10 @@
+# tests/conformance: facet::Renderer against Mesa (OSMesa llvmpipe), scene by scene.
+facet_add_gtest(test_conformance conformance
+  SOURCES conformance_test.cpp
+  LIBS facet_raster facet_osmesa_reference facet_test_scenes facet_formats)
+
+# The same tests against Mesa's other CPU driver, softpipe, as a second reference: one ctest
+# entry for the whole binary (Mesa picks the driver once per process).
+add_test(NAME test_conformance_softpipe COMMAND test_conformance)
+set_tests_properties(test_conformance_softpipe PROPERTIES LABELS conformance
+  ENVIRONMENT "GALLIUM_DRIVER=softpipe")

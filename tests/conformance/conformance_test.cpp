@@ -1,0 +1,454 @@
+// Conformance: each scene is drawn by facet::Renderer and by Mesa (OSMesa, llvmpipe) with the
+// same PipelineState, and the two pictures must agree: at least 99.5 % of the pixels within
+// 2/255 in every channel. The figures of every scene are printed; both pictures go to
+// BUILD/test-output/conformance_NAME.{facet,mesa}.png, and a failing scene adds .diff.png
+// (differing pixels red over a grey copy of the Mesa picture). The reference is llvmpipe;
+// GALLIUM_DRIVER=softpipe in the environment makes it softpipe (ctest runs both).
+#include "formats/image_io.h"
+#include "raster/renderer.h"
+#include "tests/reference/osmesa_renderer.h"
+#include "tests/reference/test_scenes.h"
+#include "tests/support/image_compare.h"
+
+#include <cstdio>
+#include <deque>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+namespace facet::test {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+constexpr int kTolerance = 2;            // per channel, out of 255
+constexpr double kRequiredWithin = 99.5; // percent of pixels
+constexpr double kRequiredCovered = 5.0; // percent of pixels not the clear colour
+
+// A scene and the meshes its draws point into.
+struct Bundle {
+    std::deque<Mesh> meshes; // a deque keeps references stable as meshes are added
+    ReferenceScene scene;
+
+    const Mesh& keep(Mesh mesh) { return meshes.emplace_back(std::move(mesh)); }
+    void draw(const Mesh& mesh, const PipelineState& state) {
+        scene.draws.push_back(drawOf(mesh, state));
+    }
+};
+
+Bundle newBundle(const std::string& name) {
+    Bundle bundle;
+    bundle.scene.name = name;
+    bundle.scene.width = kWidth;
+    bundle.scene.height = kHeight;
+    bundle.scene.clearColor = {0.1f, 0.12f, 0.2f, 1.0f};
+    return bundle;
+}
+
+PipelineState cameraState(glm::vec3 eye, glm::vec3 target, float zNear, float zFar) {
+    return makeLookAtState(kWidth, kHeight, eye, target, {0, 1, 0}, 30.0f, zNear, zFar);
+}
+
+// A white directional light from `towardsLight` (eye space), as light `index`.
+Light directionalLight(glm::vec3 towardsLight, float diffuse, float specular) {
+    Light light;
+    light.enabled = true;
+    light.diffuse = {diffuse, diffuse, diffuse, 1};
+    light.specular = {specular, specular, specular, 1};
+    light.position = glm::vec4(towardsLight, 0.0f);
+    return light;
+}
+
+// "conformance_" plus the driver when it is not the default llvmpipe, so that a softpipe run
+// (GALLIUM_DRIVER=softpipe) does not overwrite the llvmpipe pictures.
+std::string outputPrefix() {
+    const char* driver = std::getenv("GALLIUM_DRIVER");
+    if (!driver || std::string(driver) == "llvmpipe") return "conformance_";
+    return std::string("conformance_") + driver + "_";
+}
+
+// Grey copy of `expected` with the pixels that differ by more than the tolerance in red.
+Image diffImage(const Image& actual, const Image& expected) {
+    Image out = expected;
+    for (std::size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
+        int worst = 0;
+        for (std::size_t c = 0; c < 4; ++c)
+            worst = std::max(worst, std::abs(int(actual.rgba[i + c]) - int(expected.rgba[i + c])));
+        const auto grey = static_cast<std::uint8_t>(
+            (expected.rgba[i] + expected.rgba[i + 1] + expected.rgba[i + 2]) / 6);
+        const bool differs = worst > kTolerance;
+        out.rgba[i] = differs ? 255 : grey;
+        out.rgba[i + 1] = differs ? 0 : grey;
+        out.rgba[i + 2] = differs ? 0 : grey;
+        out.rgba[i + 3] = 255;
+    }
+    return out;
+}
+
+struct Agreement {
+    double withinPercent = 0;
+    ImageDiff diff;
+};
+
+Agreement agreement(const Framebuffer& facetFb, const Framebuffer& mesaFb) {
+    Agreement result;
+    result.diff = compareImages(toImage(facetFb), toImage(mesaFb), kTolerance);
+    const double pixels = static_cast<double>(mesaFb.width) * mesaFb.height;
+    result.withinPercent =
+        100.0 * (pixels - static_cast<double>(result.diff.differingPixels)) / pixels;
+    return result;
+}
+
+// Renders the scene both ways and checks the agreement; prints the figures. Returns facet's
+// counters of the frame, so a test can check that its scene exercises what it claims.
+RenderStats expectMatchesMesa(const Bundle& bundle) {
+    const ReferenceScene& scene = bundle.scene;
+    Renderer renderer(2);
+    Framebuffer facetFb;
+    renderWithFacet(renderer, facetFb, scene);
+    const Framebuffer mesaFb = renderWithMesa(scene);
+    const RenderStats stats = renderer.lastFrameStats();
+    EXPECT_EQ(facetFb.width, mesaFb.width);
+    EXPECT_EQ(facetFb.height, mesaFb.height);
+    if (facetFb.width != mesaFb.width || facetFb.height != mesaFb.height) return stats;
+
+    const Image facetImage = toImage(facetFb);
+    const Image mesaImage = toImage(mesaFb);
+    writePng(testOutputPath(outputPrefix() + scene.name + ".facet.png"), facetImage);
+    writePng(testOutputPath(outputPrefix() + scene.name + ".mesa.png"), mesaImage);
+
+    const Agreement measured = agreement(facetFb, mesaFb);
+    const ImageDiff& diff = measured.diff;
+    const double within = measured.withinPercent;
+    const double pixels = static_cast<double>(kWidth) * kHeight;
+
+    // The reference picture must show something, or agreement would prove nothing.
+    const std::uint32_t clear = packRgba8(scene.clearColor);
+    std::size_t covered = 0;
+    for (std::uint32_t p : mesaFb.color) covered += p != clear;
+    const double coveredPercent = 100.0 * static_cast<double>(covered) / pixels;
+
+    std::printf("[conformance] %-22s %7.3f %% within %d/255, max difference %3d, %6zu pixels "
+                "differ, %5.1f %% covered, %llu triangles\n",
+                scene.name.c_str(), within, kTolerance, diff.maxChannelDifference,
+                diff.differingPixels, coveredPercent,
+                static_cast<unsigned long long>(scene.triangleCount()));
+    if (diff.differingPixels > 0) std::printf("%s", diff.firstDifferences.c_str());
+    EXPECT_GE(coveredPercent, kRequiredCovered)
+        << "the Mesa picture of " << scene.name << " is nearly empty";
+    EXPECT_GE(within, kRequiredWithin) << scene.name << ": first differences (facet vs Mesa):\n"
+                                       << diff.firstDifferences;
+    if (within < kRequiredWithin)
+        writePng(testOutputPath(outputPrefix() + scene.name + ".diff.png"),
+                 diffImage(facetImage, mesaImage));
+    return stats;
+}
+
+TEST(Conformance, MesaIsLlvmpipe) {
+    MesaContext context;
+    const std::string name = context.rendererName();
+    std::printf("[conformance] Mesa renderer: %s\n", name.c_str());
+    const char* driver = std::getenv("GALLIUM_DRIVER");
+    const std::string expected = driver ? driver : "llvmpipe";
+    EXPECT_NE(name.find(expected), std::string::npos) << name;
+}
+
+// The benchmark's path (geometry in buffer objects, drawn twice) gives the picture of the
+// client-array path, byte for byte.
+TEST(Conformance, MesaUploadedMatchesClientArrays) {
+    const Mesh sphere = makeColoredSphere(3000);
+    ReferenceScene scene = newBundle("uploaded").scene;
+    PipelineState state = makeStandardState(kWidth, kHeight);
+    state.colorMaterial = true;
+    scene.draws.push_back(drawOf(sphere, state));
+    const Framebuffer direct = renderWithMesa(scene);
+    MesaContext context;
+    context.upload(scene);
+    context.renderUploaded();
+    context.renderUploaded();
+    Framebuffer uploaded;
+    context.readBack(uploaded);
+    EXPECT_EQ(uploaded.color, direct.color);
+    EXPECT_EQ(uploaded.depth, direct.depth);
+}
+
+// The comparison has teeth: facet with a shininess of 10 instead of 76.8 against Mesa with the
+// right one must fall below the threshold.
+TEST(Conformance, ComparisonDetectsAWrongState) {
+    const Mesh sphere = makeSphere(5000);
+    ReferenceScene scene = newBundle("wrong_state").scene;
+    PipelineState state = makeStandardState(kWidth, kHeight);
+    state.frontMaterial = materialPreset("chrome");
+    scene.draws.push_back(drawOf(sphere, state));
+    const Framebuffer mesaFb = renderWithMesa(scene);
+    scene.draws[0].state.frontMaterial.shininess = 10.0f;
+    Renderer renderer(2);
+    Framebuffer facetFb;
+    renderWithFacet(renderer, facetFb, scene);
+    const Agreement measured = agreement(facetFb, mesaFb);
+    std::printf("[conformance] %-22s %7.3f %% within %d/255 (must be below %.1f)\n", "wrong_state",
+                measured.withinPercent, kTolerance, kRequiredWithin);
+    EXPECT_LT(measured.withinPercent, kRequiredWithin);
+}
+
+// Four spheres, four material presets, a headlight and a second directional light; each sphere
+// placed and scaled by its own modelview (GL_NORMALIZE undoes the scale on the normals).
+TEST(Conformance, LitSpheresMaterials) {
+    Bundle b = newBundle("materials");
+    const Mesh& sphere = b.keep(makeSphere(5000));
+    const PipelineState camera = cameraState({0, 0, 8}, {0, 0, 0}, 4.0f, 12.0f);
+    const char* materials[4] = {"emerald", "ruby", "gold", "chrome"};
+    const glm::vec2 centres[4] = {{-1.45f, 1.0f}, {1.45f, 1.0f}, {-1.45f, -1.0f}, {1.45f, -1.0f}};
+    for (int i = 0; i < 4; ++i) {
+        PipelineState state = camera;
+        state.modelview = glm::scale(glm::translate(camera.modelview, glm::vec3(centres[i], 0.0f)),
+                                     glm::vec3(0.9f));
+        state.frontMaterial = materialPreset(materials[i]);
+        state.lights[1] = directionalLight({1, 1, 1}, 0.6f, 0.8f);
+        b.draw(sphere, state);
+    }
+    expectMatchesMesa(b);
+}
+
+// A coarse sphere, flat shaded: each triangle takes the colour of its last vertex (2.14.7).
+TEST(Conformance, FlatShading) {
+    Bundle b = newBundle("flat_shading");
+    const Mesh& sphere = b.keep(makeSphere(300));
+    PipelineState state = makeStandardState(kWidth, kHeight);
+    state.shadeModel = ShadeModel::Flat;
+    state.frontMaterial = materialPreset("copper");
+    state.lights[0] = directionalLight({-0.5f, 0.7f, 1.0f}, 1.0f, 1.0f);
+    b.draw(sphere, state);
+    expectMatchesMesa(b);
+}
+
+// The same coarse sphere with Gouraud shading.
+TEST(Conformance, SmoothShading) {
+    Bundle b = newBundle("smooth_shading");
+    const Mesh& sphere = b.keep(makeSphere(300));
+    PipelineState state = makeStandardState(kWidth, kHeight);
+    state.frontMaterial = materialPreset("silver");
+    state.lights[0] = directionalLight({-0.5f, 0.7f, 1.0f}, 1.0f, 1.0f);
+    b.draw(sphere, state);
+    expectMatchesMesa(b);
+}
+
+// A floor and a sphere under a positional light with constant, linear and quadratic
+// attenuation (2.14.1).
+TEST(Conformance, PositionalLightAttenuation) {
+    Bundle b = newBundle("positional_light");
+    const Mesh& floor = b.keep(makeGrid(40, 3.0f));
+    const Mesh& sphere = b.keep(makeSphere(3000, 0.5f, {1.2f, 0.5f, 0.6f}));
+    const PipelineState camera = cameraState({0, 3, 6}, {0, 0, 0}, 2.0f, 14.0f);
+    Light light;
+    light.enabled = true;
+    light.diffuse = {1, 0.95f, 0.9f, 1};
+    light.specular = {1, 1, 1, 1};
+    light.position = eyeLightPosition(camera.modelview, {-0.3f, 1.0f, 0.2f, 1.0f});
+    light.constantAttenuation = 1.0f;
+    light.linearAttenuation = 0.3f;
+    light.quadraticAttenuation = 0.15f;
+    PipelineState floorState = camera;
+    floorState.lights[0].enabled = false;
+    floorState.lights[1] = light;
+    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    floorState.frontMaterial = materialPreset("white-plastic");
+    b.draw(floor, floorState);
+    PipelineState sphereState = floorState;
+    sphereState.modelview = camera.modelview;
+    sphereState.frontMaterial = materialPreset("ruby");
+    b.draw(sphere, sphereState);
+    expectMatchesMesa(b);
+}
+
+// A spotlight (cutoff 30 degrees, exponent 10) shining down on a finely tessellated floor.
+TEST(Conformance, SpotLight) {
+    Bundle b = newBundle("spot_light");
+    const Mesh& floor = b.keep(makeGrid(64, 3.0f));
+    const PipelineState camera = cameraState({0, 3, 6}, {0, 0, 0}, 2.0f, 14.0f);
+    PipelineState state = camera;
+    state.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    state.lights[0].enabled = false;
+    Light& spot = state.lights[2];
+    spot.enabled = true;
+    spot.diffuse = {1, 1, 1, 1};
+    spot.specular = {1, 1, 1, 1};
+    spot.position = eyeLightPosition(camera.modelview, {0.4f, 2.5f, 0.3f, 1.0f});
+    spot.spotDirection = eyeSpotDirection(camera.modelview, {-0.2f, -1.0f, 0.0f});
+    spot.spotCutoff = 30.0f;
+    spot.spotExponent = 10.0f;
+    state.frontMaterial = materialPreset("pearl");
+    b.draw(floor, state);
+    expectMatchesMesa(b);
+}
+
+// A sphere cut open by a user clip plane, seen from the open side: two-sided lighting lights
+// the inside (back faces) with the back material and the reversed normal (2.14.1).
+TEST(Conformance, TwoSidedLightingCutOpen) {
+    Bundle b = newBundle("two_sided_cut");
+    const Mesh& sphere = b.keep(makeSphere(6000));
+    PipelineState state = cameraState({3.5f, 2.0f, 2.5f}, {0, 0, 0}, 2.0f, 9.0f);
+    state.lightModel.twoSide = true;
+    state.frontMaterial = materialPreset("gold");
+    state.backMaterial = materialPreset("emerald");
+    state.lights[1] = directionalLight({-0.3f, 0.8f, 0.5f}, 0.5f, 0.5f);
+    state.clipPlanes[0] = {true, eyeClipPlane(state.modelview, {0.0f, 0.0f, -1.0f, 0.2f})};
+    b.draw(sphere, state);
+    expectMatchesMesa(b);
+}
+
+// The camera close above a floor that runs under and behind it (its triangles cross the near
+// plane), and a box that reaches past the near plane on the left of the view, so the near
+// plane cuts it open and its lit inside (two-sided lighting) shows; a sphere further away.
+// Clipping happens in clip space (2.12).
+TEST(Conformance, NearPlaneClipping) {
+    Bundle b = newBundle("near_plane");
+    const Mesh& floor = b.keep(makeGrid(20, 10.0f));
+    const Mesh& box = b.keep(makeBox({-0.6f, 0.35f, -2.0f}, {-0.03f, 0.75f, 0.5f}));
+    const Mesh& sphere = b.keep(makeSphere(4000, 0.6f, {0.7f, 0.5f, -2.5f}));
+    const PipelineState camera = cameraState({0, 0.6f, 0}, {0, 0.45f, -5}, 0.3f, 30.0f);
+    PipelineState floorState = camera;
+    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    floorState.frontMaterial = materialPreset("white-plastic");
+    floorState.lights[1] = directionalLight({0.3f, 1.0f, 0.5f}, 0.7f, 0.3f);
+    b.draw(floor, floorState);
+    PipelineState sphereState = floorState;
+    sphereState.modelview = camera.modelview;
+    sphereState.frontMaterial = materialPreset("ruby");
+    b.draw(sphere, sphereState);
+    PipelineState boxState = sphereState;
+    boxState.lightModel.twoSide = true;
+    boxState.frontMaterial = materialPreset("cyan-plastic");
+    boxState.backMaterial = materialPreset("gold");
+    b.draw(box, boxState);
+    const RenderStats stats = expectMatchesMesa(b);
+    EXPECT_GT(stats.trianglesClipped, 0u) << "no triangle crossed the near plane";
+}
+
+// Two user clip planes at once on a sphere, one-sided lighting, and one on a box.
+TEST(Conformance, UserClipPlanes) {
+    Bundle b = newBundle("user_clip_planes");
+    const Mesh& sphere = b.keep(makeSphere(5000, 1.0f, {-0.9f, 0, 0}));
+    const Mesh& box = b.keep(makeBox({0.4f, -0.8f, -0.8f}, {2.0f, 0.8f, 0.8f}));
+    const PipelineState camera = cameraState({1.0f, 1.5f, 7.0f}, {0.4f, 0, 0}, 3.0f, 12.0f);
+    PipelineState sphereState = camera;
+    sphereState.frontMaterial = materialPreset("jade");
+    sphereState.clipPlanes[0] = {true, eyeClipPlane(camera.modelview, {1, 1, 0, 0.6f})};
+    sphereState.clipPlanes[3] = {true, eyeClipPlane(camera.modelview, {0, -1, 0.4f, 0.5f})};
+    b.draw(sphere, sphereState);
+    PipelineState boxState = camera;
+    boxState.frontMaterial = materialPreset("cyan-plastic");
+    boxState.lights[1] = directionalLight({1, 0.5f, 0.3f}, 0.5f, 0.2f);
+    boxState.clipPlanes[5] = {true, eyeClipPlane(camera.modelview, {-0.6f, 0.2f, -1.0f, 1.6f})};
+    b.draw(box, boxState);
+    expectMatchesMesa(b);
+}
+
+// Face culling: a sphere with its front cap clipped off and back faces culled (one sees the
+// background through the hole), a sphere with front faces culled (only its far inside remains)
+// and a box with clockwise front faces and back-face culling (its inside shows); the last two
+// with two-sided lighting so the insides are lit.
+TEST(Conformance, FaceCulling) {
+    Bundle b = newBundle("face_culling");
+    const Mesh& left = b.keep(makeSphere(4000, 0.9f, {-2.0f, 0, 0}));
+    const Mesh& middle = b.keep(makeSphere(4000, 0.9f, {0, 0, 0}));
+    const Mesh& box = b.keep(makeBox({1.3f, -0.7f, -0.7f}, {2.7f, 0.7f, 0.7f}));
+    const PipelineState camera = cameraState({0.5f, 1.8f, 9.0f}, {0, 0, 0}, 4.0f, 14.0f);
+    PipelineState state = camera;
+    state.frontMaterial = materialPreset("brass");
+    state.lights[1] = directionalLight({-0.4f, 0.8f, 0.6f}, 0.5f, 0.5f);
+    state.cull = CullMode::Back;
+    state.clipPlanes[0] = {true, eyeClipPlane(camera.modelview, {0, 0, -1, 0.5f})};
+    b.draw(left, state);
+    state.clipPlanes[0].enabled = false;
+    state.lightModel.twoSide = true;
+    state.cull = CullMode::Front;
+    state.frontMaterial = materialPreset("chrome");
+    b.draw(middle, state);
+    state.cull = CullMode::Back;
+    state.frontFace = FrontFace::CW;
+    state.frontMaterial = materialPreset("copper");
+    b.draw(box, state);
+    const RenderStats stats = expectMatchesMesa(b);
+    EXPECT_GT(stats.trianglesCulled, stats.trianglesSubmitted / 3) << "culling removed too little";
+}
+
+// Per-vertex colours: through GL_COLOR_MATERIAL (ambient and diffuse follow the colour, the
+// specular stays the material's) and, on the right, with lighting off.
+TEST(Conformance, VertexColorsColorMaterial) {
+    Bundle b = newBundle("vertex_colors");
+    const Mesh& lit = b.keep(makeColoredSphere(5000, 1.2f, {-1.35f, 0, 0}));
+    const Mesh& unlit = b.keep(makeColoredSphere(5000, 1.2f, {1.35f, 0, 0}));
+    PipelineState state = cameraState({0, 0, 9}, {0, 0, 0}, 5.0f, 13.0f);
+    state.colorMaterial = true;
+    state.frontMaterial = materialPreset("white-plastic");
+    b.draw(lit, state);
+    state.lighting = false;
+    b.draw(unlit, state);
+    expectMatchesMesa(b);
+}
+
+// Overlapping and interpenetrating objects drawn near-first and far-first: the depth test
+// (GL_LESS) decides, not the order. The last draw uses GL_LEQUAL and no depth writes.
+TEST(Conformance, DepthOrdering) {
+    Bundle b = newBundle("depth_ordering");
+    const Mesh& nearBox = b.keep(makeBox({-1.2f, -0.9f, 0.2f}, {0.3f, 0.3f, 1.0f}));
+    const Mesh& farBox = b.keep(makeBox({-1.8f, -0.3f, -1.5f}, {1.0f, 1.2f, -0.6f}));
+    const Mesh& sphereA = b.keep(makeSphere(4000, 0.9f, {0.9f, -0.2f, 0.0f}));
+    const Mesh& sphereB = b.keep(makeSphere(4000, 0.7f, {1.4f, 0.3f, 0.4f}));
+    const Mesh& sphereC = b.keep(makeSphere(2000, 0.5f, {-0.2f, 0.9f, 0.3f}));
+    PipelineState state = cameraState({1.0f, 1.2f, 8.0f}, {0, 0, 0}, 5.0f, 11.0f);
+    state.lights[1] = directionalLight({0.6f, 0.6f, 0.3f}, 0.4f, 0.4f);
+    state.frontMaterial = materialPreset("red-plastic");
+    b.draw(nearBox, state);
+    state.frontMaterial = materialPreset("cyan-plastic");
+    b.draw(farBox, state);
+    state.frontMaterial = materialPreset("gold");
+    b.draw(sphereA, state);
+    state.frontMaterial = materialPreset("emerald");
+    b.draw(sphereB, state);
+    state.frontMaterial = materialPreset("pearl");
+    state.depthFunc = CompareFunc::LessEqual;
+    state.depthMask = false;
+    state.cull = CullMode::Back; // without depth writes its own back faces would show through
+    b.draw(sphereC, state);
+    expectMatchesMesa(b);
+}
+
+// Specular highlights with GL_LIGHT_MODEL_LOCAL_VIEWER: H uses the direction to the eye at
+// each vertex, so the highlight on the floor moves with the camera.
+TEST(Conformance, LocalViewerSpecular) {
+    Bundle b = newBundle("local_viewer");
+    const Mesh& floor = b.keep(makeGrid(60, 3.0f));
+    const Mesh& sphere = b.keep(makeSphere(5000, 0.8f, {0, 0.8f, 0}));
+    const PipelineState camera = cameraState({0, 2.5f, 5.5f}, {0, 0.3f, 0}, 1.5f, 13.0f);
+    PipelineState state = camera;
+    state.lightModel.localViewer = true;
+    state.lights[0] = directionalLight({0, 0, 1}, 0.5f, 0.6f);
+    state.lights[1] =
+        directionalLight(glm::mat3(camera.modelview) * glm::vec3(0, 1, -1.5f), 0.7f, 1.0f);
+    Material shiny = materialPreset("chrome");
+    shiny.shininess = 100.0f;
+    state.frontMaterial = shiny;
+    PipelineState floorState = state;
+    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    b.draw(floor, floorState);
+    state.frontMaterial = materialPreset("silver");
+    state.frontMaterial.shininess = 80.0f;
+    b.draw(sphere, state);
+    expectMatchesMesa(b);
+}
+
+// Unlit screen-covering quads, eight deep, back to front with the depth test on: the last
+// (nearest) layer must win everywhere; colours interpolated across each quad.
+TEST(Conformance, ScreenQuadsDepthComplexity) {
+    Bundle b = newBundle("screen_quads");
+    const Mesh& quads = b.keep(makeScreenQuads(8));
+    PipelineState state;
+    state.viewport = {0, 0, kWidth, kHeight, 0.0f, 1.0f};
+    state.depthTest = true;
+    b.draw(quads, state);
+    expectMatchesMesa(b);
+}
+
+} // namespace
+} // namespace facet::test

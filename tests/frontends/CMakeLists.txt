@@ -1,0 +1,48 @@
+# tests/frontends: camera, materials, scene drawing and `facet render`, in-process, plus
+# ctest runs of the real `facet` binary for its exit codes.
+facet_add_gtest(test_frontends unit
+  SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
+  LIBS facet_cli)
+facet_add_corpus_gtest(test_frontends_corpus
+  SOURCES test_materials_corpus.cpp test_render_corpus.cpp
+  LIBS facet_cli)
+
+# The checked-in sample is what tools/make_sample.cpp generates (run `ninja sample` if not).
+add_test(NAME sample_bracket_is_generated
+  COMMAND facet_make_sample --check ${PROJECT_SOURCE_DIR}/samples/bracket.stl)
+set_tests_properties(sample_bracket_is_generated PROPERTIES LABELS unit)
+
+# facet_exit_test(NAME CODE REGEX ARGS...): `facet ARGS...` exits with CODE and its output
+# (stdout and stderr) matches REGEX.
+set(FACET_CLI_SCRATCH "${CMAKE_BINARY_DIR}/test-output/frontends_cli")
+file(MAKE_DIRECTORY "${FACET_CLI_SCRATCH}")
+function(facet_exit_test name code regex)
+  set(command "\"$<TARGET_FILE:facet>\"")
+  foreach(arg IN LISTS ARGN)
+    string(APPEND command " '${arg}'")
+  endforeach()
+  add_test(NAME facet_cli_${name}
+    COMMAND sh -c "${command} 2>&1; rc=$?; if test $rc -eq ${code}; then echo EXIT-AS-EXPECTED; else echo EXIT-WRONG $rc; fi")
+  # PASS_REGULAR_EXPRESSION replaces the exit-code check, so the script reports it.
+  set_tests_properties(facet_cli_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${regex}"
+    FAIL_REGULAR_EXPRESSION "EXIT-WRONG")
+endfunction()
+
+set(sample "${PROJECT_SOURCE_DIR}/samples/bracket.stl")
+facet_exit_test(help 0 "--resolution" render --help)
+facet_exit_test(no_subcommand 2 "subcommand")
+facet_exit_test(no_model 2 "model" render)
+facet_exit_test(zero_resolution 2 "--resolution" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --resolution 0,10)
+facet_exit_test(negative_threads 2 "--threads" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --threads -2)
+facet_exit_test(unknown_material 2 "plutonium" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --material plutonium)
+facet_exit_test(unknown_option 2 "--frobnicate" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --frobnicate)
+facet_exit_test(missing_file 1 "${FACET_CLI_SCRATCH}/missing.stl" render ${FACET_CLI_SCRATCH}/missing.stl -o ${FACET_CLI_SCRATCH}/x.png)
+facet_exit_test(unknown_format 1 "unknown model format" render ${PROJECT_SOURCE_DIR}/CMakeLists.txt -o ${FACET_CLI_SCRATCH}/x.png)
+facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
+
+# The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).
+if(FACET_MESA AND NOT FACET_FUZZ)
+  facet_add_gtest(test_frontends_mesa conformance
+    SOURCES test_frontends_mesa.cpp
+    LIBS facet_cli facet_osmesa_reference)
+endif()

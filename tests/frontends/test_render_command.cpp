@@ -1,0 +1,390 @@
+// Tests of frontends/render_command.h: `facet render` in-process (parsing, exit codes, messages,
+// atomic output, goldens of the sample model).
+#include "formats/image_io.h"
+#include "frontends/render_command.h"
+#include "tests/support/image_compare.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace facet {
+namespace {
+
+const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
+
+struct RunResult {
+    int code = -1;
+    std::string out, err;
+};
+
+RunResult run(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    RunResult r;
+    r.code = runRenderCommandLine(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+std::string scratch(const std::string& name) {
+    std::string path = test::testOutputPath("frontends_scratch/" + name);
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    return path;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Parses `render ARGS...` and returns the request (or fails the test).
+RenderRequest parse(std::vector<std::string> args) {
+    CLI::App app{"facet"};
+    RenderCommandLine line;
+    addRenderCommand(app, line);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    reversed.push_back("render");
+    app.parse(reversed);
+    return makeRenderRequest(line);
+}
+
+TEST(RenderCommand, DefaultsFollowGlAndF3d) {
+    RenderRequest r = parse({"m.stl", "-o", "x.png"});
+    EXPECT_EQ(r.model, "m.stl");
+    EXPECT_EQ(r.output, "x.png");
+    EXPECT_EQ(r.width, 1000);
+    EXPECT_EQ(r.height, 600);
+    EXPECT_EQ(r.up, UpAxis::PosY);
+    EXPECT_EQ(r.view, ViewName::Front);
+    EXPECT_FALSE(r.camera.position || r.camera.focalPoint || r.camera.viewUp ||
+                 r.camera.clippingRange);
+    EXPECT_EQ(r.camera.viewAngle, 30.0f);
+    EXPECT_EQ(r.draw.background, glm::vec4(0.2f, 0.2f, 0.2f, 1));
+    EXPECT_EQ(r.draw.material.diffuse, glm::vec4(0.8f, 0.8f, 0.8f, 1));
+    EXPECT_FALSE(r.draw.overrideFileMaterials);
+    EXPECT_EQ(r.draw.shading, ShadeModel::Smooth);
+    EXPECT_TRUE(r.draw.twoSidedLighting);
+    EXPECT_EQ(r.draw.cull, CullMode::None);
+    EXPECT_EQ(r.stl.creaseAngleDegrees, 60.0f);
+    EXPECT_EQ(r.stl.colorMode, StlColorMode::Auto);
+    EXPECT_EQ(r.threads, 0);
+    EXPECT_EQ(r.benchmark, 0);
+}
+
+TEST(RenderCommand, EveryOptionReachesTheRequest) {
+    RenderRequest r = parse({"m.stl",
+                             "--output",
+                             "x.png",
+                             "--resolution",
+                             "320,200",
+                             "--background-color",
+                             "1,0.5,0",
+                             "--camera-position",
+                             "1,2,3",
+                             "--camera-focal-point",
+                             "0,0,0.5",
+                             "--camera-view-up",
+                             "0,0,1",
+                             "--camera-view-angle",
+                             "45",
+                             "--camera-clipping-range",
+                             "0.5,50",
+                             "--up",
+                             "-Z",
+                             "--view",
+                             "iso",
+                             "--material",
+                             "chrome",
+                             "--color",
+                             "0.1,0.2,0.3",
+                             "--shading",
+                             "flat",
+                             "--lighting",
+                             "one-sided",
+                             "--cull",
+                             "back",
+                             "--crease-angle",
+                             "30",
+                             "--stl-color",
+                             "magics",
+                             "--threads",
+                             "3",
+                             "--benchmark",
+                             "2"});
+    EXPECT_EQ(r.width, 320);
+    EXPECT_EQ(r.height, 200);
+    EXPECT_EQ(r.draw.background, glm::vec4(1, 0.5f, 0, 1));
+    EXPECT_EQ(r.camera.position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(r.camera.focalPoint, glm::vec3(0, 0, 0.5f));
+    EXPECT_EQ(r.camera.viewUp, glm::vec3(0, 0, 1));
+    EXPECT_EQ(r.camera.viewAngle, 45.0f);
+    EXPECT_EQ(r.camera.clippingRange, glm::vec2(0.5f, 50));
+    EXPECT_EQ(r.up, UpAxis::NegZ);
+    EXPECT_EQ(r.view, ViewName::Iso);
+    // chrome with --color: the colour replaces ambient and diffuse, the rest stays chrome.
+    EXPECT_EQ(r.draw.material.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+    EXPECT_EQ(r.draw.material.diffuse, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+    EXPECT_EQ(r.draw.material.specular, glm::vec4(0.774597f, 0.774597f, 0.774597f, 1));
+    EXPECT_EQ(r.draw.material.shininess, 0.6f * 128);
+    EXPECT_TRUE(r.draw.overrideFileMaterials);
+    EXPECT_EQ(r.draw.shading, ShadeModel::Flat);
+    EXPECT_FALSE(r.draw.twoSidedLighting);
+    EXPECT_EQ(r.draw.cull, CullMode::Back);
+    EXPECT_EQ(r.stl.creaseAngleDegrees, 30.0f);
+    EXPECT_EQ(r.stl.colorMode, StlColorMode::Magics);
+    EXPECT_EQ(r.threads, 3);
+    EXPECT_EQ(r.benchmark, 2);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--cull", "front"}).draw.cull, CullMode::Front);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--stl-color", "viscam"}).stl.colorMode,
+              StlColorMode::VisCam);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--stl-color", "off"}).stl.colorMode,
+              StlColorMode::Off);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up", "+Z"}).up, UpAxis::PosZ);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up=-X"}).up, UpAxis::NegX);
+    EXPECT_TRUE(
+        parse({"m.stl", "-o", "x.png", "--material", "default"}).draw.overrideFileMaterials);
+    // --benchmark alone needs no output file.
+    EXPECT_EQ(parse({"m.stl", "--benchmark", "1"}).output, "");
+}
+
+TEST(RenderCommand, BadCommandLinesExitWith2AndSayWhy) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string mentions;
+    };
+    const Case cases[] = {
+        {{"render"}, "model"},
+        {{}, "subcommand"},
+        {{"render", "m.stl"}, "--output"},
+        {{"render", "m.stl", "-o", "x.png", "--resolution", "0,100"}, "--resolution"},
+        {{"render", "m.stl", "-o", "x.png", "--resolution", "100"}, "--resolution"},
+        {{"render", "m.stl", "-o", "x.png", "--resolution", "1,2,3"}, "--resolution"},
+        {{"render", "m.stl", "-o", "x.png", "--resolution", "wide,100"}, "--resolution"},
+        {{"render", "m.stl", "-o", "x.png", "--threads", "-1"}, "--threads"},
+        {{"render", "m.stl", "-o", "x.png", "--material", "unobtainium"}, "unobtainium"},
+        {{"render", "m.stl", "-o", "x.png", "--up", "sideways"}, "--up"},
+        {{"render", "m.stl", "-o", "x.png", "--view", "diagonal"}, "--view"},
+        {{"render", "m.stl", "-o", "x.png", "--background-color", "2,0,0"}, "--background-color"},
+        {{"render", "m.stl", "-o", "x.png", "--color", "0.5,0.5"}, "--color"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-view-angle", "0"}, "--camera-view-angle"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-view-angle", "180"}, "--camera-view-angle"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-clipping-range", "5,1"},
+         "--camera-clipping-range"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-clipping-range", "0,1"},
+         "--camera-clipping-range"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-position", "1,2,3", "--camera-focal-point",
+          "1,2,3"},
+         "focal point"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-view-up", "0,0,0"}, "--camera-view-up"},
+        {{"render", "m.stl", "-o", "x.png", "--camera-position", "1,nan,3"}, "--camera-position"},
+        {{"render", "m.stl", "-o", "x.png", "--shading", "phong"}, "--shading"},
+        {{"render", "m.stl", "-o", "x.png", "--lighting", "three-sided"}, "--lighting"},
+        {{"render", "m.stl", "-o", "x.png", "--cull", "sideways"}, "--cull"},
+        {{"render", "m.stl", "-o", "x.png", "--crease-angle", "-5"}, "--crease-angle"},
+        {{"render", "m.stl", "-o", "x.png", "--stl-color", "rainbow"}, "--stl-color"},
+        {{"render", "m.stl", "-o", "x.png", "--benchmark", "-3"}, "--benchmark"},
+        {{"render", "m.stl", "-o", "x.png", "--no-such-option"}, "--no-such-option"},
+    };
+    for (const Case& c : cases) {
+        RunResult r = run(c.args);
+        std::string shown;
+        for (const auto& a : c.args) shown += a + " ";
+        EXPECT_EQ(r.code, 2) << shown << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.mentions), std::string::npos) << shown << "\nstderr: " << r.err;
+        EXPECT_EQ(r.out, "") << shown;
+    }
+}
+
+TEST(RenderCommand, HelpListsEveryOptionWithItsDefault) {
+    RunResult r = run({"render", "--help"});
+    EXPECT_EQ(r.code, 0);
+    for (const char* text : {"--output",
+                             "--resolution",
+                             "[1000,600]",
+                             "--background-color",
+                             "[0.2,0.2,0.2]",
+                             "--camera-position",
+                             "--camera-focal-point",
+                             "--camera-view-up",
+                             "--camera-view-angle",
+                             "=30",
+                             "--camera-clipping-range",
+                             "--up",
+                             "=+Y",
+                             "--view",
+                             "=front",
+                             "--material",
+                             "=default",
+                             "chrome",
+                             "yellow-rubber",
+                             "--color",
+                             "--shading",
+                             "=smooth",
+                             "--lighting",
+                             "=two-sided",
+                             "--cull",
+                             "=none",
+                             "--crease-angle",
+                             "=60",
+                             "--stl-color",
+                             "=auto",
+                             "--threads",
+                             "--benchmark"})
+        EXPECT_NE(r.out.find(text), std::string::npos) << "missing " << text << " in\n" << r.out;
+}
+
+TEST(RenderCommand, MissingFileExitsWith1NamingIt) {
+    std::string missing = scratch("does_not_exist.stl");
+    std::filesystem::remove(missing);
+    RunResult r = run({"render", missing, "-o", scratch("missing.png")});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+}
+
+TEST(RenderCommand, MalformedStlExitsWith1WithTheReadersMessage) {
+    std::string bad = scratch("malformed.stl");
+    writeText(bad, "solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 zero\n");
+    RunResult r = run({"render", bad, "-o", scratch("malformed.png")});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+}
+
+TEST(RenderCommand, UnknownModelFormatExitsWith1) {
+    std::string obj = scratch("model.obj");
+    writeText(obj, "v 0 0 0\n");
+    RunResult r = run({"render", obj, "-o", scratch("obj.png")});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(obj), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown model format '.obj'"), std::string::npos) << r.err;
+}
+
+TEST(RenderCommand, FailedRunLeavesAnExistingPictureUntouched) {
+    std::string out = scratch("keep.png");
+    writeText(out, "the previous picture");
+    std::string bad = scratch("truncated.stl");
+    writeText(bad,
+              std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'));
+    EXPECT_EQ(run({"render", bad, "-o", out}).code, 1);
+    EXPECT_EQ(readText(out), "the previous picture");
+    EXPECT_EQ(run({"render", bad, "-o", out, "--resolution", "0,1"}).code, 2);
+    EXPECT_EQ(readText(out), "the previous picture");
+    // Nothing half-written beside it either.
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(out).parent_path()))
+        EXPECT_EQ(entry.path().string().find("keep.png.tmp"), std::string::npos) << entry.path();
+}
+
+TEST(RenderCommand, UnwritableOutputExitsWith1NamingIt) {
+    std::string out = scratch("no_such_dir");
+    std::filesystem::remove_all(out);
+    out += "/x.png";
+    RunResult r = run({"render", kSample, "-o", out, "--resolution", "20,10"});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+}
+
+TEST(RenderCommand, WritesThePngAndSaysSo) {
+    std::string out = scratch("written.png");
+    std::filesystem::remove(out);
+    RunResult r = run({"render", kSample, "--output", out, "--resolution", "64,48", "--up", "+Z"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote " + out + " (64x48)\n");
+    Image image = readImage(out);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+}
+
+TEST(RenderCommand, BenchmarkPrintsOneTimingLine) {
+    RunResult r = run({"render", kSample, "--resolution", "64,48", "--benchmark", "3"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    // (std::regex trips a GCC 12 -Wmaybe-uninitialized false positive under ASan builds.)
+    double lo = -1, mid = -1, hi = -1;
+    int consumed = 0;
+    ASSERT_EQ(std::sscanf(r.err.c_str(), "frame ms: min %lf median %lf max %lf%n", &lo, &mid, &hi,
+                          &consumed),
+              3)
+        << r.err;
+    EXPECT_EQ(r.err.substr(static_cast<std::size_t>(consumed)), "\n") << r.err;
+    EXPECT_GT(lo, 0.0);
+    EXPECT_LE(lo, mid);
+    EXPECT_LE(mid, hi);
+    EXPECT_EQ(r.out, ""); // no output file asked for
+}
+
+// The sample model is closed: after welding, every directed edge has exactly one opposite.
+TEST(Sample, BracketIsAClosedMeshOfTheExpectedSize) {
+    Scene scene = loadModel(kSample, StlOptions{});
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const Mesh& mesh = scene.meshes[0];
+    EXPECT_EQ(mesh.triangleCount(), 25024u);
+    EXPECT_LT(std::filesystem::file_size(kSample), 3u * 1024 * 1024);
+    Bounds b = sceneBounds(scene);
+    EXPECT_EQ(b.min, glm::vec3(-60, -25, 0));
+    EXPECT_EQ(b.max, glm::vec3(60, 25, 40));
+    // Positions may be split by normal (creases), so compare edges by position.
+    auto key = [&](std::uint32_t i) {
+        glm::vec3 p = mesh.positions[i];
+        return std::make_tuple(p.x, p.y, p.z);
+    };
+    std::map<std::pair<std::tuple<float, float, float>, std::tuple<float, float, float>>, int>
+        edges;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+        for (int e = 0; e < 3; ++e)
+            ++edges[{key(mesh.indices[t + e]), key(mesh.indices[t + (e + 1) % 3])}];
+    std::size_t open = 0;
+    for (const auto& [edge, count] : edges) {
+        auto opposite = edges.find({edge.second, edge.first});
+        if (count != 1 || opposite == edges.end() || opposite->second != 1) ++open;
+    }
+    EXPECT_EQ(open, 0u);
+}
+
+// Goldens of the sample, small. Regenerate with FACET_UPDATE_GOLDEN=1 (and look at them).
+void expectGolden(const std::string& name, std::vector<std::string> options) {
+    std::string out = scratch(name + ".png");
+    std::vector<std::string> args{"render", kSample, "-o", out, "--resolution", "200,150"};
+    args.insert(args.end(), options.begin(), options.end());
+    RunResult r = run(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(test::matchesGolden(readImage(out), name));
+}
+
+TEST(RenderGolden, BracketIso) {
+    expectGolden("frontends_bracket_iso", {"--up", "+Z", "--view", "iso"});
+}
+
+TEST(RenderGolden, BracketFlatChromeFront) {
+    expectGolden("frontends_bracket_front_flat_chrome",
+                 {"--up", "+Z", "--view", "front", "--shading", "flat", "--material", "chrome"});
+}
+
+TEST(RenderGolden, BracketTopCulledTwoThreadsEqualsOneThread) {
+    std::string one = scratch("top_1.png"), two = scratch("top_2.png");
+    std::vector<std::string> common{"render", kSample, "--resolution", "200,150",
+                                    "--up",   "+Z",    "--view",       "top",
+                                    "--cull", "back",  "--material",   "gold"};
+    std::vector<std::string> a = common, b = common;
+    a.insert(a.end(), {"-o", one, "--threads", "1"});
+    b.insert(b.end(), {"-o", two, "--threads", "2"});
+    ASSERT_EQ(run(a).code, 0);
+    ASSERT_EQ(run(b).code, 0);
+    EXPECT_TRUE(test::matchesGolden(readImage(one), "frontends_bracket_top_gold_culled"));
+    test::ImageDiff d = test::compareImages(readImage(two), readImage(one), 0);
+    EXPECT_EQ(d.differingPixels, 0u) << d.firstDifferences;
+}
+
+} // namespace
+} // namespace facet

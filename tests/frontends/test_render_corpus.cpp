@@ -1,0 +1,81 @@
+// `facet render` on real STL files of ../shared/corpus (label: corpus): each renders, shows
+// something (not only background), and fills the frame without leaving it.
+#include "formats/image_io.h"
+#include "frontends/render_command.h"
+#include "tests/support/image_compare.h"
+
+#include <cctype>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace facet {
+namespace {
+
+struct Coverage {
+    std::size_t modelPixels = 0;
+    bool touchesBorder = false;
+};
+
+// Pixels that differ from the background colour.
+Coverage coverage(const Image& image, glm::u8vec3 background) {
+    Coverage c;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p =
+                &image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4];
+            if (p[0] == background.r && p[1] == background.g && p[2] == background.b) continue;
+            ++c.modelPixels;
+            if (x == 0 || y == 0 || x == image.width - 1 || y == image.height - 1)
+                c.touchesBorder = true;
+        }
+    return c;
+}
+
+class CorpusRender : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CorpusRender, RendersFramedAndVisible) {
+    std::string model = std::string(FACET_CORPUS_DIR) + "/" + GetParam();
+    std::string out = test::testOutputPath(std::string("frontends_corpus_") + GetParam() + ".png");
+    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+    std::ostringstream o, e;
+    // Background pure black so that no lit pixel can equal it by chance.
+    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "160,120",
+                                     "--view", "iso", "--background-color", "0,0,0"},
+                                    o, e);
+    ASSERT_EQ(code, 0) << e.str();
+    Image image = readImage(out);
+    Coverage c = coverage(image, {0, 0, 0});
+    EXPECT_GT(c.modelPixels, 160u * 120u / 50) << "almost nothing drawn: " << out;
+    EXPECT_FALSE(c.touchesBorder) << "the fitted camera cut the model off: " << out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Stl, CorpusRender,
+                         ::testing::Values("admesh_block_uppercase_sci_ascii.stl",
+                                           "assimp_sphere_with_hole_ascii.stl",
+                                           "castle_simple_mesh_blender_binary.stl",
+                                           "threejs_colored_viscam_binary.stl",
+                                           "threejs_pr2_head_pan_vcg_binary.stl",
+                                           "trimesh_teapot_blender_attr0x2020_binary.stl",
+                                           "trimesh_unit_cube_solidworks_binary.STL",
+                                           "numpystl_bwb_quoted_name_ascii.stl"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                             std::string n = p.param;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+
+TEST(CorpusRender, EmptyStlRendersBackgroundWithAWarning) {
+    std::string model = std::string(FACET_CORPUS_DIR) + "/trimesh_empty_blender_binary.stl";
+    std::string out = test::testOutputPath("frontends_corpus_empty.png");
+    std::ostringstream o, e;
+    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "32,24"}, o, e);
+    ASSERT_EQ(code, 0) << e.str();
+    EXPECT_NE(e.str().find("no triangles"), std::string::npos) << e.str();
+    Image image = readImage(out);
+    EXPECT_EQ(coverage(image, {51, 51, 51}).modelPixels, 0u);
+}
+
+} // namespace
+} // namespace facet

@@ -1,0 +1,169 @@
+// Tests of frontends/scene_draw.h: the viewer's GL state and the per-shape draw calls, with
+// lit pixel values worked out from the lighting equation (2.14.1).
+#include "frontends/materials.h"
+#include "frontends/scene_draw.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+namespace facet {
+namespace {
+
+// A unit square in the z = 0 plane; `facingViewer` chooses the winding and normal (+z or -z).
+Mesh square(bool facingViewer) {
+    Mesh m;
+    m.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+    glm::vec3 n = facingViewer ? glm::vec3(0, 0, 1) : glm::vec3(0, 0, -1);
+    m.normals.assign(4, n);
+    m.indices = facingViewer ? std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}
+                             : std::vector<std::uint32_t>{0, 2, 1, 0, 3, 2};
+    return m;
+}
+
+// Camera on +z looking at the origin; at z = 0 the 40x20 image spans x in [-3, 3], y in
+// [-1.5, 1.5], so a square centred at x = -1 covers pixel (13, 10) and one at x = +1 pixel (26,
+// 10).
+Camera testCamera() {
+    Camera c;
+    c.position = {0, 0, 3};
+    c.focalPoint = {0, 0, 0};
+    c.viewUp = {0, 1, 0};
+    c.viewAngle = glm::degrees(2.0f * std::atan(0.5f));
+    c.nearPlane = 1;
+    c.farPlane = 10;
+    return c;
+}
+
+Scene twoSquares(bool facingViewer) {
+    Scene s;
+    s.meshes.push_back(square(facingViewer));
+    SceneMaterial orange;
+    orange.ambient = {0.5f, 0, 0, 1};
+    orange.diffuse = {0.5f, 0.25f, 0, 1};
+    orange.specular = {0, 0, 0, 1};
+    s.materials.push_back(orange);
+    Shape left;
+    left.mesh = 0;
+    left.material = 0;
+    left.transform = glm::translate(glm::mat4(1.0f), glm::vec3(-1, 0, 0));
+    Shape right;
+    right.mesh = 0; // the same mesh again: instancing
+    right.transform = glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0));
+    s.shapes = {left, right};
+    return s;
+}
+
+glm::u8vec4 pixel(const Framebuffer& fb, int x, int y) {
+    return unpackRgba8(fb.colorAt(x, y));
+}
+
+Framebuffer render(const Scene& scene, const DrawSettings& settings) {
+    Renderer renderer(1);
+    Framebuffer fb;
+    fb.resize(40, 20);
+    renderScene(renderer, fb, scene, testCamera(), settings);
+    return fb;
+}
+
+TEST(SceneDraw, ViewerStateIsGlsWithAHeadlight) {
+    DrawSettings settings;
+    settings.cull = CullMode::Back;
+    settings.shading = ShadeModel::Flat;
+    PipelineState s = viewerPipelineState(testCamera(), 40, 20, settings);
+    EXPECT_TRUE(s.depthTest);
+    EXPECT_EQ(s.depthFunc, CompareFunc::Less);
+    EXPECT_TRUE(s.lighting);
+    EXPECT_TRUE(s.normalize);
+    EXPECT_TRUE(s.lights[0].enabled);
+    EXPECT_EQ(s.lights[0].position, glm::vec4(0, 0, 1, 0));
+    EXPECT_EQ(s.lights[0].diffuse, glm::vec4(1, 1, 1, 1));
+    EXPECT_EQ(s.lights[0].specular, glm::vec4(1, 1, 1, 1));
+    for (int i = 1; i < kMaxLights; ++i) EXPECT_FALSE(s.lights[i].enabled);
+    EXPECT_EQ(s.lightModel.ambient, glm::vec4(0.2f, 0.2f, 0.2f, 1));
+    EXPECT_TRUE(s.lightModel.twoSide);
+    EXPECT_EQ(s.cull, CullMode::Back);
+    EXPECT_EQ(s.shadeModel, ShadeModel::Flat);
+    EXPECT_EQ(s.viewport.width, 40);
+    EXPECT_EQ(s.viewport.height, 20);
+    EXPECT_EQ(s.modelview, viewMatrix(testCamera()));
+    EXPECT_EQ(s.projection, projectionMatrix(testCamera(), 2.0f));
+}
+
+TEST(SceneDraw, FileMaterialsPerShapeAndViewerMaterialForTheRest) {
+    DrawSettings settings; // GL default material, background 0.2 grey
+    Framebuffer fb = render(twoSquares(true), settings);
+    // Left: file material: a_m * 0.2 + d_m * (n.L = 1) = (0.1 + 0.5, 0.25, 0).
+    EXPECT_EQ(pixel(fb, 13, 10), glm::u8vec4(153, 64, 0, 255));
+    // Right: no material: GL default, 0.2 * 0.2 + 0.8 = 0.84.
+    EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(214, 214, 214, 255));
+    EXPECT_EQ(pixel(fb, 1, 1), glm::u8vec4(51, 51, 51, 255));   // background
+    EXPECT_EQ(pixel(fb, 20, 10), glm::u8vec4(51, 51, 51, 255)); // between the squares
+}
+
+TEST(SceneDraw, ChosenMaterialOverridesTheFile) {
+    DrawSettings settings;
+    settings.material = *findMaterial("red-plastic");
+    settings.overrideFileMaterials = true;
+    Framebuffer fb = render(twoSquares(true), settings);
+    // red plastic: diffuse (0.5, 0, 0), specular (0.7, 0.6, 0.6), n.H = 1:
+    // (0.5 + 0.7, 0.6, 0.6) clamped.
+    EXPECT_EQ(pixel(fb, 13, 10), glm::u8vec4(255, 153, 153, 255));
+    EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(255, 153, 153, 255));
+}
+
+TEST(SceneDraw, UnlitFileMaterialDrawsItsDiffuseColour) {
+    Scene s = twoSquares(true);
+    s.materials[0].lit = false;
+    s.materials[0].diffuse = {0.2f, 0.6f, 1.0f, 1};
+    DrawSettings settings;
+    Framebuffer fb = render(s, settings);
+    EXPECT_EQ(pixel(fb, 13, 10), glm::u8vec4(51, 153, 255, 255));  // no lighting: diffuse as is
+    EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(214, 214, 214, 255)); // the other shape is lit
+    PipelineState base = viewerPipelineState(testCamera(), 40, 20, settings);
+    EXPECT_FALSE(shapePipelineState(base, s, s.shapes[0], settings).lighting);
+    EXPECT_TRUE(shapePipelineState(base, s, s.shapes[1], settings).lighting);
+    // A chosen material is lit whatever the file says.
+    settings.overrideFileMaterials = true;
+    EXPECT_TRUE(shapePipelineState(base, s, s.shapes[0], settings).lighting);
+}
+
+TEST(SceneDraw, VertexColoursReplaceAmbientAndDiffuse) {
+    Scene s = twoSquares(true);
+    s.meshes[0].colors.assign(4, glm::u8vec4(0, 102, 255, 255)); // (0, 0.4, 1)
+    DrawSettings settings;
+    Framebuffer fb = render(s, settings);
+    // colour * 0.2 + colour = 1.2 * colour: (0, 0.48, 1.2 -> 1).
+    EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(0, 122, 255, 255));
+    EXPECT_EQ(pixel(fb, 13, 10), glm::u8vec4(0, 122, 255, 255));
+}
+
+TEST(SceneDraw, TwoSidedLightingCullingAndOneSided) {
+    Scene away = twoSquares(false); // normals and winding face away from the camera
+    DrawSettings settings;
+    Framebuffer twoSided = render(away, settings);
+    EXPECT_EQ(pixel(twoSided, 26, 10), glm::u8vec4(214, 214, 214, 255)); // lit with -n
+
+    settings.twoSidedLighting = false;
+    Framebuffer oneSided = render(away, settings);
+    // n.L < 0: only a_m * scene ambient = 0.04.
+    EXPECT_EQ(pixel(oneSided, 26, 10), glm::u8vec4(10, 10, 10, 255));
+
+    settings.cull = CullMode::Back;
+    Framebuffer culled = render(away, settings);
+    EXPECT_EQ(pixel(culled, 26, 10), glm::u8vec4(51, 51, 51, 255));
+    settings.cull = CullMode::Front;
+    Framebuffer front = render(away, settings);
+    EXPECT_EQ(pixel(front, 26, 10), glm::u8vec4(10, 10, 10, 255));
+}
+
+TEST(SceneDraw, BadShapeMeshIndexThrows) {
+    Scene s = twoSquares(true);
+    s.shapes[1].mesh = 7;
+    Renderer renderer(1);
+    Framebuffer fb;
+    fb.resize(8, 8);
+    EXPECT_THROW(renderScene(renderer, fb, s, testCamera(), DrawSettings{}), std::out_of_range);
+}
+
+} // namespace
+} // namespace facet

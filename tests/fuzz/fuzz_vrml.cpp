@@ -1,0 +1,26 @@
+// tests/fuzz/fuzz_vrml.cpp: libFuzzer target for the VRML reader (both versions, gzip). Any
+// input must either read into meshes that pass checkMesh() or throw LoadError; anything else
+// (a crash, a sanitizer report, another exception, a hang, unbounded memory) is a finding.
+// Inline is off: the fuzzer must not read files.
+#include "formats/load_error.h"
+#include "formats/model_file.h"
+#include "formats/vrml.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(data), size);
+    facet::ModelOptions options;
+    options.vrml.allowInline = false;
+    options.vrml.maxInflatedBytes = 16u << 20;
+    options.vrml.maxShapes = 100000;
+    options.vrml.circleSegments = 8;
+    try {
+        facet::Scene scene = facet::readModel(bytes, "fuzz.wrl", options);
+        for (const facet::Mesh& mesh : scene.meshes) facet::checkMesh(mesh);
+    } catch (const facet::LoadError&) {
+    }
+    return 0;
+}

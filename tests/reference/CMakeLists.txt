@@ -1,0 +1,12 @@
+# tests/reference: the Mesa (OSMesa) reference renderer and the scene generators that the
+# conformance tests (tests/conformance) and the benchmarks (bench/bench_raster) share.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Meshes, draw lists and the facet side of drawing them (no Mesa).
+add_library(facet_test_scenes STATIC test_scenes.cpp)
+target_include_directories(facet_test_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facet_test_scenes PUBLIC facet_raster)
+
+add_library(facet_osmesa_reference STATIC osmesa_renderer.cpp)
+target_include_directories(facet_osmesa_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facet_osmesa_reference PUBLIC facet_test_scenes PRIVATE PkgConfig::OSMESA)

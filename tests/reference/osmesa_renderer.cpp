@@ -1,0 +1,336 @@
+#include "tests/reference/osmesa_renderer.h"
+
+// libOSMesa exports every GL entry point it implements, buffer objects (GL 1.5) included, so
+// the prototypes from glext.h link directly; no OSMesaGetProcAddress needed.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+namespace facet::test {
+
+namespace {
+
+std::atomic<bool> gContextCreated{false};
+
+GLenum glCompare(CompareFunc func) {
+    switch (func) {
+    case CompareFunc::Never:
+        return GL_NEVER;
+    case CompareFunc::Less:
+        return GL_LESS;
+    case CompareFunc::Equal:
+        return GL_EQUAL;
+    case CompareFunc::LessEqual:
+        return GL_LEQUAL;
+    case CompareFunc::Greater:
+        return GL_GREATER;
+    case CompareFunc::NotEqual:
+        return GL_NOTEQUAL;
+    case CompareFunc::GreaterEqual:
+        return GL_GEQUAL;
+    case CompareFunc::Always:
+        return GL_ALWAYS;
+    }
+    return GL_LESS;
+}
+
+void enableIf(GLenum capability, bool on) {
+    if (on)
+        glEnable(capability);
+    else
+        glDisable(capability);
+}
+
+void setMaterial(GLenum face, const Material& material) {
+    glMaterialfv(face, GL_AMBIENT, &material.ambient[0]);
+    glMaterialfv(face, GL_DIFFUSE, &material.diffuse[0]);
+    glMaterialfv(face, GL_SPECULAR, &material.specular[0]);
+    glMaterialfv(face, GL_EMISSION, &material.emission[0]);
+    glMaterialf(face, GL_SHININESS, material.shininess);
+}
+
+// Every piece of GL state a draw reads, from the PipelineState (nothing is left over from the
+// previous draw).
+void applyState(const PipelineState& state) {
+    const Viewport& vp = state.viewport;
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glDepthRange(vp.depthNear, vp.depthFar);
+
+    // Lights and clip planes are in eye space already: give them to GL under an identity
+    // modelview, so GL's own transformation (2.14.1, 2.12) leaves them unchanged.
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int i = 0; i < kMaxLights; ++i) {
+        const Light& light = state.lights[static_cast<std::size_t>(i)];
+        const GLenum id = static_cast<GLenum>(GL_LIGHT0 + i);
+        glLightfv(id, GL_AMBIENT, &light.ambient[0]);
+        glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
+        glLightfv(id, GL_SPECULAR, &light.specular[0]);
+        glLightfv(id, GL_POSITION, &light.position[0]);
+        glLightfv(id, GL_SPOT_DIRECTION, &light.spotDirection[0]);
+        glLightf(id, GL_SPOT_EXPONENT, light.spotExponent);
+        glLightf(id, GL_SPOT_CUTOFF, light.spotCutoff);
+        glLightf(id, GL_CONSTANT_ATTENUATION, light.constantAttenuation);
+        glLightf(id, GL_LINEAR_ATTENUATION, light.linearAttenuation);
+        glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadraticAttenuation);
+        enableIf(id, light.enabled);
+    }
+    for (int i = 0; i < kMaxClipPlanes; ++i) {
+        const ClipPlane& plane = state.clipPlanes[static_cast<std::size_t>(i)];
+        const GLenum id = static_cast<GLenum>(GL_CLIP_PLANE0 + i);
+        const GLdouble equation[4] = {plane.eyePlane.x, plane.eyePlane.y, plane.eyePlane.z,
+                                      plane.eyePlane.w};
+        glClipPlane(id, equation);
+        enableIf(id, plane.enabled);
+    }
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(&state.projection[0][0]);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(&state.modelview[0][0]);
+
+    // Materials first with GL_COLOR_MATERIAL off, so that enabling it afterwards replaces
+    // ambient and diffuse with the current colour, as PipelineState::colorMaterial says.
+    glDisable(GL_COLOR_MATERIAL);
+    setMaterial(GL_FRONT, state.frontMaterial);
+    setMaterial(GL_BACK, state.backMaterial);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &state.lightModel.ambient[0]);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, state.lightModel.localViewer ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, state.lightModel.twoSide ? GL_TRUE : GL_FALSE);
+    glColor4fv(&state.currentColor[0]);
+    glNormal3fv(&state.currentNormal[0]);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    enableIf(GL_COLOR_MATERIAL, state.colorMaterial);
+    enableIf(GL_LIGHTING, state.lighting);
+    enableIf(GL_NORMALIZE, state.normalize);
+    glShadeModel(state.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
+
+    enableIf(GL_CULL_FACE, state.cull != CullMode::None);
+    switch (state.cull) {
+    case CullMode::None:
+        break;
+    case CullMode::Back:
+        glCullFace(GL_BACK);
+        break;
+    case CullMode::Front:
+        glCullFace(GL_FRONT);
+        break;
+    case CullMode::FrontAndBack:
+        glCullFace(GL_FRONT_AND_BACK);
+        break;
+    }
+    glFrontFace(state.frontFace == FrontFace::CCW ? GL_CCW : GL_CW);
+
+    enableIf(GL_DEPTH_TEST, state.depthTest);
+    glDepthFunc(glCompare(state.depthFunc));
+    glDepthMask(state.depthMask ? GL_TRUE : GL_FALSE);
+}
+
+struct UploadedDraw {
+    PipelineState state;
+    GLuint positions = 0, normals = 0, colors = 0, indices = 0;
+    GLsizei indexCount = 0;
+};
+
+} // namespace
+
+bool configureMesa(const std::string& driver, int threads) {
+    if (gContextCreated.load()) return false;
+    if (!driver.empty()) setenv("GALLIUM_DRIVER", driver.c_str(), 1);
+    if (threads > 0) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+    return true;
+}
+
+struct MesaContext::Impl {
+    OSMesaContext context = nullptr;
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> color; // OSMesa renders straight into this, row 0 at the bottom
+    glm::vec4 clearColor{0, 0, 0, 1};
+    float clearDepth = 1.0f;
+    std::vector<UploadedDraw> uploaded;
+
+    // Binds the context to our colour buffer of w x h (reallocated when the size changes);
+    // a no-op when it is bound already, so a frame loop pays nothing for it.
+    void makeCurrent(int w, int h) {
+        bool rebind = OSMesaGetCurrentContext() != context;
+        if (w != width || h != height) {
+            width = w;
+            height = h;
+            color.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u);
+            rebind = true;
+        }
+        if (rebind && !OSMesaMakeCurrent(context, color.data(), GL_UNSIGNED_BYTE, width, height))
+            throw std::runtime_error("OSMesaMakeCurrent failed");
+    }
+
+    void clear() {
+        glViewport(0, 0, width, height);
+        glDepthMask(GL_TRUE); // glClear honours the depth mask (4.2.3)
+        glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);
+        glClearDepth(clearDepth);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+
+    void freeUploads() {
+        for (UploadedDraw& draw : uploaded) {
+            const GLuint buffers[4] = {draw.positions, draw.normals, draw.colors, draw.indices};
+            glDeleteBuffers(4, buffers);
+        }
+        uploaded.clear();
+    }
+};
+
+MesaContext::MesaContext() : impl_(std::make_unique<Impl>()) {
+    gContextCreated.store(true);
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              0};
+    impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!impl_->context) impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!impl_->context) throw std::runtime_error("OSMesaCreateContext failed");
+    impl_->makeCurrent(16, 16);
+    // GL defaults that PipelineState does not carry but that would change pixels; they are
+    // context state, set once.
+    glDisable(GL_DITHER);
+    glDisable(GL_BLEND);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+MesaContext::~MesaContext() {
+    if (!impl_->context) return;
+    impl_->makeCurrent(impl_->width, impl_->height);
+    impl_->freeUploads();
+    OSMesaDestroyContext(impl_->context);
+}
+
+std::string MesaContext::rendererName() {
+    impl_->makeCurrent(impl_->width, impl_->height);
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return name ? name : "";
+}
+
+void MesaContext::render(const ReferenceScene& scene, Framebuffer& fb) {
+    impl_->makeCurrent(scene.width, scene.height);
+    impl_->clearColor = scene.clearColor;
+    impl_->clearDepth = scene.clearDepth;
+    impl_->clear();
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    for (const ReferenceDraw& draw : scene.draws) {
+        applyState(draw.state);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, draw.vertices.positions.data());
+        if (!draw.vertices.normals.empty()) {
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glNormalPointer(GL_FLOAT, 0, draw.vertices.normals.data());
+        } else {
+            glDisableClientState(GL_NORMAL_ARRAY);
+        }
+        if (!draw.vertices.colors.empty()) {
+            glEnableClientState(GL_COLOR_ARRAY);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, draw.vertices.colors.data());
+        } else {
+            glDisableClientState(GL_COLOR_ARRAY);
+        }
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(draw.indices.size()), GL_UNSIGNED_INT,
+                       draw.indices.data());
+    }
+    glFinish();
+    readBack(fb);
+}
+
+void MesaContext::upload(const ReferenceScene& scene) {
+    impl_->makeCurrent(scene.width, scene.height);
+    impl_->freeUploads();
+    impl_->clearColor = scene.clearColor;
+    impl_->clearDepth = scene.clearDepth;
+    auto bufferOf = [](GLenum target, const void* data, std::size_t bytes) -> GLuint {
+        if (bytes == 0) return 0;
+        GLuint buffer = 0;
+        glGenBuffers(1, &buffer);
+        glBindBuffer(target, buffer);
+        glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+        glBindBuffer(target, 0);
+        return buffer;
+    };
+    for (const ReferenceDraw& draw : scene.draws) {
+        UploadedDraw up;
+        up.state = draw.state;
+        up.positions = bufferOf(GL_ARRAY_BUFFER, draw.vertices.positions.data(),
+                                draw.vertices.positions.size_bytes());
+        up.normals = bufferOf(GL_ARRAY_BUFFER, draw.vertices.normals.data(),
+                              draw.vertices.normals.size_bytes());
+        up.colors = bufferOf(GL_ARRAY_BUFFER, draw.vertices.colors.data(),
+                             draw.vertices.colors.size_bytes());
+        up.indices =
+            bufferOf(GL_ELEMENT_ARRAY_BUFFER, draw.indices.data(), draw.indices.size_bytes());
+        up.indexCount = static_cast<GLsizei>(draw.indices.size());
+        impl_->uploaded.push_back(up);
+    }
+}
+
+void MesaContext::renderUploaded() {
+    impl_->makeCurrent(impl_->width, impl_->height);
+    impl_->clear();
+    for (const UploadedDraw& draw : impl_->uploaded) {
+        applyState(draw.state);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glBindBuffer(GL_ARRAY_BUFFER, draw.positions);
+        glVertexPointer(3, GL_FLOAT, 0, nullptr);
+        if (draw.normals) {
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glBindBuffer(GL_ARRAY_BUFFER, draw.normals);
+            glNormalPointer(GL_FLOAT, 0, nullptr);
+        } else {
+            glDisableClientState(GL_NORMAL_ARRAY);
+        }
+        if (draw.colors) {
+            glEnableClientState(GL_COLOR_ARRAY);
+            glBindBuffer(GL_ARRAY_BUFFER, draw.colors);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, nullptr);
+        } else {
+            glDisableClientState(GL_COLOR_ARRAY);
+        }
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, draw.indices);
+        glDrawElements(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glFinish();
+}
+
+void MesaContext::readBack(Framebuffer& fb) {
+    Impl& impl = *impl_;
+    impl.makeCurrent(impl.width, impl.height);
+    glFinish();
+    fb.width = impl.width;
+    fb.height = impl.height;
+    fb.color = impl.color;
+    fb.depth.assign(impl.color.size(), 0.0f);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, impl.width, impl.height, GL_DEPTH_COMPONENT, GL_FLOAT, fb.depth.data());
+}
+
+Framebuffer renderWithMesa(const ReferenceScene& scene) {
+    static MesaContext context;
+    Framebuffer fb;
+    context.render(scene, fb);
+    return fb;
+}
+
+} // namespace facet::test

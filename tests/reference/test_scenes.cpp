@@ -1,0 +1,278 @@
+#include "tests/reference/test_scenes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
+#include <stdexcept>
+
+namespace facet::test {
+
+namespace {
+
+// Stacks (latitude bands) and slices (longitude columns) of a UV sphere. With s stacks and
+// n slices the two pole bands have n triangles each and the others 2n: 2n(s - 1) in all.
+struct SphereGrid {
+    int stacks;
+    int slices;
+};
+
+SphereGrid sphereGridFor(int triangles) {
+    triangles = std::max(triangles, 16);
+    // Slices about twice the stacks keeps the quads near square at the equator.
+    const int stacks = std::max(3, static_cast<int>(std::lround(std::sqrt(triangles / 4.0))));
+    const int slices = std::max(4, static_cast<int>(std::lround(triangles / (2.0 * (stacks - 1)))));
+    return {stacks, slices};
+}
+
+std::uint8_t unorm8(float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+void appendQuad(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+}
+
+} // namespace
+
+Mesh makeSphere(int triangles, float radius, glm::vec3 center) {
+    const SphereGrid grid = sphereGridFor(triangles);
+    const int rowLength = grid.slices + 1;
+    Mesh mesh;
+    const std::size_t vertexCount = static_cast<std::size_t>(grid.stacks + 1) * rowLength;
+    mesh.positions.reserve(vertexCount);
+    mesh.normals.reserve(vertexCount);
+    const double pi = std::numbers::pi;
+    for (int i = 0; i <= grid.stacks; ++i) {
+        // theta runs from the north pole (+y) to the south pole; the poles are exact.
+        const double theta = pi * i / grid.stacks;
+        const double sinTheta = (i == 0 || i == grid.stacks) ? 0.0 : std::sin(theta);
+        const double cosTheta = (i == 0) ? 1.0 : (i == grid.stacks ? -1.0 : std::cos(theta));
+        for (int j = 0; j <= grid.slices; ++j) {
+            // The seam column j = slices repeats j = 0 exactly.
+            const double phi = 2.0 * pi * (j == grid.slices ? 0 : j) / grid.slices;
+            const glm::dvec3 n(sinTheta * std::sin(phi), cosTheta, sinTheta * std::cos(phi));
+            const glm::vec3 unit(glm::normalize(n));
+            mesh.normals.push_back(unit);
+            mesh.positions.push_back(center + radius * unit);
+        }
+    }
+    mesh.indices.reserve(static_cast<std::size_t>(2) * grid.slices * (grid.stacks - 1) * 3);
+    auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * rowLength + j); };
+    for (int i = 0; i < grid.stacks; ++i)
+        for (int j = 0; j < grid.slices; ++j) {
+            // Seen from outside, (i, j) is top-left and (i + 1, j) bottom-left, so (a, b, c) and
+            // (a, c, d) are counter-clockwise. At a pole one of the two collapses: skip it.
+            const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1),
+                                d = at(i, j + 1);
+            if (i != grid.stacks - 1) mesh.indices.insert(mesh.indices.end(), {a, b, c});
+            if (i != 0) mesh.indices.insert(mesh.indices.end(), {a, c, d});
+        }
+    return mesh;
+}
+
+Mesh makeColoredSphere(int triangles, float radius, glm::vec3 center) {
+    Mesh mesh = makeSphere(triangles, radius, center);
+    mesh.colors.reserve(mesh.normals.size());
+    for (const glm::vec3& n : mesh.normals)
+        mesh.colors.push_back(
+            {unorm8(0.5f + 0.5f * n.x), unorm8(0.5f + 0.5f * n.y), unorm8(0.5f + 0.5f * n.z), 255});
+    return mesh;
+}
+
+Mesh makeBox(glm::vec3 lo, glm::vec3 hi) {
+    Mesh mesh;
+    // Each face: normal, then its four corners counter-clockwise seen from outside.
+    struct Face {
+        glm::vec3 normal;
+        glm::vec3 corners[4];
+    };
+    const Face faces[6] = {
+        {{1, 0, 0},
+         {{hi.x, lo.y, hi.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}}},
+        {{-1, 0, 0},
+         {{lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}}},
+        {{0, 1, 0},
+         {{lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}}},
+        {{0, -1, 0},
+         {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}}},
+        {{0, 0, 1},
+         {{lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}}},
+        {{0, 0, -1},
+         {{hi.x, lo.y, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}}},
+    };
+    for (const Face& face : faces) {
+        const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+        for (const glm::vec3& corner : face.corners) {
+            mesh.positions.push_back(corner);
+            mesh.normals.push_back(face.normal);
+        }
+        appendQuad(mesh, base, base + 1, base + 2, base + 3);
+    }
+    return mesh;
+}
+
+Mesh makeGrid(int cells, float halfSize) {
+    Mesh mesh;
+    const int rowLength = cells + 1;
+    for (int i = 0; i <= cells; ++i)
+        for (int j = 0; j <= cells; ++j) {
+            const float x = -halfSize + 2.0f * halfSize * j / cells;
+            const float y = -halfSize + 2.0f * halfSize * i / cells;
+            mesh.positions.push_back({x, y, 0.0f});
+            mesh.normals.push_back({0.0f, 0.0f, 1.0f});
+        }
+    auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * rowLength + j); };
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j)
+            appendQuad(mesh, at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
+    return mesh;
+}
+
+Mesh makeScreenQuads(int layers) {
+    Mesh mesh;
+    const float extent = 1.02f;
+    for (int layer = 0; layer < layers; ++layer) {
+        const float z = layers == 1 ? 0.0f : 0.9f - 1.8f * static_cast<float>(layer) / (layers - 1);
+        const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+        mesh.positions.push_back({-extent, -extent, z});
+        mesh.positions.push_back({extent, -extent, z});
+        mesh.positions.push_back({extent, extent, z});
+        mesh.positions.push_back({-extent, extent, z});
+        // Two colours a quad, varying with the layer, so the interpolators do real work.
+        const auto shade = static_cast<std::uint8_t>(40 + (layer * 23) % 200);
+        const glm::u8vec4 warm{shade, 80, static_cast<std::uint8_t>(255 - shade), 255};
+        const glm::u8vec4 cool{static_cast<std::uint8_t>(255 - shade), shade, 160, 255};
+        mesh.colors.insert(mesh.colors.end(), {warm, cool, warm, cool});
+        appendQuad(mesh, base, base + 1, base + 2, base + 3);
+    }
+    return mesh;
+}
+
+std::uint64_t ReferenceScene::triangleCount() const {
+    std::uint64_t total = 0;
+    for (const ReferenceDraw& draw : draws) total += draw.indices.size() / 3;
+    return total;
+}
+
+ReferenceDraw drawOf(const Mesh& mesh, const PipelineState& state) {
+    return {state, mesh.arrays(), mesh.indices};
+}
+
+PipelineState makeLookAtState(int width, int height, glm::vec3 eye, glm::vec3 target, glm::vec3 up,
+                              float fovyDegrees, float zNear, float zFar) {
+    PipelineState state;
+    state.viewport = {0, 0, width, height, 0.0f, 1.0f};
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    state.projection = glm::perspective(glm::radians(fovyDegrees), aspect, zNear, zFar);
+    state.modelview = glm::lookAt(eye, target, up);
+    state.lighting = true;
+    state.normalize = true;
+    state.lights[0] = defaultLight(0);
+    state.lights[0].enabled = true; // eye-space (0, 0, 1, 0): the headlight
+    state.frontMaterial = materialPreset("brass");
+    state.backMaterial = state.frontMaterial;
+    state.depthTest = true;
+    state.depthFunc = CompareFunc::Less;
+    state.shadeModel = ShadeModel::Smooth;
+    state.cull = CullMode::None;
+    return state;
+}
+
+PipelineState makeStandardState(int width, int height, glm::vec3 center, float radius) {
+    const float fovy = 30.0f;
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    // The narrower of the two fields of view decides the distance at which the sphere fits.
+    const float halfVertical = glm::radians(fovy) / 2.0f;
+    const float halfHorizontal = std::atan(std::tan(halfVertical) * aspect);
+    const float halfAngle = std::min(halfVertical, halfHorizontal);
+    const float distance = 1.1f * radius / std::sin(halfAngle);
+    return makeLookAtState(width, height, center + glm::vec3(0.0f, 0.0f, distance), center,
+                           {0.0f, 1.0f, 0.0f}, fovy, distance - 1.5f * radius,
+                           distance + 1.5f * radius);
+}
+
+Material materialPreset(const std::string& name) {
+    // Values copied from shared/docs/MATERIALS.tsv; GL shininess = preset * 128.
+    struct Preset {
+        const char* name;
+        glm::vec3 ambient, diffuse, specular;
+        float shininess;
+    };
+    static const Preset presets[] = {
+        {"emerald",
+         {0.0215f, 0.1745f, 0.0215f},
+         {0.07568f, 0.61424f, 0.07568f},
+         {0.633f, 0.727811f, 0.633f},
+         0.6f},
+        {"jade",
+         {0.135f, 0.2225f, 0.1575f},
+         {0.54f, 0.89f, 0.63f},
+         {0.316228f, 0.316228f, 0.316228f},
+         0.1f},
+        {"pearl",
+         {0.25f, 0.20725f, 0.20725f},
+         {1.0f, 0.829f, 0.829f},
+         {0.296648f, 0.296648f, 0.296648f},
+         0.088f},
+        {"ruby",
+         {0.1745f, 0.01175f, 0.01175f},
+         {0.61424f, 0.04136f, 0.04136f},
+         {0.727811f, 0.626959f, 0.626959f},
+         0.6f},
+        {"brass",
+         {0.329412f, 0.223529f, 0.027451f},
+         {0.780392f, 0.568627f, 0.113725f},
+         {0.992157f, 0.941176f, 0.807843f},
+         0.21794872f},
+        {"chrome",
+         {0.25f, 0.25f, 0.25f},
+         {0.4f, 0.4f, 0.4f},
+         {0.774597f, 0.774597f, 0.774597f},
+         0.6f},
+        {"copper",
+         {0.19125f, 0.0735f, 0.0225f},
+         {0.7038f, 0.27048f, 0.0828f},
+         {0.256777f, 0.137622f, 0.086014f},
+         0.1f},
+        {"gold",
+         {0.24725f, 0.1995f, 0.0745f},
+         {0.75164f, 0.60648f, 0.22648f},
+         {0.628281f, 0.555802f, 0.366065f},
+         0.4f},
+        {"silver",
+         {0.19225f, 0.19225f, 0.19225f},
+         {0.50754f, 0.50754f, 0.50754f},
+         {0.508273f, 0.508273f, 0.508273f},
+         0.4f},
+        {"cyan-plastic",
+         {0.0f, 0.1f, 0.06f},
+         {0.0f, 0.50980392f, 0.50980392f},
+         {0.50196078f, 0.50196078f, 0.50196078f},
+         0.25f},
+        {"red-plastic", {0.0f, 0.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, {0.7f, 0.6f, 0.6f}, 0.25f},
+        {"white-plastic", {0.0f, 0.0f, 0.0f}, {0.55f, 0.55f, 0.55f}, {0.7f, 0.7f, 0.7f}, 0.25f},
+        {"red-rubber", {0.05f, 0.0f, 0.0f}, {0.5f, 0.4f, 0.4f}, {0.7f, 0.04f, 0.04f}, 0.078125f},
+    };
+    for (const Preset& preset : presets)
+        if (name == preset.name) {
+            Material material;
+            material.ambient = glm::vec4(preset.ambient, 1.0f);
+            material.diffuse = glm::vec4(preset.diffuse, 1.0f);
+            material.specular = glm::vec4(preset.specular, 1.0f);
+            material.emission = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+            material.shininess = preset.shininess * 128.0f;
+            return material;
+        }
+    throw std::invalid_argument("unknown material preset: " + name);
+}
+
+void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& scene) {
+    if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
+    renderer.clear(fb, kClearColor | kClearDepth, scene.clearColor, scene.clearDepth);
+    for (const ReferenceDraw& draw : scene.draws)
+        renderer.drawTriangles(fb, draw.state, draw.vertices, draw.indices);
+    renderer.finish();
+}
+
+} // namespace facet::test
