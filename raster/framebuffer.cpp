@@ -13,18 +13,6 @@ void Framebuffer::resize(int w, int h) {
     depth.resize(n);
 }
 
-std::uint8_t quantizeUnorm8(float c) {
-    // 2.14.9: c in [0,1] maps to round(c * (2^8 - 1)). NaN maps to 0.
-    if (!(c > 0.0f)) return 0;
-    if (c >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
-}
-
-std::uint32_t packRgba8(glm::vec4 c) {
-    return std::uint32_t(quantizeUnorm8(c.r)) | (std::uint32_t(quantizeUnorm8(c.g)) << 8) |
-           (std::uint32_t(quantizeUnorm8(c.b)) << 16) | (std::uint32_t(quantizeUnorm8(c.a)) << 24);
-}
-
 glm::u8vec4 unpackRgba8(std::uint32_t p) {
     return {std::uint8_t(p & 0xff), std::uint8_t((p >> 8) & 0xff), std::uint8_t((p >> 16) & 0xff),
             std::uint8_t(p >> 24)};

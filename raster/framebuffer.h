@@ -26,9 +26,16 @@ struct Framebuffer {
     float depthAt(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
 };
 
-// GL's colour quantisation (2.14.9): round(c * 255) after clamping to [0, 1].
-std::uint8_t quantizeUnorm8(float c);
-std::uint32_t packRgba8(glm::vec4 c);
+// GL's colour quantisation (2.14.9): round(c * 255) after clamping to [0, 1]; NaN gives 0.
+inline std::uint8_t quantizeUnorm8(float c) {
+    if (!(c > 0.0f)) return 0;
+    if (c >= 1.0f) return 255;
+    return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+}
+inline std::uint32_t packRgba8(glm::vec4 c) {
+    return std::uint32_t(quantizeUnorm8(c.r)) | (std::uint32_t(quantizeUnorm8(c.g)) << 8) |
+           (std::uint32_t(quantizeUnorm8(c.b)) << 16) | (std::uint32_t(quantizeUnorm8(c.a)) << 24);
+}
 glm::u8vec4 unpackRgba8(std::uint32_t p);
 
 // Rows top to bottom, 4 bytes per pixel: what stb_image_write and the SDL texture want.

@@ -16,6 +16,7 @@
 #include "raster/triangle_raster.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -77,6 +78,10 @@ inline glm::vec3 transform(const glm::mat3& m, glm::vec3 n) {
     return m[0] * n.x + m[1] * n.y + m[2] * n.z;
 }
 
+double nowMilliseconds() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 std::int32_t snap(float windowCoordinate) {
     // One rounding function for every vertex: round to nearest on the 1/256 grid.
     return static_cast<std::int32_t>(std::lrint(windowCoordinate * float(kSubpixelOne)));
@@ -96,8 +101,10 @@ struct Renderer::Impl {
     std::vector<RenderStats> rangeStats;              // [range]
     std::vector<std::vector<ShadedVertex>> vertexBuffers; // one per draw of the frame, reused
     std::vector<std::uint16_t> outcodes;              // of the current draw
+    std::vector<glm::ivec2> windowXY;                 // of the current draw: what binning reads
     std::vector<DrawRecord> draws;
     RenderStats last;
+    RenderStats pending; // timings of the draws not yet flushed
 
     int tileCount() const { return tilesX * tilesY; }
     void bindTarget(Framebuffer& fb);
@@ -231,6 +238,7 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
         for (int k = 0; k < count; ++k) {
             ShadedVertex& sv = out[i + k];
             outcodes[i + k] = static_cast<std::uint16_t>(code[k]);
+            windowXY[i + k] = {wx[k], wy[k]};
             sv.x = wx[k];
             sv.y = wy[k];
             sv.z = wz[k];
@@ -276,17 +284,20 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
                               const std::vector<ShadedVertex>& shaded, std::span<const std::uint32_t> indices,
                               std::size_t triBegin, std::size_t triEnd, std::uint32_t drawIndex,
                               const PixelRect& scissor) {
-    RenderStats& stats = rangeStats[range];
+    // Counted locally and added once at the end: the ranges' counters share cache lines.
+    RenderStats stats;
     std::vector<ShadedVertex>& extraVertices = extra[range];
     std::vector<BinEntry>* rangeBins = bins.data() + static_cast<std::size_t>(range) * tileCount();
     const bool ccwFront = state.frontFace == FrontFace::CCW;
     const CullMode cull = state.cull;
     const bool flat = state.shadeModel == ShadeModel::Flat;
     const int half = kSubpixelOne / 2;
+    const glm::ivec2* xy = windowXY.data();
+    auto xyOf = [](const ShadedVertex& v) { return glm::ivec2(v.x, v.y); };
 
     // Cull, orient counter-clockwise and bin one triangle whose vertices are a, b, c.
-    auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, const ShadedVertex& a,
-                    const ShadedVertex& b, const ShadedVertex& c, int provoking) {
+    auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, glm::ivec2 a, glm::ivec2 b, glm::ivec2 c,
+                    int provoking) {
         const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                                    (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
         if (area2 == 0) {
@@ -304,7 +315,9 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
         const int px1 = std::min(scissor.x1 - 1, (maxX - half) >> kSubpixelBits);
         const int py0 = std::max(scissor.y0, (minY - half + kSubpixelOne - 1) >> kSubpixelBits);
         const int py1 = std::min(scissor.y1 - 1, (maxY - half) >> kSubpixelBits);
-        if (px0 > px1 || py0 > py1) {
+        if (px0 > px1 || py0 > py1 ||
+            ((px1 - px0 + 1) * (py1 - py0 + 1) <= 4 &&
+             !coversPixelCentre(a, area2 > 0 ? b : c, area2 > 0 ? c : b, px0, px1, py0, py1))) {
             ++stats.trianglesCulled; // covers no pixel centre
             return;
         }
@@ -329,7 +342,7 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
         ++stats.trianglesSubmitted;
         const std::uint16_t c0 = outcodes[i0], c1 = outcodes[i1], c2 = outcodes[i2];
         if ((c0 | c1 | c2) == 0) {
-            emit(i0, i1, i2, shaded[i0], shaded[i1], shaded[i2], 2);
+            emit(i0, i1, i2, xy[i0], xy[i1], xy[i2], 2);
             continue;
         }
         if (c0 & c1 & c2) {
@@ -360,8 +373,13 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
         for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
         for (int k = 1; k + 1 < n; ++k)
             emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit, (base + k + 1) | kExtraVertexBit,
-                 extraVertices[base], extraVertices[base + k], extraVertices[base + k + 1], 2);
+                 xyOf(extraVertices[base]), xyOf(extraVertices[base + k]), xyOf(extraVertices[base + k + 1]), 2);
     }
+    RenderStats& total = rangeStats[range];
+    total.trianglesSubmitted += stats.trianglesSubmitted;
+    total.trianglesCulled += stats.trianglesCulled;
+    total.trianglesClipped += stats.trianglesClipped;
+    total.trianglesBinned += stats.trianglesBinned;
 }
 
 void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& va,
@@ -421,7 +439,9 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
     std::vector<ShadedVertex>& shaded = im.vertexBuffers[drawIndex];
     if (shaded.size() < vertexCount) shaded.resize(vertexCount);
     if (im.outcodes.size() < vertexCount) im.outcodes.resize(vertexCount);
+    if (im.windowXY.size() < vertexCount) im.windowXY.resize(vertexCount);
 
+    const double t0 = nowMilliseconds();
     // 1. Vertex stage.
     const int vertexTasks = static_cast<int>((vertexCount + kVerticesPerTask - 1) / kVerticesPerTask);
     im.pool.run(vertexTasks, [&](int task) {
@@ -429,6 +449,8 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
         im.shadeVertices(vs, va, shaded, begin, std::min(vertexCount, begin + kVerticesPerTask));
     });
 
+    const double t1 = nowMilliseconds();
+    im.pending.vertexMilliseconds += t1 - t0;
     // 2. Primitive assembly, clipping, culling, binning: contiguous ranges in submission order.
     const int ranges = static_cast<int>(std::clamp<std::size_t>(triangleCount / kMinTrianglesPerRange, 1,
                                                                  static_cast<std::size_t>(im.rangeCount)));
@@ -438,6 +460,7 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
         im.binRange(range, vs, va, state, shaded, indices, begin, end, drawIndex, scissor);
     });
 
+    im.pending.binningMilliseconds += nowMilliseconds() - t1;
     DrawRecord rec;
     rec.fragment.depthTest = state.depthTest;
     rec.fragment.depthFunc = state.depthFunc;
@@ -496,8 +519,11 @@ void Renderer::Impl::rasterizeTile(int tile) {
 
 void Renderer::Impl::flush() {
     if (draws.empty()) return;
+    const double t0 = nowMilliseconds();
     pool.run(tileCount(), [&](int tile) { rasterizeTile(tile); });
-    last = {};
+    last = pending;
+    pending = {};
+    last.rasterMilliseconds = nowMilliseconds() - t0;
     for (auto& s : rangeStats) {
         last.trianglesSubmitted += s.trianglesSubmitted;
         last.trianglesCulled += s.trianglesCulled;

@@ -41,6 +41,10 @@ struct RenderStats {
     std::uint64_t trianglesCulled = 0;  // by face culling or zero area
     std::uint64_t trianglesClipped = 0; // went through the polygon clipper
     std::uint64_t trianglesBinned = 0;  // reached the rasteriser (after clipping)
+    // Wall time of the three stages, for profiling (the image never depends on them).
+    double vertexMilliseconds = 0;
+    double binningMilliseconds = 0;
+    double rasterMilliseconds = 0;
 };
 
 class Renderer {

@@ -15,21 +15,23 @@ namespace {
 // E(p) = (b - a) x (p - a) = A * p.x + B * p.y + C, positive to the left, i.e. inside a
 // counter-clockwise triangle.
 struct Edge {
-    std::int64_t a, b, c;
+    std::int64_t a, b, c; // c includes the fill-rule bias
+    bool topLeft;
 };
 
-Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) {
+Edge makeEdge(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
     Edge e;
-    e.a = std::int64_t(va.y) - vb.y;
-    e.b = std::int64_t(vb.x) - va.x;
-    e.c = -(e.a * va.x + e.b * va.y);
+    e.a = std::int64_t(ay) - by;
+    e.b = std::int64_t(bx) - ax;
+    e.c = -(e.a * ax + e.b * ay);
     // Top-left rule in GL window coordinates (y up): for a counter-clockwise triangle a "left"
     // edge runs downwards (a > 0) and a "top" edge is horizontal running in -x (a == 0, b < 0).
     // Pixel centres exactly on other edges are not ours: E - 1 >= 0 makes the test strict.
-    bool topLeft = e.a > 0 || (e.a == 0 && e.b < 0);
-    if (!topLeft) e.c -= 1;
+    e.topLeft = e.a > 0 || (e.a == 0 && e.b < 0);
+    if (!e.topLeft) e.c -= 1;
     return e;
 }
+Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) { return makeEdge(va.x, va.y, vb.x, vb.y); }
 
 struct Plane {
     float a0, ax, ay; // value at vertex 0, gradient per pixel
@@ -414,7 +416,83 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     }
 }
 
+// A micro triangle's pixels, interpolated from the exact integer edge values (RASTERIZER.md
+// rule 7): barycentrics b_i = E_i / (2 * area), perspective-corrected with 1/w (3.5.1, eq. 3.9),
+// so no plane equations are set up for a triangle that writes one or two pixels.
+void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
+                    const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors, const Edge& e0,
+                    const Edge& e1, const Edge& e2, int px0, int px1, int py0, int py1) {
+    const int half = kSubpixelOne / 2;
+    // The biased edge decides coverage; the unbiased value (c + bias) gives the weight.
+    const std::int64_t bias1 = e1.topLeft ? 0 : 1, bias2 = e2.topLeft ? 0 : 1;
+    float invArea = 0;
+    bool haveArea = false;
+    bool haveColor = false, uniform = false;
+    std::uint32_t flat = 0;
+    for (int py = py0; py <= py1; ++py) {
+        const std::int64_t cy = std::int64_t(py) * kSubpixelOne + half;
+        const std::size_t row = std::size_t(py) * target.stride;
+        for (int px = px0; px <= px1; ++px) {
+            const std::int64_t cx = std::int64_t(px) * kSubpixelOne + half;
+            const std::int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
+            const std::int64_t w1 = e1.a * cx + e1.b * cy + e1.c;
+            const std::int64_t w2 = e2.a * cx + e2.b * cy + e2.c;
+            if ((w0 | w1 | w2) < 0) continue;
+            if (!haveArea) {
+                haveArea = true;
+                const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
+                                           (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+                invArea = 1.0f / float(area2);
+            }
+            const float b1 = float(w1 + bias1) * invArea, b2 = float(w2 + bias2) * invArea;
+            if (fragment.depthTest) {
+                const float z = v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z);
+                float& stored = target.depth[row + px];
+                if (!depthPasses(fragment.depthFunc, z, stored)) continue;
+                if (fragment.depthMask) stored = z;
+            }
+            const glm::vec4 &c0 = *colors.c[0], &c1 = *colors.c[1], &c2 = *colors.c[2];
+            if (!haveColor) {
+                haveColor = true;
+                uniform = colors.flat || (c0 == c1 && c1 == c2);
+                if (uniform) flat = packRgba8(colors.flat ? *colors.c[colors.provoking] : c0);
+            }
+            std::uint32_t out = flat;
+            if (!uniform) {
+                const float iw = v0.invW + b1 * (v1.invW - v0.invW) + b2 * (v2.invW - v0.invW);
+                const float w = 1.0f / iw;
+                const float p1 = b1 * v1.invW * w, p2 = b2 * v2.invW * w;
+                out = packRgba8(c0 + p1 * (c1 - c0) + p2 * (c2 - c0));
+            }
+            target.color[row + px] = out;
+        }
+    }
+}
+
 } // namespace
+
+bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0, int py1) {
+    // A box of at most 4 candidate pixels bounds the vertices to a few pixels: edge values
+    // relative to vertex a stay far below 2^31, so 32-bit arithmetic is exact here.
+    const std::int32_t ox = px0 * kSubpixelOne + kSubpixelOne / 2 - a.x;
+    const std::int32_t oy = py0 * kSubpixelOne + kSubpixelOne / 2 - a.y;
+    const glm::ivec2 rb = b - a, rc = c - a; // vertices relative to a; a is the origin
+    // Edges b->c, c->a, a->b as A x + B y + C with the top-left bias (see makeEdge).
+    const std::int32_t A[3] = {rb.y - rc.y, rc.y, -rb.y};
+    const std::int32_t B[3] = {rc.x - rb.x, -rc.x, rb.x};
+    std::int32_t C[3] = {-(A[0] * rb.x + B[0] * rb.y), 0, 0};
+    for (int k = 0; k < 3; ++k)
+        if (!(A[k] > 0 || (A[k] == 0 && B[k] < 0))) C[k] -= 1;
+    for (int j = 0; j <= py1 - py0; ++j) {
+        const std::int32_t y = oy + j * kSubpixelOne;
+        for (int i = 0; i <= px1 - px0; ++i) {
+            const std::int32_t x = ox + i * kSubpixelOne;
+            if (((A[0] * x + B[0] * y + C[0]) | (A[1] * x + B[1] * y + C[1]) | (A[2] * x + B[2] * y + C[2])) >= 0)
+                return true;
+        }
+    }
+    return false;
+}
 
 void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                        const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
@@ -434,20 +512,12 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const Fr
     const Edge e2 = makeEdge(v0, v1); // weight of v2
     TriangleShading shading(v0, v1, v2, colors);
     const ChunkWalk walk{target, fragment, shading, px0, px1, py0, py1};
-    // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels, tested one by one
-    // with the same exact edge values, without the stamp set-up.
-    if ((px1 - px0 + 1) * (py1 - py0 + 1) <= 4) {
-        for (int py = py0; py <= py1; ++py) {
-            const std::int64_t cy = std::int64_t(py) * kSubpixelOne + half;
-            const float fy = float(py * kSubpixelOne + half - v0.y) * (1.0f / kSubpixelOne);
-            for (int px = px0; px <= px1; ++px) {
-                const std::int64_t cx = std::int64_t(px) * kSubpixelOne + half;
-                if (((e0.a * cx + e0.b * cy + e0.c) | (e1.a * cx + e1.b * cy + e1.c) | (e2.a * cx + e2.b * cy + e2.c)) < 0)
-                    continue;
-                const std::size_t row = std::size_t(py) * target.stride;
-                shadePixel(walk, px, target.color + row, target.depth + row, fy);
-            }
-        }
+    // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
+    // triangle's box (so the choice does not depend on the tile), tested one by one.
+    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits, fullX1 = (maxX - half) >> kSubpixelBits;
+    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits, fullY1 = (maxY - half) >> kSubpixelBits;
+    if ((fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4) {
+        rasterizeMicro(target, fragment, v0, v1, v2, colors, e0, e1, e2, px0, px1, py0, py1);
         return;
     }
     const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;

@@ -45,6 +45,11 @@ struct TriangleColors {
     int provoking;
 };
 
+// True when the counter-clockwise triangle a, b, c (24.8 window coordinates) covers a pixel centre
+// of [px0, px1] x [py0, py1], by the same exact test as rasterizeTriangle(). For the binner's
+// micro triangles (a box of at most 4 pixels), most of which cover none.
+bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0, int py1);
+
 void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                        const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors);
