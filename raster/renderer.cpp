@@ -105,6 +105,11 @@ struct Renderer::Impl {
     std::vector<DrawRecord> draws;
     RenderStats last;
     RenderStats pending; // timings of the draws not yet flushed
+    struct PendingClear {
+        unsigned bits = 0;
+        std::uint32_t color = 0;
+        float depth = 1;
+    } clear;
 
     int tileCount() const { return tilesX * tilesY; }
     void bindTarget(Framebuffer& fb);
@@ -142,19 +147,14 @@ void Renderer::Impl::bindTarget(Framebuffer& fb) {
 }
 
 void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth) {
-    impl_->bindTarget(fb);
-    impl_->flush();
-    const std::uint32_t packed = packRgba8(color);
-    const float d = std::clamp(depth, 0.0f, 1.0f);
-    const int rowsPerTask = 32;
-    const int tasks = (fb.height + rowsPerTask - 1) / rowsPerTask;
-    impl_->pool.run(tasks, [&](int task) {
-        std::size_t begin = static_cast<std::size_t>(task) * rowsPerTask * fb.width;
-        std::size_t end = std::min<std::size_t>(begin + static_cast<std::size_t>(rowsPerTask) * fb.width,
-                                                fb.color.size());
-        if (bits & kClearColor) std::fill(fb.color.begin() + begin, fb.color.begin() + end, packed);
-        if (bits & kClearDepth) std::fill(fb.depth.begin() + begin, fb.depth.begin() + end, d);
-    });
+    // glClear (4.2.3) is deferred into the tiles, like llvmpipe's: each tile clears itself just
+    // before its primitives, while it is in cache, instead of one pass over the whole buffer.
+    Impl& im = *impl_;
+    im.bindTarget(fb);
+    if (!im.draws.empty() || im.clear.bits != 0) im.flush(); // keep the order of clears and draws
+    im.clear.bits = bits & (kClearColor | kClearDepth);
+    im.clear.color = packRgba8(color);
+    im.clear.depth = std::clamp(depth, 0.0f, 1.0f);
 }
 
 void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
@@ -477,6 +477,14 @@ void Renderer::Impl::rasterizeTile(int tile) {
     const PixelRect tileRect{tx * kTileSize, ty * kTileSize, std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
     const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
+    if (clear.bits)
+        for (int y = tileRect.y0; y < tileRect.y1; ++y) {
+            const std::size_t row = static_cast<std::size_t>(y) * target->width;
+            if (clear.bits & kClearColor)
+                std::fill(tt.color + row + tileRect.x0, tt.color + row + tileRect.x1, clear.color);
+            if (clear.bits & kClearDepth)
+                std::fill(tt.depth + row + tileRect.x0, tt.depth + row + tileRect.x1, clear.depth);
+        }
 
     // Merge the ranges' bins of this tile by (draw index, range): submission order.
     std::size_t cursor[64] = {};
@@ -518,7 +526,7 @@ void Renderer::Impl::rasterizeTile(int tile) {
 }
 
 void Renderer::Impl::flush() {
-    if (draws.empty()) return;
+    if (draws.empty() && clear.bits == 0) return;
     const double t0 = nowMilliseconds();
     pool.run(tileCount(), [&](int tile) { rasterizeTile(tile); });
     last = pending;
@@ -534,6 +542,7 @@ void Renderer::Impl::flush() {
     for (auto& b : bins) b.clear();
     for (auto& e : extra) e.clear();
     draws.clear();
+    clear.bits = 0;
 }
 
 void Renderer::finish() { impl_->flush(); }

@@ -3,8 +3,10 @@
 // Contract
 // - drawTriangles() runs the vertex stage (transform, per-vertex lighting, clipping, setup)
 //   at once, in parallel, and bins the result into 64x64 screen tiles in submission order; it
-//   reads the caller's arrays only during the call. Pixels reach the Framebuffer at finish(),
-//   at the next clear(), or when a draw targets another Framebuffer.
+//   reads the caller's arrays only during the call. clear() is deferred too (each tile clears
+//   itself just before its primitives). Pixels reach the Framebuffer at finish(), at the next
+//   clear() after a draw, or when a draw targets another Framebuffer; do not resize a
+//   Framebuffer between a call and finish().
 // - The image is a pure function of the calls: bit-identical for every thread count (tiles
 //   have one owner; within a tile primitives run in submission order).
 // - Rasterisation (3.5): vertices snapped to 1/256 pixel, pixel centres at +0.5, top-left fill
@@ -57,7 +59,8 @@ public:
 
     int threadCount() const;
 
-    // glClear (4.2.3) of the whole framebuffer; bits is a mask of ClearBits.
+    // glClear (4.2.3) of the whole framebuffer; bits is a mask of ClearBits. Takes effect in
+    // order with the draws, by finish() at the latest.
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f);
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.

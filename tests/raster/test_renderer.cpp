@@ -254,3 +254,37 @@ TEST(Renderer, ViewportScissorsGuardBandTriangles) {
 
 } // namespace
 } // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+TEST(Renderer, ClearsTakeEffectInOrderWithDraws) {
+    const int w = 70, h = 70; // more than one tile
+    TriangleSoup nearQuad, farQuad;
+    nearQuad.add({0, 0}, {70, 0}, {70, 70}, 0.5f);
+    nearQuad.add({0, 0}, {70, 70}, {0, 70}, 0.5f);
+    farQuad.add({0, 0}, {70, 0}, {0, 70}, -0.5f);
+    Renderer r(2);
+    Framebuffer fb;
+    fb.resize(w, h);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 1, 1});
+    r.finish(); // a clear alone reaches the framebuffer at finish()
+    EXPECT_EQ(fb.colorAt(69, 69), packRgba8({0, 0, 1, 1}));
+    EXPECT_FLOAT_EQ(fb.depthAt(69, 69), 1.0f);
+
+    PipelineState s = windowState(w, h);
+    s.depthTest = true;
+    PipelineState green = s, red = s;
+    green.currentColor = {0, 1, 0, 1};
+    red.currentColor = {1, 0, 0, 1};
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 1});
+    r.drawTriangles(fb, green, {nearQuad.positions, {}, {}}, nearQuad.indices);
+    r.clear(fb, kClearDepth, {1, 1, 1, 1}); // depth only: the green stays, the far quad now passes
+    r.drawTriangles(fb, red, {farQuad.positions, {}, {}}, farQuad.indices);
+    r.finish();
+    EXPECT_EQ(fb.colorAt(5, 5), packRgba8({1, 0, 0, 1}));   // far quad drawn over after the depth clear
+    EXPECT_EQ(fb.colorAt(65, 65), packRgba8({0, 1, 0, 1})); // outside the far quad: still green
+}
+
+} // namespace
+} // namespace facet::test
