@@ -300,6 +300,11 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
 void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     const int half = kSubpixelOne / 2;
+    TriangleShading& sh = t.shading;
+    // Past the micro path a triangle nearly always writes pixels: build its planes up front, so the
+    // stamps use per-row bases (as walkLarge does) instead of lazy checks.
+    sh.needDepth();
+    sh.needColor();
     const int sx0 = t.px0 & ~(kStampW - 1), sxLast = t.px1 & ~(kStampW - 1);
     const int sy0 = t.py0 & ~(kStampH - 1), syLast = t.py1 & ~(kStampH - 1);
     const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
@@ -326,6 +331,8 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
+        StampRow row{};
+        bool haveRow = false;
         for (int sx = sx0; sx <= t.px1; sx += kStampW) {
             VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
@@ -336,7 +343,14 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             // No early exit after the covered run: a thin sliver can cover centres at both ends of
             // a 2-row strip and none in between.
             if (!anyLane(mask)) continue;
-            shadeStamp<false>(t, sx, sy, mask, nullptr);
+            if (!haveRow) {
+                haveRow = true;
+                row.fy = stampRowFy(sh, sy);
+                row.base[0] = rowBase(sh.pz, row.fy);
+                if (!sh.uniformColor)
+                    for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+            }
+            shadeStamp<true>(t, sx, sy, mask, &row);
         }
     }
 }
@@ -385,10 +399,11 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         }
         if (!any) continue;
         for (int sy = std::max(by, t.py0 & ~(kStampH - 1)); sy < by + kBlock && sy <= t.py1; sy += kStampH) {
-            StampRow row;
+            StampRow row{};
             row.fy = stampRowFy(sh, sy);
             row.base[0] = rowBase(sh.pz, row.fy);
-            for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+            if (!sh.uniformColor)
+                for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
             const VI y = kStampDY + sy;
             const VI yMask = (y >= t.py0) & (y <= t.py1);
             for (int i = 0; i < blockCount; ++i) {
