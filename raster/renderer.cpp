@@ -82,6 +82,23 @@ double nowMilliseconds() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// Eight consecutive glm::vec3 (24 floats) into x, y, z lanes: three loads and shuffles instead
+// of 24 lane inserts.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "vec3 arrays are read as packed floats");
+inline void loadLanes3(const float* src, Lanes3& out) {
+    VF a, b, c;
+    std::memcpy(&a, src, sizeof a);
+    std::memcpy(&b, src + 8, sizeof b);
+    std::memcpy(&c, src + 16, sizeof c);
+    // a = x0 y0 z0 x1 y1 z1 x2 y2 | b = z2 x3 y3 z3 x4 y4 z4 x5 | c = y5 z5 x6 y6 z6 x7 y7 z7
+    const VF xab = __builtin_shufflevector(a, b, 0, 3, 6, 9, 12, 15, 0, 0);
+    const VF yab = __builtin_shufflevector(a, b, 1, 4, 7, 10, 13, 0, 0, 0);
+    const VF zab = __builtin_shufflevector(a, b, 2, 5, 8, 11, 14, 0, 0, 0);
+    out.x = __builtin_shufflevector(xab, c, 0, 1, 2, 3, 4, 5, 10, 13);
+    out.y = __builtin_shufflevector(yab, c, 0, 1, 2, 3, 4, 8, 11, 14);
+    out.z = __builtin_shufflevector(zab, c, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+
 std::int32_t snap(float windowCoordinate) {
     // One rounding function for every vertex: round to nearest on the 1/256 grid.
     return static_cast<std::int32_t>(std::lrint(windowCoordinate * float(kSubpixelOne)));
@@ -170,21 +187,36 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
         const int count = static_cast<int>(std::min<std::size_t>(kLanes, end - i));
         Lanes3 p, n;
         Lanes4 color;
-        for (int k = 0; k < kLanes; ++k) {
-            const std::size_t v = i + std::min(k, count - 1);
-            const glm::vec3 pos = va.positions[v];
-            p.x[k] = pos.x;
-            p.y[k] = pos.y;
-            p.z[k] = pos.z;
-            const glm::vec3 nor = haveNormals ? va.normals[v] : vs.currentNormal;
-            n.x[k] = nor.x;
-            n.y[k] = nor.y;
-            n.z[k] = nor.z;
-            const glm::vec4 c = haveColors ? glm::vec4(va.colors[v]) * (1.0f / 255.0f) : vs.currentColor;
-            color.r[k] = c.r;
-            color.g[k] = c.g;
-            color.b[k] = c.b;
-            color.a[k] = c.a;
+        if (count == kLanes) {
+            loadLanes3(&va.positions[i].x, p);
+            if (haveNormals) loadLanes3(&va.normals[i].x, n);
+        } else {
+            for (int k = 0; k < kLanes; ++k) {
+                const glm::vec3 pos = va.positions[i + std::min(k, count - 1)];
+                p.x[k] = pos.x;
+                p.y[k] = pos.y;
+                p.z[k] = pos.z;
+                if (haveNormals) {
+                    const glm::vec3 nor = va.normals[i + std::min(k, count - 1)];
+                    n.x[k] = nor.x;
+                    n.y[k] = nor.y;
+                    n.z[k] = nor.z;
+                }
+            }
+        }
+        if (!haveNormals) n = {VF{} + vs.currentNormal.x, VF{} + vs.currentNormal.y, VF{} + vs.currentNormal.z};
+        if (haveColors) {
+            for (int k = 0; k < kLanes; ++k) {
+                const glm::u8vec4 c = va.colors[i + std::min(k, count - 1)];
+                color.r[k] = c.r;
+                color.g[k] = c.g;
+                color.b[k] = c.b;
+                color.a[k] = c.a;
+            }
+            const float s = 1.0f / 255.0f;
+            color = {color.r * s, color.g * s, color.b * s, color.a * s};
+        } else {
+            color = {VF{} + vs.currentColor.r, VF{} + vs.currentColor.g, VF{} + vs.currentColor.b, VF{} + vs.currentColor.a};
         }
         // eye = M p, clip = P eye, column by column: the lane form of transform() (2.11).
         const VF ex = M[0].x * p.x + M[1].x * p.y + M[2].x * p.z + M[3].x;
@@ -244,7 +276,7 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
             sv.z = wz[k];
             sv.invW = invW[k];
             sv.front = {front.r[k], front.g[k], front.b[k], front.a[k]};
-            sv.back = {back.r[k], back.g[k], back.b[k], back.a[k]};
+            if (vs.twoSide) sv.back = {back.r[k], back.g[k], back.b[k], back.a[k]}; // read only then
         }
     }
 }

@@ -48,7 +48,29 @@ struct TriangleColors {
 // True when the counter-clockwise triangle a, b, c (24.8 window coordinates) covers a pixel centre
 // of [px0, px1] x [py0, py1], by the same exact test as rasterizeTriangle(). For the binner's
 // micro triangles (a box of at most 4 pixels), most of which cover none.
-bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0, int py1);
+inline bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0, int py1) {
+    // A box of at most 4 candidate pixels bounds the vertices to a few pixels: edge values
+    // relative to vertex a stay far below 2^31, so 32-bit arithmetic is exact here.
+    const std::int32_t ox = px0 * kSubpixelOne + kSubpixelOne / 2 - a.x;
+    const std::int32_t oy = py0 * kSubpixelOne + kSubpixelOne / 2 - a.y;
+    const glm::ivec2 rb = b - a, rc = c - a; // vertices relative to a; a is the origin
+    // Edges b->c, c->a, a->b as A x + B y + C with the top-left bias (see makeEdge).
+    const std::int32_t A[3] = {rb.y - rc.y, rc.y, -rb.y};
+    const std::int32_t B[3] = {rc.x - rb.x, -rc.x, rb.x};
+    std::int32_t C[3] = {-(A[0] * rb.x + B[0] * rb.y), 0, 0};
+    for (int k = 0; k < 3; ++k)
+        if (!(A[k] > 0 || (A[k] == 0 && B[k] < 0))) C[k] -= 1;
+    for (int j = 0; j <= py1 - py0; ++j) {
+        const std::int32_t y = oy + j * kSubpixelOne;
+        for (int i = 0; i <= px1 - px0; ++i) {
+            const std::int32_t x = ox + i * kSubpixelOne;
+            if (((A[0] * x + B[0] * y + C[0]) | (A[1] * x + B[1] * y + C[1]) | (A[2] * x + B[2] * y + C[2])) >= 0)
+                return true;
+        }
+    }
+    return false;
+}
+
 
 void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                        const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,

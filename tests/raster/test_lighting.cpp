@@ -182,3 +182,81 @@ TEST(Lighting, TwoSidedEqualsEachSideAlone) {
 
 } // namespace
 } // namespace facet
+
+namespace facet {
+namespace {
+
+// The 8-lane form the vertex stage runs, against the double-precision reference, for every light
+// kind, colour material and two-sided lighting.
+TEST(Lighting, LanesMatchTheReference) {
+    PipelineState s;
+    s.lights[0].enabled = true;
+    s.lights[1].enabled = true;
+    s.lights[1].diffuse = {0.4f, 0.8f, 0.3f, 1};
+    s.lights[1].specular = {1, 1, 1, 1};
+    s.lights[1].position = {1, 2, 1, 1};
+    s.lights[1].constantAttenuation = 0.5f;
+    s.lights[1].linearAttenuation = 0.2f;
+    s.lights[1].quadraticAttenuation = 0.05f;
+    s.lights[2].enabled = true;
+    s.lights[2].diffuse = {1, 1, 1, 1};
+    s.lights[2].specular = {1, 1, 1, 1};
+    s.lights[2].position = {0, 0, 2, 1};
+    s.lights[2].spotCutoff = 35;
+    s.lights[2].spotExponent = 6;
+    s.frontMaterial = brass();
+    s.backMaterial.diffuse = {0.1f, 0.9f, 0.3f, 0.5f};
+    s.backMaterial.specular = {0.5f, 0.5f, 0.5f, 1};
+    s.backMaterial.shininess = 12;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1, 1);
+    for (bool local : {false, true}) {
+        s.lightModel.localViewer = local;
+        LightingSetup setup = prepareLighting(s);
+        for (int block = 0; block < 300; ++block) {
+            Lanes3 V, n;
+            Lanes4 vc{VF{} + 1, VF{} + 1, VF{} + 1, VF{} + 1};
+            for (int k = 0; k < kLanes; ++k) {
+                glm::vec3 nn = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+                n.x[k] = nn.x, n.y[k] = nn.y, n.z[k] = nn.z;
+                V.x[k] = u(rng) * 2, V.y[k] = u(rng) * 2, V.z[k] = -3 + u(rng);
+            }
+            Lanes4 front, back;
+            litColorsLanes(setup, V, n, vc, true, front, back);
+            for (int k = 0; k < kLanes; ++k) {
+                glm::dvec3 Vk(V.x[k], V.y[k], V.z[k]), nk(n.x[k], n.y[k], n.z[k]);
+                glm::dvec4 f = referenceColor(s, s.frontMaterial, Vk, nk);
+                glm::dvec4 b = referenceColor(s, s.backMaterial, Vk, -nk);
+                ASSERT_NEAR(front.r[k], f.r, 1e-4);
+                ASSERT_NEAR(front.g[k], f.g, 1e-4);
+                ASSERT_NEAR(front.b[k], f.b, 1e-4);
+                ASSERT_NEAR(front.a[k], f.a, 1e-6);
+                ASSERT_NEAR(back.r[k], b.r, 1e-4);
+                ASSERT_NEAR(back.g[k], b.g, 1e-4);
+                ASSERT_NEAR(back.b[k], b.b, 1e-4);
+                ASSERT_NEAR(back.a[k], b.a, 1e-6);
+            }
+        }
+    }
+}
+
+TEST(Lighting, PowLanesIsAccurate) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> ux(0, 1), uy(0, 128);
+    for (int i = 0; i < 20000; ++i) {
+        VF x, y;
+        for (int k = 0; k < kLanes; ++k) x[k] = ux(rng), y[k] = (k % 2) ? uy(rng) : ux(rng) * 3;
+        VF p = powLanes(x, y);
+        for (int k = 0; k < kLanes; ++k) {
+            double want = std::pow(double(x[k]), double(y[k]));
+            ASSERT_NEAR(p[k], want, 1e-7 + want * 4e-6) << x[k] << "^" << y[k];
+        }
+    }
+    VF zero{}, one = zero + 1.0f;
+    EXPECT_EQ(powLanes(zero, zero)[0], 1.0f);
+    EXPECT_EQ(powLanes(zero, one)[0], 0.0f);
+    EXPECT_EQ(powLanes(one, one * 77.0f)[0], 1.0f);
+}
+
+} // namespace
+} // namespace facet
