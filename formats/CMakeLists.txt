@@ -14,6 +14,10 @@ add_library(facet_formats
   vrml2.cpp
   vrml.cpp
   model_file.cpp
+  model_usage.cpp
+  atomic_file.cpp
+  stl_writer.cpp
+  vrml_writer.cpp
 )
 target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
   PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})

@@ -1,13 +1,12 @@
 #include "formats/image_io.h"
 
+#include "formats/atomic_file.h"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
-#include <unistd.h>
+#include <span>
 
 namespace facet {
 
@@ -32,23 +31,7 @@ void writePng(const std::string& path, const Image& image) {
                                 image.width * 4))
         throw std::runtime_error(path + ": PNG encoding failed");
 
-    // Temporary name in the same directory, so the rename is atomic.
-    std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error(path + ": cannot create " + tmp + ": " + std::strerror(errno));
-    bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-    ok = (std::fflush(f) == 0) && ok;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-        int err = errno;
-        std::remove(tmp.c_str());
-        throw std::runtime_error(path + ": write failed: " + std::strerror(err));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        int err = errno;
-        std::remove(tmp.c_str());
-        throw std::runtime_error(path + ": cannot rename " + tmp + ": " + std::strerror(err));
-    }
+    writeFileAtomically(path, std::as_bytes(std::span(png)));
 }
 
 Image readImage(const std::string& path) {

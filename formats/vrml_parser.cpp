@@ -170,6 +170,7 @@ public:
 private:
     // --- tokens ---------------------------------------------------------------------------
     void advance() {
+        consumedEnd_ = cur_.end;
         cur_ = next_;
         // The string contents of cur_ live in the tokenizer's scratch, which next() reuses:
         // keep a copy before scanning on.
@@ -383,9 +384,16 @@ private:
     // --- values ---------------------------------------------------------------------------
     Value parseValue(int depth) {
         enter(depth);
+        Value v = parseValueText(depth);
+        v.end = consumedEnd_;
+        return v;
+    }
+
+    Value parseValueText(int depth) {
         Value v;
         v.line = cur_.line;
         v.column = cur_.column;
+        v.begin = cur_.begin;
         switch (cur_.kind) {
         case TokenKind::LBracket:
             advance();
@@ -514,6 +522,7 @@ private:
     Version version_;
     Token cur_, next_;
     std::string held_;
+    std::size_t consumedEnd_ = 0; // end offset of the last token consumed by advance()
     std::vector<std::map<std::string, std::shared_ptr<Proto>>> protoScopes_;
     std::vector<std::map<std::string, NodePtr>> defScopes_;
     int protoDepth_ = 0;

@@ -40,6 +40,9 @@ struct Value {
     std::vector<NodePtr> nodes;       // node values (NULL is not stored)
     std::string isRef;                // "IS name" inside a PROTO body (replaced on expansion)
     std::uint32_t line = 0, column = 0;
+    // Byte offsets of the value's text in the parsed data: [begin, end), brackets included
+    // (for `facet info`'s count of bytes the display does not need).
+    std::size_t begin = 0, end = 0;
 };
 
 struct Field {

@@ -80,10 +80,17 @@ void Tokenizer::skipSpace() {
 }
 
 Token Tokenizer::next() {
+    Token t = scan();
+    t.end = pos_;
+    return t;
+}
+
+Token Tokenizer::scan() {
     skipSpace();
     Token t;
     t.line = line_;
     t.column = column();
+    t.begin = pos_;
     if (pos_ >= data_.size()) return t;
     const std::size_t start = pos_;
     const auto c = static_cast<unsigned char>(data_[pos_]);

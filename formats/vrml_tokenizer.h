@@ -48,6 +48,9 @@ struct Token {
     bool valid = true;     // Number: parsed completely
     bool isInteger = false; // Number: no '.', no exponent (or hex)
     std::uint32_t line = 1, column = 1;
+    // Byte offsets into the tokenizer's data: first byte (a string's opening quote) and one past
+    // the last (its closing quote). For measuring which bytes of a file a reader uses.
+    std::size_t begin = 0, end = 0;
 };
 
 // "'text'" or "end of file" etc., for "expected X, got Y" messages.
@@ -71,6 +74,7 @@ public:
     std::uint32_t column() const { return std::uint32_t(pos_ - lineStart_ + 1); }
 
 private:
+    Token scan();
     void skipSpace();
     std::string_view data_;
     std::size_t pos_ = 0;

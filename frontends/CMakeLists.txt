@@ -11,7 +11,7 @@ target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLU
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli render_command.cpp)
+add_library(facet_cli render_command.cpp info_command.cpp convert_command.cpp cli.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

@@ -220,6 +220,55 @@ Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const Camer
     return camera;
 }
 
+Camera viewpointCamera(const SceneViewpoint& viewpoint, bool fovIsVertical, const Bounds& bounds,
+                       float aspect) {
+    const glm::mat4& m = viewpoint.cameraToWorld;
+    Camera camera;
+    camera.position = glm::vec3(m * glm::vec4(0, 0, 0, 1));
+    glm::vec3 forward = glm::vec3(m * glm::vec4(0, 0, -1, 0));
+    glm::vec3 up = glm::vec3(m * glm::vec4(0, 1, 0, 0));
+    float forwardLength = glm::length(forward);
+    forward = forwardLength > 0 ? forward / forwardLength : glm::vec3(0, 0, -1);
+    BoundingSphere sphere = boundingSphere(bounds);
+    float depth = glm::dot(sphere.center - camera.position, forward);
+    if (!(depth > 0)) depth = sphere.radius;
+    camera.focalPoint = camera.position + forward * depth;
+    camera.viewUp = perpendicularUp(forward, up, glm::vec3(0, 1, 0));
+    float fov = std::clamp(viewpoint.fieldOfView, 1e-4f, 3.1f);
+    float vertical = fov;
+    if (!fovIsVertical && aspect < 1.0f) vertical = 2.0f * std::atan(std::tan(fov * 0.5f) / aspect);
+    camera.viewAngle = std::clamp(glm::degrees(vertical), 1e-3f, 179.0f);
+    fitClippingRange(camera, sphere);
+    return camera;
+}
+
+Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOverrides& o) {
+    Camera camera = start;
+    BoundingSphere sphere = boundingSphere(bounds);
+    glm::vec3 offset = start.position - start.focalPoint;
+    if (o.position && o.focalPoint) {
+        camera.position = *o.position;
+        camera.focalPoint = *o.focalPoint;
+    } else if (o.focalPoint) {
+        camera.focalPoint = *o.focalPoint;
+        camera.position = *o.focalPoint + offset;
+    } else if (o.position) {
+        camera.position = *o.position;
+        camera.focalPoint = sphere.center;
+    }
+    if (camera.position == camera.focalPoint) camera.focalPoint = camera.position - offset;
+    glm::vec3 viewDir = glm::normalize(camera.focalPoint - camera.position);
+    camera.viewUp = perpendicularUp(viewDir, o.viewUp.value_or(start.viewUp), start.viewUp);
+    if (o.viewAngle) camera.viewAngle = *o.viewAngle;
+    if (o.clippingRange) {
+        camera.nearPlane = o.clippingRange->x;
+        camera.farPlane = o.clippingRange->y;
+    } else {
+        fitClippingRange(camera, sphere);
+    }
+    return camera;
+}
+
 glm::mat4 viewMatrix(const Camera& camera) {
     return glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
 }

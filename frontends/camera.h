@@ -102,6 +102,23 @@ struct CameraOverrides {
 Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const CameraOverrides& o,
                      float aspect);
 
+// A file's viewpoint (VRML97 Viewpoint, VRML 1.0 PerspectiveCamera) as a Camera: the eye at
+// the viewpoint's origin looking down its -Z with its +Y up (VRML97 6.53); the focal point on
+// that axis at the depth of the bounding-sphere centre (the sphere radius in front of the eye
+// when the centre is behind it). VRML97 fieldOfView is the SMALLER of the two view angles
+// (6.53): for aspect >= 1 it is the vertical one, for aspect < 1 the horizontal one, so then
+// viewAngle = 2 atan(tan(fov / 2) / aspect). fovIsVertical (VRML 1.0 heightAngle, "the total
+// vertical angle") takes it as the vertical angle always. Near/far fitted as fitClippingRange().
+Camera viewpointCamera(const SceneViewpoint& viewpoint, bool fovIsVertical, const Bounds& bounds,
+                       float aspect);
+
+// `start` (e.g. a viewpoint camera), then the overrides with resolveCamera()'s rules relative to
+// it: position and focal point together replace both; a focal point alone moves the eye with
+// it; a position alone looks at the box centre (at the centre: along start's direction);
+// view-up replaced as in resolveCamera() when parallel to the view direction; viewAngle when
+// given; near/far from clippingRange or fitted to the sphere from the final camera.
+Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOverrides& o);
+
 glm::mat4 viewMatrix(const Camera& camera);                     // gluLookAt
 glm::mat4 projectionMatrix(const Camera& camera, float aspect); // gluPerspective
 

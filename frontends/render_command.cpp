@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
+#include <span>
 #include <sstream>
 
 namespace facet {
@@ -92,18 +93,22 @@ double median(std::vector<double> v) {
 
 CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     CLI::App* cmd = app.add_subcommand("render", "Render a model to a PNG file, without a GPU");
-    cmd->add_option("model", line.model, "The model file (.stl)")->required();
+    cmd->add_option("model", line.model,
+                    "The model file: STL, VRML 1.0 or VRML97 (.wrl), gzip-compressed or not")
+        ->required();
     cmd->add_option("-o,--output", line.output,
                     "The PNG file to write (required unless --benchmark)");
     cmd->add_option("--resolution", line.resolution, "Image size W,H in pixels")
         ->delimiter(',')
         ->capture_default_str()
         ->check(CLI::Range(1, 16384));
-    cmd->add_option("--background-color", line.backgroundColor,
-                    "Background colour R,G,B, each 0..1")
-        ->delimiter(',')
-        ->capture_default_str()
-        ->check(floatIn(0, 1, false, false));
+    line.backgroundColorOption =
+        cmd->add_option("--background-color", line.backgroundColor,
+                        "Background colour R,G,B, each 0..1 (default: the file's Background "
+                        "skyColor, else this)")
+            ->delimiter(',')
+            ->capture_default_str()
+            ->check(floatIn(0, 1, false, false));
 
     const char* fitted = " (default: fitted to the model's bounding box)";
     line.cameraPositionOption =
@@ -140,12 +145,13 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->capture_default_str()
         ->check(validatorFrom([](const std::string& s) { return parseUpAxis(s).has_value(); },
                               "one of +X, -X, +Y, -Y, +Z, -Z", ""));
-    cmd->add_option("--view", line.view,
-                    "Camera direction: front, back, top, bottom, left, right, iso (see "
-                    "frontends/camera.h for the axes)")
-        ->capture_default_str()
-        ->check(validatorFrom([](const std::string& s) { return parseViewName(s).has_value(); },
-                              "one of front, back, top, bottom, left, right, iso", ""));
+    line.viewOption =
+        cmd->add_option("--view", line.view,
+                        "Camera direction: front, back, top, bottom, left, right, iso (see "
+                        "frontends/camera.h for the axes); given, it replaces the file's viewpoint")
+            ->capture_default_str()
+            ->check(validatorFrom([](const std::string& s) { return parseViewName(s).has_value(); },
+                                  "one of front, back, top, bottom, left, right, iso", ""));
     line.materialOption =
         cmd->add_option("--material", line.material,
                         "Material: " + joined(materialNames(), ", ") +
@@ -175,6 +181,12 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     cmd->add_option("--stl-color", line.stlColor, "STL facet colours: auto, viscam, magics or off")
         ->capture_default_str()
         ->check(oneOf({"auto", "viscam", "magics", "off"}));
+    line.viewpointOption =
+        cmd->add_option("--viewpoint", line.viewpoint,
+                        "The file's viewpoint to start from: N (1-based, in file order) or its "
+                        "description (default: the first; see 'facet info')");
+    cmd->add_flag("--no-inline", line.noInline,
+                  "Do not read Inline / WWWInline files (for untrusted models)");
     cmd->add_option("--threads", line.threads, "Render threads (0: one per hardware thread)")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));
@@ -235,6 +247,11 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
                   : line.cull == "front" ? CullMode::Front
                                          : CullMode::None;
     r.draw.background = glm::vec4(vec(line.backgroundColor), 1.0f);
+    r.backgroundGiven = given(line.backgroundColorOption);
+    r.viewGiven = given(line.viewOption);
+    r.viewAngleGiven = given(line.cameraViewAngleOption);
+    if (given(line.viewpointOption)) r.viewpoint = line.viewpoint;
+    r.allowInline = !line.noInline;
 
     r.stl.creaseAngleDegrees = line.creaseAngle;
     r.stl.colorMode = line.stlColor == "viscam"   ? StlColorMode::VisCam
@@ -246,16 +263,56 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     return r;
 }
 
+Scene loadModel(const std::string& path, const ModelOptions& options) {
+    try {
+        return readModelFile(path, options);
+    } catch (const LoadError& e) {
+        std::string ext = lowercase(std::filesystem::path(path).extension().string());
+        std::error_code ec;
+        if (ext == ".stl" || !std::filesystem::is_regular_file(path, ec)) throw;
+        // Not VRML, not gzip, not STL: say what the file is not rather than an STL parse error.
+        char head[64] = {};
+        std::FILE* f = std::fopen(path.c_str(), "rb");
+        std::size_t n = f ? std::fread(head, 1, sizeof head, f) : 0;
+        if (f) std::fclose(f);
+        if (detectModelFormat(std::as_bytes(std::span(head, n))) != ModelFormat::Stl) throw;
+        throw std::runtime_error(
+            path + ": error: unknown model format" +
+            (ext.empty() ? std::string(" (no file extension)") : " '" + ext + "'") +
+            "; facet reads STL and VRML (1.0, 97) files (as STL: " + e.message() + ")");
+    }
+}
+
 Scene loadModel(const std::string& path, const StlOptions& stl) {
-    std::string ext = lowercase(std::filesystem::path(path).extension().string());
-    if (ext == ".stl") return readStlFile(path, stl);
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw std::runtime_error(path + ": error: no such file");
-    throw std::runtime_error(
-        path + ": error: unknown model format" +
-        (ext.empty() ? std::string(" (no file extension)") : " '" + ext + "'") +
-        "; facet reads .stl files");
+    ModelOptions options;
+    options.stl = stl;
+    return loadModel(path, options);
+}
+
+std::optional<std::size_t> findViewpoint(const Scene& scene, const std::string& which) {
+    bool digits = !which.empty() && std::all_of(which.begin(), which.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+    });
+    if (digits && which.size() < 10) {
+        std::size_t n = std::stoul(which);
+        if (n >= 1 && n <= scene.viewpoints.size()) return n - 1;
+    }
+    for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
+        if (scene.viewpoints[i].description == which) return i;
+    return std::nullopt;
+}
+
+Camera renderCamera(const Scene& scene, const RenderRequest& request,
+                    std::optional<std::size_t> viewpoint, float aspect) {
+    Bounds bounds = sceneBounds(scene);
+    CameraOverrides overrides = request.camera;
+    if (!request.viewAngleGiven && (viewpoint || request.viewpoint)) overrides.viewAngle.reset();
+    if (viewpoint && *viewpoint < scene.viewpoints.size()) {
+        Camera start =
+            viewpointCamera(scene.viewpoints[*viewpoint], scene.format == "vrml1", bounds, aspect);
+        return overrideCamera(start, bounds, overrides);
+    }
+    return resolveCamera(bounds, request.view, request.up, request.camera, aspect);
 }
 
 int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err) {
@@ -263,7 +320,10 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     Scene scene;
     try {
         progress.show("loading " + request.model + " ...", true);
-        scene = loadModel(request.model, request.stl);
+        ModelOptions options;
+        options.stl = request.stl;
+        options.vrml.allowInline = request.allowInline;
+        scene = loadModel(request.model, options);
         progress.clear();
     } catch (const LoadError& e) {
         progress.clear();
@@ -281,9 +341,42 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     if (scene.triangleCount() == 0)
         err << request.model << ": warning: the model has no triangles; the picture is empty\n";
 
+    std::optional<std::size_t> viewpoint;
+    if (request.viewpoint) {
+        viewpoint = findViewpoint(scene, *request.viewpoint);
+        if (!viewpoint) {
+            err << request.model << ": error: --viewpoint " << *request.viewpoint
+                << ": no such viewpoint; the file has " << scene.viewpoints.size();
+            for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
+                err << (i ? ", " : ": ") << i + 1 << " \"" << scene.viewpoints[i].description
+                    << "\"";
+            err << "\n";
+            return 2;
+        }
+    } else if (!request.viewGiven && !scene.viewpoints.empty()) {
+        viewpoint = 0;
+    }
+    if (!scene.lines.empty())
+        err << request.model << ": note: " << scene.lines.size()
+            << " line/point sets not drawn (no line primitive yet)\n";
+
+    DrawSettings draw = request.draw;
+    if (!request.backgroundGiven && scene.background)
+        draw.background = glm::vec4(*scene.background, 1.0f);
+    {
+        PipelineState probe;
+        SceneLighting lighting = applySceneLights(probe, scene, glm::mat4(1.0f));
+        if (lighting.dropped > 0)
+            err << request.model << ": warning: " << lighting.dropped << " lights dropped: GL has "
+                << kMaxLights << " lights\n";
+        if (lighting.dark && scene.triangleCount() > 0)
+            err << request.model
+                << ": note: headlight FALSE and no lights: lit shapes show only their emissive "
+                   "colour (VRML97 4.14.4)\n";
+    }
+
     float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
-    Camera camera =
-        resolveCamera(sceneBounds(scene), request.view, request.up, request.camera, aspect);
+    Camera camera = renderCamera(scene, request, viewpoint, aspect);
 
     Renderer renderer(request.threads);
     Framebuffer fb;
@@ -296,7 +389,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
                 progress.show("frame " + std::to_string(i + 1) + "/" +
                               std::to_string(request.benchmark));
                 auto t0 = std::chrono::steady_clock::now();
-                renderScene(renderer, fb, scene, camera, request.draw);
+                renderScene(renderer, fb, scene, camera, draw);
                 auto t1 = std::chrono::steady_clock::now();
                 ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
             }
@@ -308,7 +401,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
             err << line << "\n";
         } else {
             if (scene.triangleCount() > 1000000) progress.show("rendering ...", true);
-            renderScene(renderer, fb, scene, camera, request.draw);
+            renderScene(renderer, fb, scene, camera, draw);
             progress.clear();
         }
     } catch (const std::exception& e) {

@@ -5,21 +5,31 @@
 //   follow f3d (--resolution, --background-color, --camera-*, --up, ...). After the app parsed,
 //   makeRenderRequest() checks what CLI11 cannot (cross-option rules) and returns the request,
 //   throwing CLI::ValidationError otherwise.
+// - Models: any format formats/model_file.h reads (STL, VRML 1.0, VRML97, gzip), told by
+//   content. A VRML file brings its materials, colours, lights and headlight
+//   (frontends/scene_draw.h), its Background skyColor as the clear colour (unless
+//   --background-color is given) and its first Viewpoint as the camera (frontends/camera.h
+//   viewpointCamera) unless --view is given; --viewpoint N (1-based, file order) or NAME (the
+//   description, or VRML 1.0 DEF name) picks another; the --camera-* options then override
+//   parts of it. --no-inline reads no Inline / WWWInline files (untrusted input). Lines and
+//   points (IndexedLineSet, PointSet) are not drawn yet: a note on stderr says so.
 // - Exit codes: 0 success (and --help), 1 bad input (unreadable or unknown model, the PNG
-//   cannot be written; the message names the file), 2 bad command line.
+//   cannot be written; the message names the file), 2 bad command line (also a --viewpoint
+//   the file does not have, found after loading).
 // - The PNG goes through facet::writePng (temporary file + rename): a failed run leaves an
 //   existing picture untouched. stdout gets "wrote OUT (WxH)"; --benchmark N prints
 //   "frame ms: min A median B max C" on stderr.
 // - Not thread-safe by itself; runRender() uses the Renderer's own worker threads.
 #pragma once
 
-#include "formats/stl.h"
+#include "formats/model_file.h"
 #include "frontends/camera.h"
 #include "frontends/scene_draw.h"
 
 #include <CLI/CLI.hpp>
 #include <array>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +57,12 @@ struct RenderCommandLine {
     std::string stlColor = "auto";
     int threads = 0;
     int benchmark = 0;
+    std::string viewpoint;
+    bool noInline = false;
 
+    CLI::Option* backgroundColorOption = nullptr;
+    CLI::Option* viewOption = nullptr;
+    CLI::Option* viewpointOption = nullptr;
     CLI::Option* cameraPositionOption = nullptr;
     CLI::Option* cameraFocalPointOption = nullptr;
     CLI::Option* cameraViewUpOption = nullptr;
@@ -67,6 +82,11 @@ struct RenderRequest {
     CameraOverrides camera;
     DrawSettings draw;
     StlOptions stl;
+    bool allowInline = true;
+    bool backgroundGiven = false; // --background-color: wins over the file's Background
+    bool viewGiven = false;       // --view: a fitted standard view, not the file's viewpoint
+    bool viewAngleGiven = false;  // --camera-view-angle (camera.viewAngle is always set)
+    std::optional<std::string> viewpoint; // --viewpoint N|NAME
     int threads = 0;
     int benchmark = 0;
 };
@@ -90,8 +110,19 @@ int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::o
 int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
                          std::ostream& err);
 
-// Loads a model by its extension (.stl, any case). Throws LoadError / std::runtime_error
-// with the file named.
+// Loads a model of any format (told by content, formats/model_file.h). A file that is neither
+// VRML nor gzip and does not read as STL, with an extension other than .stl, is reported as
+// "unknown model format '.EXT'". Throws LoadError / std::runtime_error with the file named.
+Scene loadModel(const std::string& path, const ModelOptions& options);
 Scene loadModel(const std::string& path, const StlOptions& stl);
+
+// The viewpoint `which` names: a 1-based number in file order, else a description (or VRML
+// 1.0 DEF name) equal to it; nullopt when there is none.
+std::optional<std::size_t> findViewpoint(const Scene& scene, const std::string& which);
+
+// The camera runRender() uses: the chosen or first viewpoint (see above), else the fitted view,
+// then the overrides. aspect = width / height.
+Camera renderCamera(const Scene& scene, const RenderRequest& request,
+                    std::optional<std::size_t> viewpoint, float aspect);
 
 } // namespace facet

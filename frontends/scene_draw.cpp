@@ -1,5 +1,7 @@
 #include "frontends/scene_draw.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace facet {
@@ -12,6 +14,55 @@ Material toMaterial(const SceneMaterial& m) {
     out.emission = m.emission;
     out.shininess = m.shininess;
     return out;
+}
+
+Light toGlLight(const SceneLight& l, const glm::mat4& view) {
+    Light out;
+    out.enabled = l.on;
+    glm::vec3 c = l.color * l.intensity;
+    out.ambient = glm::vec4(l.color * l.ambientIntensity, 1.0f);
+    out.diffuse = glm::vec4(c, 1.0f);
+    out.specular = glm::vec4(c, 1.0f);
+    if (l.kind == SceneLight::Kind::Directional) {
+        out.position = eyeLightPosition(view, glm::vec4(-l.direction, 0.0f));
+        return out;
+    }
+    out.position = eyeLightPosition(view, glm::vec4(l.position, 1.0f));
+    out.constantAttenuation = l.attenuation.x;
+    out.linearAttenuation = l.attenuation.y;
+    out.quadraticAttenuation = l.attenuation.z;
+    if (out.constantAttenuation == 0 && out.linearAttenuation == 0 && out.quadraticAttenuation == 0)
+        out.constantAttenuation = 1; // VRML97 6.37: 0 0 0 means no attenuation
+    if (l.kind == SceneLight::Kind::Spot) {
+        out.spotDirection = eyeSpotDirection(view, l.direction);
+        float cutoff = std::min(l.cutOffAngle, 1.5707963f);
+        out.spotCutoff = std::max(0.0f, glm::degrees(cutoff));
+        if (l.beamWidth < cutoff && l.beamWidth > 0) {
+            float e = std::log(0.5f) / std::log(std::cos(l.beamWidth));
+            out.spotExponent = std::clamp(e, 0.0f, 128.0f);
+        }
+    }
+    return out;
+}
+
+SceneLighting applySceneLights(PipelineState& state, const Scene& scene, const glm::mat4& view) {
+    SceneLighting result;
+    result.headlight = scene.headlight.value_or(true);
+    int next = 0;
+    state.lights[0].enabled = result.headlight;
+    if (result.headlight) next = 1;
+    for (const SceneLight& l : scene.lights) {
+        if (!l.on) continue;
+        if (next >= kMaxLights) {
+            ++result.dropped;
+            continue;
+        }
+        state.lights[std::size_t(next++)] = toGlLight(l, view);
+        ++result.fileLights;
+    }
+    if (scene.format == "vrml2") state.lightModel.ambient = glm::vec4(0, 0, 0, 1);
+    result.dark = !result.headlight && result.fileLights == 0;
+    return result;
 }
 
 PipelineState viewerPipelineState(const Camera& camera, int width, int height,
@@ -83,6 +134,7 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
                  const DrawSettings& settings) {
     PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
+    applySceneLights(base, scene, base.modelview);
     renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
     drawScene(renderer, fb, scene, base, settings);
     renderer.finish();

@@ -12,7 +12,25 @@
 //   Appearance without Material) draws with lighting off in its diffuse colour. A mesh with
 //   per-vertex colours draws with GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE), so the colours replace
 //   the material's ambient and diffuse (use --stl-color off to ignore STL facet colours).
-// - renderScene() = clear + drawScene + finish.
+// - Scene lights (VRML files): applySceneLights() turns the file's lights into GL lights, in
+//   eye space through the view matrix (the reader already put them in world coordinates, i.e.
+//   in the coordinate system of the node that defines them). VRML97 4.14.4 / 6.29:
+//   * The headlight (GL light 0 as above: white, intensity 1, ambient 0, along the view) is on
+//     unless the file's first NavigationInfo says headlight FALSE.
+//   * The file's lights that are on take the next GL lights (light 1.., or 0.. without a
+//     headlight); more than fit are dropped (counted in SceneLighting::dropped).
+//     ambient = colour * ambientIntensity, diffuse = specular = colour * intensity.
+//     DirectionalLight: position (-direction, 0). PointLight/SpotLight: position (location, 1),
+//     attenuation constant/linear/quadratic as GL's (VRML's max(..., 1) and radius are not
+//     modelled). SpotLight: cutoff = cutOffAngle in degrees, exponent = ln 0.5 / ln cos(
+//     beamWidth) when beamWidth < cutOffAngle (half intensity at the beam edge), else 0.
+//     DirectionalLight scoping (only its own group, VRML97 6.16) is not modelled: every light
+//     lights the whole scene.
+//   * VRML has no global ambient: for VRML scenes the light-model ambient is 0, so light comes
+//     only from the lights (and emissiveColor). A file with no lights and headlight FALSE shows
+//     lit shapes in their emissive colour only (black by default), as VRML97 says;
+//     SceneLighting::dark reports it so the CLI can say so. STL scenes keep GL's 0.2 ambient.
+// - renderScene() = clear + applySceneLights + drawScene + finish.
 // - Not thread-safe (a Renderer is used from one thread); the Scene is only read.
 #pragma once
 
@@ -34,6 +52,20 @@ struct DrawSettings {
 };
 
 Material toMaterial(const SceneMaterial& m);
+
+struct SceneLighting {
+    bool headlight = true;
+    int fileLights = 0; // GL lights taken by the file's lights
+    int dropped = 0;    // the file's lights that are on but found no free GL light
+    bool dark = false;  // no headlight and no light on: only emission shows
+};
+
+// One VRML light as a GL light; `view` is the world -> eye matrix (the light's modelview).
+Light toGlLight(const SceneLight& light, const glm::mat4& view);
+
+// Sets state.lights and state.lightModel.ambient from the scene (see above); state.modelview
+// is not read, `view` is.
+SceneLighting applySceneLights(PipelineState& state, const Scene& scene, const glm::mat4& view);
 
 PipelineState viewerPipelineState(const Camera& camera, int width, int height,
                                   const DrawSettings& settings);

@@ -2,6 +2,9 @@
 facet_add_gtest(test_formats unit
   SOURCES test_stl.cpp test_mesh_build.cpp test_scene.cpp test_image_io.cpp
   LIBS facet_formats)
+facet_add_gtest(test_writers unit
+  SOURCES test_writers.cpp test_model_usage.cpp
+  LIBS facet_formats ZLIB::ZLIB)
 facet_add_corpus_gtest(test_formats_corpus
   SOURCES test_formats_corpus.cpp
   LIBS facet_formats)

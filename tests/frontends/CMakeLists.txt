@@ -2,6 +2,7 @@
 # ctest runs of the real `facet` binary for its exit codes.
 facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
+    test_info_convert.cpp
   LIBS facet_cli)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
@@ -38,6 +39,15 @@ facet_exit_test(unknown_material 2 "plutonium" render ${sample} -o ${FACET_CLI_S
 facet_exit_test(unknown_option 2 "--frobnicate" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --frobnicate)
 facet_exit_test(missing_file 1 "${FACET_CLI_SCRATCH}/missing.stl" render ${FACET_CLI_SCRATCH}/missing.stl -o ${FACET_CLI_SCRATCH}/x.png)
 facet_exit_test(unknown_format 1 "unknown model format" render ${PROJECT_SOURCE_DIR}/CMakeLists.txt -o ${FACET_CLI_SCRATCH}/x.png)
+set(tiny_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml/info_tiny_v2.wrl")
+facet_exit_test(info_help 0 "--json" info --help)
+facet_exit_test(info_tiny 0 "triangles:   4 drawn, 2 unique" info ${tiny_vrml})
+facet_exit_test(info_missing 1 "${FACET_CLI_SCRATCH}/missing.wrl" info ${tiny_vrml} ${FACET_CLI_SCRATCH}/missing.wrl)
+facet_exit_test(convert_help 0 "--format" convert --help)
+facet_exit_test(convert_bad_format 2 "--format" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/x.stl --format obj)
+facet_exit_test(convert_unwritable 1 "${FACET_CLI_SCRATCH}/no_dir/x.stl" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/no_dir/x.stl)
+facet_exit_test(convert_to_stl 0 "wrote ${FACET_CLI_SCRATCH}/tiny.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny.stl)
+facet_exit_test(render_vrml_bad_viewpoint 2 "no such viewpoint" render ${tiny_vrml} -o ${FACET_CLI_SCRATCH}/v.png --resolution 8,6 --viewpoint 7)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
 
 # The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).

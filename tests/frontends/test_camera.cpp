@@ -2,6 +2,7 @@
 #include "frontends/camera.h"
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <vector>
 
@@ -297,6 +298,50 @@ TEST(Camera, ClippingRangeFromInsideTheSphereKeepsNearPositive) {
     glm::vec3 dir = glm::normalize(cam.focalPoint - cam.position);
     float farthest = glm::dot(glm::vec3(0) - cam.position, dir) + std::sqrt(3.0f);
     EXPECT_GE(cam.farPlane, farthest);
+}
+
+TEST(ViewpointCamera, Vrml97FieldOfViewIsTheSmallerAngle) {
+    SceneViewpoint v;
+    v.cameraToWorld = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 10));
+    v.fieldOfView = 0.8f;
+    Bounds b;
+    b.extend(glm::vec3(-1));
+    b.extend(glm::vec3(1));
+    Camera wide = viewpointCamera(v, false, b, 2.0f);
+    EXPECT_EQ(wide.position, glm::vec3(0, 0, 10));
+    EXPECT_EQ(wide.focalPoint, glm::vec3(0, 0, 0));
+    EXPECT_EQ(wide.viewUp, glm::vec3(0, 1, 0));
+    EXPECT_FLOAT_EQ(wide.viewAngle, glm::degrees(0.8f));
+    Camera tall = viewpointCamera(v, false, b, 0.5f);
+    float vertical = 2.0f * std::atan(std::tan(0.4f) / 0.5f);
+    EXPECT_FLOAT_EQ(tall.viewAngle, glm::degrees(vertical));
+    // The horizontal angle of the tall view is the file's angle again.
+    EXPECT_NEAR(2.0f * std::atan(0.5f * std::tan(glm::radians(tall.viewAngle) / 2)), 0.8f, 1e-5f);
+    // VRML 1.0 heightAngle: vertical whatever the aspect.
+    EXPECT_FLOAT_EQ(viewpointCamera(v, true, b, 0.5f).viewAngle, glm::degrees(0.8f));
+}
+
+TEST(ViewpointCamera, OrientationTurnsTheViewAndOverridesApply) {
+    SceneViewpoint v; // at (5, 0, 0) turned +90 degrees about y: looks down -x
+    v.cameraToWorld = glm::translate(glm::mat4(1.0f), glm::vec3(5, 0, 0)) *
+                      glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0));
+    Bounds b;
+    b.extend(glm::vec3(-1));
+    b.extend(glm::vec3(1));
+    Camera c = viewpointCamera(v, false, b, 1.0f);
+    EXPECT_NEAR(c.focalPoint.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(c.focalPoint.z, 0.0f, 1e-5f);
+    EXPECT_GT(c.nearPlane, 0.0f);
+    EXPECT_GT(c.farPlane, 5.0f);
+    CameraOverrides o;
+    o.viewAngle = 20.0f;
+    o.focalPoint = glm::vec3(0, 1, 0);
+    Camera moved = overrideCamera(c, b, o);
+    EXPECT_EQ(moved.viewAngle, 20.0f);
+    EXPECT_EQ(moved.focalPoint, glm::vec3(0, 1, 0));
+    EXPECT_NEAR(glm::length(moved.position - glm::vec3(5, 1, 0)), 0.0f, 1e-5f); // moved along
+    CameraOverrides none;
+    EXPECT_EQ(overrideCamera(c, b, none).position, c.position);
 }
 
 } // namespace

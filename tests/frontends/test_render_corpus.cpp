@@ -1,5 +1,6 @@
 // `facet render` on real STL files of ../shared/corpus (label: corpus): each renders, shows
-// something (not only background), and fills the frame without leaving it.
+// something (not only background), and fills the frame without leaving it. VRML files of the
+// corpus: goldens with the file's own materials, lights, background and first viewpoint.
 #include "formats/image_io.h"
 #include "frontends/render_command.h"
 #include "tests/support/image_compare.h"
@@ -76,6 +77,43 @@ TEST(CorpusRender, EmptyStlRendersBackgroundWithAWarning) {
     Image image = readImage(out);
     EXPECT_EQ(coverage(image, {51, 51, 51}).modelPixels, 0u);
 }
+
+// VRML goldens (160x120, the file's first viewpoint or the fitted front view, its lights,
+// Background and materials). Regenerate with FACET_UPDATE_GOLDEN=1 and look at every one.
+class CorpusVrmlGolden : public ::testing::TestWithParam<const char*> {};
+
+std::string goldenName(std::string file) {
+    for (char& ch : file)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return "frontends_corpus_" + file;
+}
+
+TEST_P(CorpusVrmlGolden, MatchesGolden) {
+    std::string model = std::string(FACET_CORPUS_DIR) + "/" + GetParam();
+    std::string name = goldenName(GetParam());
+    std::string out = test::testOutputPath(name + ".png");
+    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+    std::ostringstream o, e;
+    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "160,120"}, o, e);
+    ASSERT_EQ(code, 0) << e.str();
+    EXPECT_TRUE(test::matchesGolden(readImage(out), name));
+}
+
+INSTANTIATE_TEST_SUITE_P(Vrml, CorpusVrmlGolden,
+                         ::testing::Values("threejs_house_vrml2.wrl",       // viewpoint, sky
+                                           "freewrl_dilbert_hanim_lod.wrl", // PROTO viewpoint
+                                           "freewrl_ses_elevationgrid.wrl", // grid, 3 lights
+                                           "castle_vrml2_reuse_switch.wrl", // DEF in Switch
+                                           "castle_vrml2_proto_nested.wrl", // PROTO colours
+                                           "castle_vrml1_materials.wrl",    // VRML 1.0 mats
+                                           "castle_vrml1_material_per_face_vertex.wrl",
+                                           "castle_vrml1_cones_gzip.wrl.gz"), // gzip, VRML 1.0
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                             std::string n = p.param;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
 
 } // namespace
 } // namespace facet

@@ -3,6 +3,7 @@
 #include "frontends/materials.h"
 #include "frontends/scene_draw.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -154,6 +155,102 @@ TEST(SceneDraw, TwoSidedLightingCullingAndOneSided) {
     settings.cull = CullMode::Front;
     Framebuffer front = render(away, settings);
     EXPECT_EQ(pixel(front, 26, 10), glm::u8vec4(10, 10, 10, 255));
+}
+
+TEST(SceneLights, DirectionalLightIsAGlDirectionInEyeSpace) {
+    SceneLight l;
+    l.direction = {1, 0, 0}; // shining towards +x: GL position is the direction TO the light
+    l.color = {1, 0.5f, 0.25f};
+    l.intensity = 0.5f;
+    l.ambientIntensity = 0.25f;
+    glm::mat4 view = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0));
+    Light g = toGlLight(l, view);
+    EXPECT_TRUE(g.enabled);
+    // view maps world -x to eye +z (rotation by 90 degrees about y: x -> -z).
+    EXPECT_NEAR(g.position.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(g.position.z, 1.0f, 1e-6f);
+    EXPECT_EQ(g.position.w, 0.0f);
+    EXPECT_EQ(g.diffuse, glm::vec4(0.5f, 0.25f, 0.125f, 1));
+    EXPECT_EQ(g.specular, g.diffuse);
+    EXPECT_EQ(g.ambient, glm::vec4(0.25f, 0.125f, 0.0625f, 1));
+    EXPECT_EQ(g.spotCutoff, 180.0f);
+}
+
+TEST(SceneLights, SpotLightCutoffExponentAndAttenuation) {
+    SceneLight l;
+    l.kind = SceneLight::Kind::Spot;
+    l.position = {0, 0, 5};
+    l.direction = {0, 0, -1};
+    l.attenuation = {0, 0, 0}; // VRML97: no attenuation
+    l.beamWidth = 0.5f;
+    l.cutOffAngle = 1.0f;
+    glm::mat4 view = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -10));
+    Light g = toGlLight(l, view);
+    EXPECT_EQ(g.position, glm::vec4(0, 0, -5, 1));
+    EXPECT_EQ(g.spotDirection, glm::vec3(0, 0, -1));
+    EXPECT_FLOAT_EQ(g.spotCutoff, glm::degrees(1.0f));
+    // Half intensity at the beam edge: cos(beamWidth)^e = 0.5.
+    EXPECT_NEAR(std::pow(std::cos(0.5f), g.spotExponent), 0.5f, 1e-5f);
+    EXPECT_EQ(g.constantAttenuation, 1.0f);
+    l.beamWidth = 1.2f; // wider than the cutoff: a uniform cone
+    EXPECT_EQ(toGlLight(l, view).spotExponent, 0.0f);
+    l.kind = SceneLight::Kind::Point;
+    l.attenuation = {1, 0.5f, 0.25f};
+    Light p = toGlLight(l, view);
+    EXPECT_EQ(p.spotCutoff, 180.0f);
+    EXPECT_EQ(p.linearAttenuation, 0.5f);
+    EXPECT_EQ(p.quadraticAttenuation, 0.25f);
+}
+
+TEST(SceneLights, HeadlightFileLightsAndVrmlAmbient) {
+    Scene s;
+    s.format = "vrml2";
+    SceneLight off;
+    off.on = false;
+    s.lights.assign(9, SceneLight{});
+    s.lights.push_back(off);
+    PipelineState state = viewerPipelineState(testCamera(), 40, 20, DrawSettings{});
+    SceneLighting l = applySceneLights(state, s, glm::mat4(1.0f));
+    EXPECT_TRUE(l.headlight);
+    EXPECT_TRUE(state.lights[0].enabled);
+    EXPECT_EQ(state.lights[0].position, glm::vec4(0, 0, 1, 0));
+    EXPECT_EQ(l.fileLights, 7);
+    EXPECT_EQ(l.dropped, 2); // 9 on, 7 slots after the headlight; the one off is not counted
+    EXPECT_EQ(state.lightModel.ambient, glm::vec4(0, 0, 0, 1));
+
+    s.headlight = false;
+    s.lights.resize(1);
+    state = viewerPipelineState(testCamera(), 40, 20, DrawSettings{});
+    l = applySceneLights(state, s, glm::mat4(1.0f));
+    EXPECT_FALSE(l.headlight);
+    EXPECT_EQ(l.fileLights, 1);
+    EXPECT_TRUE(state.lights[0].enabled); // the file's light took slot 0
+    for (int i = 1; i < kMaxLights; ++i) EXPECT_FALSE(state.lights[i].enabled);
+    EXPECT_FALSE(l.dark);
+    s.lights.clear();
+    EXPECT_TRUE(applySceneLights(state, s, glm::mat4(1.0f)).dark);
+
+    Scene stl; // STL: headlight, GL's 0.2 ambient, nothing else
+    state = viewerPipelineState(testCamera(), 40, 20, DrawSettings{});
+    l = applySceneLights(state, stl, glm::mat4(1.0f));
+    EXPECT_EQ(state.lightModel.ambient, glm::vec4(0.2f, 0.2f, 0.2f, 1));
+    EXPECT_EQ(l.fileLights, 0);
+}
+
+TEST(SceneLights, Vrml97SceneIsLitOnlyByItsLights) {
+    Scene s = twoSquares(true);
+    s.format = "vrml2";
+    s.headlight = false;
+    SceneLight l; // towards -z, the squares face +z: n.L = 1
+    l.intensity = 0.8f;
+    s.lights.push_back(l);
+    Framebuffer fb = render(s, DrawSettings{});
+    // No global ambient: diffuse * 0.8 = (0.4, 0.2, 0); GL default 0.8 * 0.8 = 0.64.
+    EXPECT_EQ(pixel(fb, 13, 10), glm::u8vec4(102, 51, 0, 255));
+    EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(163, 163, 163, 255));
+    s.lights[0].on = false; // dark: only emission (none)
+    Framebuffer dark = render(s, DrawSettings{});
+    EXPECT_EQ(pixel(dark, 13, 10), glm::u8vec4(0, 0, 0, 255));
 }
 
 TEST(SceneDraw, BadShapeMeshIndexThrows) {

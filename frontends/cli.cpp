@@ -1,0 +1,38 @@
+#include "frontends/cli.h"
+
+#include "frontends/convert_command.h"
+#include "frontends/info_command.h"
+#include "frontends/render_command.h"
+
+#include <CLI/CLI.hpp>
+
+namespace facet {
+
+int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
+                        std::ostream& err) {
+    CLI::App app{"facet: STL and VRML models on a CPU OpenGL 1.x pipeline", "facet"};
+    app.require_subcommand(1);
+    RenderCommandLine renderLine;
+    CLI::App* render = addRenderCommand(app, renderLine);
+    InfoCommandLine infoLine;
+    CLI::App* info = addInfoCommand(app, infoLine);
+    ConvertCommandLine convertLine;
+    CLI::App* convert = addConvertCommand(app, convertLine);
+
+    RenderRequest renderRequest;
+    ConvertRequest convertRequest;
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
+        app.parse(reversed);
+        if (render->parsed()) renderRequest = makeRenderRequest(renderLine);
+        if (convert->parsed()) convertRequest = makeConvertRequest(convertLine);
+    } catch (const CLI::ParseError& e) {
+        return parseErrorExitCode(app, e, out, err);
+    }
+    if (render->parsed()) return runRender(renderRequest, out, err);
+    if (info->parsed()) return runInfo(infoLine, out, err);
+    if (convert->parsed()) return runConvert(convertRequest, out, err);
+    return 2;
+}
+
+} // namespace facet

@@ -1,0 +1,50 @@
+// frontends/convert_command.h: `facet convert IN OUT`, a model rewritten as STL or VRML97.
+//
+// Contract
+// - IN is any model formats/model_file.h reads. OUT's format: --format stl-binary | stl-ascii
+//   | vrml2, else by OUT's extension (any case): .stl binary STL, .wrl / .vrml VRML97; another
+//   extension without --format is a command-line error. Writers: formats/stl_writer.h
+//   (transforms baked, lines and points left out: a note says how many) and
+//   formats/vrml_writer.h (visual data only). The file is written to a temporary name and
+//   renamed (formats/atomic_file.h), so a failed run leaves an existing OUT untouched.
+// - stdout: "wrote OUT (FORMAT, N triangles)"; the reader's warnings go to stderr.
+// - Exit codes: 0 written, 1 IN unreadable or OUT not writable (the message names the file),
+//   2 bad command line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace facet {
+
+struct ConvertCommandLine {
+    std::string input;
+    std::string output;
+    std::string format; // empty: by extension
+    bool noInline = false;
+    float creaseAngle = 60.0f;
+};
+
+enum class OutputFormat { StlBinary, StlAscii, Vrml2 };
+
+struct ConvertRequest {
+    std::string input, output;
+    OutputFormat format = OutputFormat::StlBinary;
+    bool allowInline = true;
+    float creaseAngle = 60.0f;
+};
+
+CLI::App* addConvertCommand(CLI::App& app, ConvertCommandLine& line);
+
+// "stl-binary" ... ; nullopt for anything else.
+std::optional<OutputFormat> parseOutputFormat(const std::string& name);
+std::string outputFormatName(OutputFormat format);
+
+// Throws CLI::ValidationError when the output format cannot be told.
+ConvertRequest makeConvertRequest(const ConvertCommandLine& line);
+
+int runConvert(const ConvertRequest& request, std::ostream& out, std::ostream& err);
+
+} // namespace facet

@@ -1,0 +1,112 @@
+// Tests of formats/model_usage.h (bytes the display needs) and the parser's value byte ranges
+// (formats/vrml_parser.h Value::begin/end) it is built on.
+#include "formats/model_file.h"
+#include "formats/model_usage.h"
+#include "formats/stl_writer.h"
+#include "formats/vrml_parser.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+namespace facet {
+namespace {
+
+std::span<const std::byte> bytesOf(const std::string& s) {
+    return std::as_bytes(std::span(s.data(), s.size()));
+}
+
+ModelUsage usageOf(const std::string& text) {
+    Scene scene = readModel(bytesOf(text), "u.wrl");
+    return measureModelUsage(bytesOf(text), "u.wrl", ModelOptions{}, scene);
+}
+
+TEST(ParserByteRanges, ValuesKnowWhereTheirTextIs) {
+    std::string text = "#VRML V2.0 utf8\nTransform { translation 1 2 3 children [ Shape { } ] }";
+    std::vector<std::string> warnings;
+    vrml::Parsed p = vrml::parse(text, "r.wrl", warnings);
+    ASSERT_EQ(p.roots.size(), 1u);
+    const vrml::Value* t = p.roots[0]->find("translation");
+    ASSERT_TRUE(t);
+    EXPECT_EQ(text.substr(t->begin, t->end - t->begin), "1 2 3");
+    const vrml::Value* c = p.roots[0]->find("children");
+    ASSERT_TRUE(c);
+    EXPECT_EQ(text.substr(c->begin, c->end - c->begin), "[ Shape { } ]");
+    std::string quoted = "#VRML V2.0 utf8\nWorldInfo { title \"a \\\"b\\\"\" }";
+    vrml::Parsed q = vrml::parse(quoted, "q.wrl", warnings);
+    const vrml::Value* title = q.roots[0]->find("title");
+    EXPECT_EQ(quoted.substr(title->begin, title->end - title->begin), "\"a \\\"b\\\"\"");
+}
+
+TEST(ModelUsage, VrmlCountsUsedFieldValuesOnly) {
+    // Needed: header (15), "1 0 0" (5), "[ 0 0 0, 1 0 0, 0 1 0 ]" (23), "[ 0 1 2 ]" (9).
+    std::string text =
+        "#VRML V2.0 utf8\n"
+        "# comment\n"
+        "WorldInfo { title \"x\" }\n"
+        "Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } }\n"
+        "  geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] }"
+        " coordIndex [ 0 1 2 ] } }\n"
+        "Switch { choice [ Shape { geometry Box { size 5 5 5 } } ] }\n";
+    ModelUsage u = usageOf(text);
+    EXPECT_FALSE(u.gzip);
+    EXPECT_EQ(u.header, "#VRML V2.0 utf8");
+    EXPECT_EQ(u.measuredBytes, text.size());
+    EXPECT_EQ(u.neededBytes, 15u + 5 + 23 + 9);
+    EXPECT_EQ(u.unneededBytes(), text.size() - 52);
+    EXPECT_EQ(u.textures, 0u);
+}
+
+TEST(ModelUsage, UseCountsOnceAndTexturesAreCounted) {
+    std::string text =
+        "#VRML V2.0 utf8\n"
+        "DEF S Shape { appearance Appearance { texture ImageTexture { url \"a.png\" } }"
+        " geometry Sphere { radius 2 } }\n"
+        "Transform { translation 1 1 1 children USE S }\n";
+    ModelUsage u = usageOf(text);
+    EXPECT_EQ(u.neededBytes, 15u + 1 + 5); // header, "2", "1 1 1"
+    EXPECT_EQ(u.textures, 1u);
+}
+
+TEST(ModelUsage, Vrml1PropertiesAndGzipMeasureTheInflatedText) {
+    std::string text = "#VRML V1.0 ascii\n"
+                       "Separator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] }\n"
+                       "  IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } Info { string \"x\" } }\n";
+    ModelUsage plain = usageOf(text);
+    EXPECT_EQ(plain.neededBytes, 16u + 23 + 15); // header, point [...], coordIndex [...]
+
+    uLongf size = compressBound(uLong(text.size())) + 32;
+    std::string gz(size, '\0');
+    z_stream z{};
+    ASSERT_EQ(deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+    z.next_in = reinterpret_cast<Bytef*>(text.data());
+    z.avail_in = uInt(text.size());
+    z.next_out = reinterpret_cast<Bytef*>(gz.data());
+    z.avail_out = uInt(gz.size());
+    ASSERT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+    gz.resize(z.total_out);
+    deflateEnd(&z);
+    Scene scene = readModel(bytesOf(gz), "u.wrl.gz");
+    ModelUsage u = measureModelUsage(bytesOf(gz), "u.wrl.gz", ModelOptions{}, scene);
+    EXPECT_TRUE(u.gzip);
+    EXPECT_EQ(u.fileBytes, gz.size());
+    EXPECT_EQ(u.measuredBytes, text.size());
+    EXPECT_EQ(u.neededBytes, plain.neededBytes);
+}
+
+TEST(ModelUsage, StlNeedsNumbersOnly) {
+    std::string ascii = "solid s\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                        "   vertex 10 0 0\n   vertex 0 1.5 0\n  endloop\n endfacet\nendsolid s\n";
+    Scene a = readModel(bytesOf(ascii), "a.stl");
+    // 3 normal numbers (3 bytes) + "0 0 0" (3) + "10 0 0" (4) + "0 1.5 0" (5).
+    EXPECT_EQ(measureModelUsage(bytesOf(ascii), "a.stl", ModelOptions{}, a).neededBytes,
+              3u + 3 + 4 + 5);
+
+    std::vector<std::byte> binary = encodeStl(a, StlEncoding::Binary);
+    Scene b = readModel(binary, "b.stl");
+    ModelUsage u = measureModelUsage(binary, "b.stl", ModelOptions{}, b);
+    EXPECT_EQ(u.measuredBytes, 134u);
+    EXPECT_EQ(u.neededBytes, 4u + 48); // count + normal and corners; header, attribute not
+}
+
+} // namespace
+} // namespace facet

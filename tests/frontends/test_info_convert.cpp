@@ -1,0 +1,381 @@
+// Tests of frontends/info_command.h, convert_command.h and cli.h: `facet info` text and JSON
+// (exact for a tiny file), `facet convert` round trips and exit codes, `facet render` on VRML
+// (--viewpoint, the file's background, --no-inline) and goldens of the project's own VRML files.
+#include "formats/image_io.h"
+#include "formats/model_file.h"
+#include "frontends/cli.h"
+#include "frontends/convert_command.h"
+#include "frontends/info_command.h"
+#include "frontends/render_command.h"
+#include "tests/support/image_compare.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace facet {
+namespace {
+
+const std::string kVrml = std::string(FACET_TEST_DATA_DIR) + "/vrml/";
+const std::string kTiny = kVrml + "info_tiny_v2.wrl";
+const std::string kLights = kVrml + "lights_viewpoints_v2.wrl";
+const std::string kCameraV1 = kVrml + "camera_materials_v1.wrl";
+const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
+
+struct RunResult {
+    int code = -1;
+    std::string out, err;
+};
+
+RunResult facet(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    RunResult r;
+    r.code = runFacetCommandLine(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+std::string scratch(const std::string& name) {
+    std::string path = test::testOutputPath("frontends_info_convert/" + name);
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    return path;
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// Needed bytes of info_tiny_v2.wrl, counted by hand from the file: the header line (15),
+// skyColor "[ 0.1 0.2 0.3 ]" (15), Viewpoint position "2 0.5 6" (7) and description "\"front\""
+// (7), DirectionalLight direction "0 0 -1" (6), diffuseColor "1 0 0" (5), point
+// "[ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ]" (30), coordIndex "[ 0 1 2 3 -1 ]" (14), translation
+// "3 0 0" (5) = 104 of 500. The USE'd quad counts once; WorldInfo, names, braces, comments not.
+TEST(InfoCommand, TextOfATinyFileIsExact) {
+    RunResult r = facet({"info", kTiny});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, kTiny + "\n"
+                             "  format:      vrml2 (#VRML V2.0 utf8)\n"
+                             "  shapes:      2 (1 meshes)\n"
+                             "  triangles:   4 drawn, 2 unique\n"
+                             "  lines:       0 segments, 0 points\n"
+                             "  vertices:    4 welded, 6 with normal/colour splits\n"
+                             "  bounds:      min 0 0 0, max 4 1 0\n"
+                             "  materials:   1\n"
+                             "  textures:    0\n"
+                             "  lights:      1\n"
+                             "  viewpoints:  1: 1 \"front\"\n"
+                             "  not needed:  396 of 500 bytes (79.2 %)\n"
+                             "  warnings:    0\n");
+}
+
+TEST(InfoCommand, JsonOfATinyFileIsExact) {
+    RunResult r = facet({"info", "--json", kTiny});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, "{\"file\": \"" + kTiny +
+                         "\", \"format\": \"vrml2\", \"header\": \"#VRML V2.0 utf8\", \"gzip\": "
+                         "false, \"shapes\": 2, \"meshes\": 1, \"triangles\": 4, "
+                         "\"uniqueTriangles\": 2, \"lineSegments\": 0, \"points\": 0, "
+                         "\"weldedVertices\": 4, \"vertices\": 6, \"bounds\": {\"min\": [0, 0, "
+                         "0], \"max\": [4, 1, 0]}, \"materials\": 1, \"textures\": 0, "
+                         "\"lights\": 1, \"viewpoints\": [\"front\"], \"fileBytes\": 500, "
+                         "\"measuredBytes\": 500, \"neededBytes\": 104, \"unneededBytes\": 396, "
+                         "\"warningCount\": 0, \"warnings\": []}\n");
+}
+
+TEST(InfoCommand, WarningsAreCountedAndListedAndEscapedInJson) {
+    std::string path = scratch("warns.wrl");
+    writeText(path, "#VRML V2.0 utf8\nFrobnicator { }\nShape { geometry Box { } }\n");
+    RunResult text = facet({"info", path});
+    ASSERT_EQ(text.code, 0) << text.err;
+    EXPECT_NE(text.out.find("  warnings:    1\n    " + path +
+                            ":2:1: warning: unknown node type 'Frobnicator' skipped\n"),
+              std::string::npos)
+        << text.out;
+    RunResult json = facet({"info", "--json", path});
+    EXPECT_NE(json.out.find("\"warningCount\": 1, \"warnings\": [\"" + path +
+                            ":2:1: warning: unknown node type 'Frobnicator' skipped\"]"),
+              std::string::npos)
+        << json.out;
+}
+
+TEST(InfoCommand, SeveralFilesGiveAnArrayAndAFailureExits1WithTheOthersPrinted) {
+    std::string missing = scratch("missing.wrl");
+    std::filesystem::remove(missing);
+    RunResult r = facet({"info", "--json", kTiny, missing, kSample});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+    ASSERT_TRUE(r.out.starts_with("[\n  {\"file\": \"" + kTiny)) << r.out;
+    EXPECT_NE(r.out.find(",\n  {\"file\": \"" + missing + "\", \"error\": \""), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find(",\n  {\"file\": \"" + kSample + "\", \"format\": \"stl-binary\""),
+              std::string::npos)
+        << r.out;
+    EXPECT_TRUE(r.out.ends_with("}\n]\n")) << r.out;
+
+    RunResult text = facet({"info", missing, kSample});
+    EXPECT_EQ(text.code, 1);
+    EXPECT_NE(text.out.find("  triangles:   25024 drawn, 25024 unique\n"), std::string::npos)
+        << text.out;
+}
+
+TEST(InfoCommand, StlBytesNotNeededAreTheHeaderAndAttributeWords) {
+    RunResult r = facet({"info", "--json", kSample});
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Binary, no colour: 80 header bytes + 2 per facet are not needed.
+    std::string expected = "\"unneededBytes\": " + std::to_string(80 + 2 * 25024) + ",";
+    EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+}
+
+TEST(InfoCommand, BadCommandLinesExitWith2) {
+    EXPECT_EQ(facet({"info"}).code, 2);
+    EXPECT_EQ(facet({"info", kTiny, "--frobnicate"}).code, 2);
+}
+
+// --- convert --------------------------------------------------------------------------------
+
+Scene read(const std::string& path) {
+    return readModelFile(path);
+}
+
+TEST(ConvertCommand, OutputFormatFromOptionOrExtension) {
+    auto request = [](std::vector<std::string> args) {
+        CLI::App app{"facet"};
+        ConvertCommandLine line;
+        addConvertCommand(app, line);
+        std::vector<std::string> reversed(args.rbegin(), args.rend());
+        reversed.push_back("convert");
+        app.parse(reversed);
+        return makeConvertRequest(line);
+    };
+    EXPECT_EQ(request({"a.wrl", "b.stl"}).format, OutputFormat::StlBinary);
+    EXPECT_EQ(request({"a.wrl", "b.STL"}).format, OutputFormat::StlBinary);
+    EXPECT_EQ(request({"a.wrl", "b.stl", "--format", "stl-ascii"}).format, OutputFormat::StlAscii);
+    EXPECT_EQ(request({"a.stl", "b.wrl"}).format, OutputFormat::Vrml2);
+    EXPECT_EQ(request({"a.stl", "b.vrml"}).format, OutputFormat::Vrml2);
+    EXPECT_EQ(request({"a.stl", "b.txt", "--format", "vrml2"}).format, OutputFormat::Vrml2);
+    EXPECT_FALSE(request({"a.stl", "b.stl", "--no-inline"}).allowInline);
+}
+
+TEST(ConvertCommand, BadCommandLinesExitWith2) {
+    RunResult unknownFormat = facet({"convert", kTiny, scratch("x.stl"), "--format", "obj"});
+    EXPECT_EQ(unknownFormat.code, 2);
+    EXPECT_NE(unknownFormat.err.find("--format"), std::string::npos) << unknownFormat.err;
+    RunResult unknownExtension = facet({"convert", kTiny, scratch("x.obj")});
+    EXPECT_EQ(unknownExtension.code, 2);
+    EXPECT_NE(unknownExtension.err.find("x.obj"), std::string::npos) << unknownExtension.err;
+    EXPECT_EQ(facet({"convert", kTiny}).code, 2);
+}
+
+TEST(ConvertCommand, MissingInputAndUnwritableOutputExitWith1) {
+    std::string missing = scratch("nothing_here.wrl");
+    std::filesystem::remove(missing);
+    RunResult in = facet({"convert", missing, scratch("x.stl")});
+    EXPECT_EQ(in.code, 1);
+    EXPECT_NE(in.err.find(missing), std::string::npos) << in.err;
+
+    std::string dir = scratch("no_such_dir");
+    std::filesystem::remove_all(dir);
+    RunResult out = facet({"convert", kTiny, dir + "/x.stl"});
+    EXPECT_EQ(out.code, 1);
+    EXPECT_NE(out.err.find(dir + "/x.stl"), std::string::npos) << out.err;
+    EXPECT_EQ(out.out, "");
+}
+
+TEST(ConvertCommand, FailedConversionLeavesTheOutputUntouched) {
+    std::string target = scratch("keep.stl");
+    writeText(target, "the previous file");
+    std::string bad = scratch("bad.wrl");
+    writeText(bad, "#VRML V2.0 utf8\nShape { geometry Box { size 1 2 } \n");
+    EXPECT_EQ(facet({"convert", bad, target}).code, 1);
+    EXPECT_EQ(readText(target), "the previous file");
+}
+
+TEST(ConvertCommand, VrmlToStlAndBackKeepsTrianglesAndBounds) {
+    std::string stl = scratch("lights.stl"), back = scratch("lights_back.wrl");
+    RunResult a = facet({"convert", kLights, stl});
+    ASSERT_EQ(a.code, 0) << a.err;
+    Scene original = read(kLights);
+    EXPECT_EQ(a.out, "wrote " + stl + " (stl-binary, " + std::to_string(original.triangleCount()) +
+                         " triangles)\n");
+    RunResult b = facet({"convert", stl, back});
+    ASSERT_EQ(b.code, 0) << b.err;
+    Scene fromStl = read(stl), fromBack = read(back);
+    EXPECT_EQ(fromStl.triangleCount(), original.triangleCount());
+    EXPECT_EQ(fromBack.triangleCount(), original.triangleCount());
+    EXPECT_EQ(fromStl.shapes.size(), 1u); // STL: one solid, transforms baked
+    Bounds o = sceneBounds(original), s = sceneBounds(fromStl), v = sceneBounds(fromBack);
+    EXPECT_EQ(s.min, o.min);
+    EXPECT_EQ(s.max, o.max);
+    EXPECT_EQ(v.min, o.min);
+    EXPECT_EQ(v.max, o.max);
+}
+
+TEST(ConvertCommand, StlAsciiAndBinaryRoundTripExactly) {
+    std::string ascii = scratch("bracket.stl"), binary = scratch("bracket_bin.stl"),
+                ascii2 = scratch("bracket2.stl"), binary2 = scratch("bracket_bin2.stl");
+    ASSERT_EQ(facet({"convert", kSample, ascii, "--format", "stl-ascii"}).code, 0);
+    ASSERT_EQ(facet({"convert", ascii, binary}).code, 0);
+    ASSERT_EQ(facet({"convert", binary, ascii2, "--format", "stl-ascii"}).code, 0);
+    ASSERT_EQ(facet({"convert", ascii2, binary2, "--format", "stl-binary"}).code, 0);
+    EXPECT_EQ(readText(ascii), readText(ascii2));
+    EXPECT_EQ(readText(binary), readText(binary2));
+    EXPECT_TRUE(readText(ascii).starts_with("solid facet\n  facet normal "));
+    EXPECT_EQ(std::filesystem::file_size(binary), 84u + 50u * 25024u);
+    Scene a = read(ascii), b = read(binary);
+    EXPECT_EQ(a.format, "stl-ascii");
+    EXPECT_EQ(b.format, "stl-binary");
+    EXPECT_EQ(a.meshes[0].positions, b.meshes[0].positions);
+    EXPECT_EQ(a.meshes[0].indices, b.meshes[0].indices);
+}
+
+TEST(ConvertCommand, VrmlToVrmlKeepsInstancingMaterialsLightsAndViewpoints) {
+    std::string out = scratch("tiny_back.wrl");
+    ASSERT_EQ(facet({"convert", kTiny, out}).code, 0);
+    Scene a = read(kTiny), b = read(out);
+    EXPECT_EQ(b.format, "vrml2");
+    EXPECT_EQ(b.shapes.size(), a.shapes.size());
+    EXPECT_EQ(b.meshes.size(), 1u); // DEF/USE kept
+    EXPECT_EQ(b.materials.size(), a.materials.size());
+    EXPECT_EQ(b.materials[0].diffuse, a.materials[0].diffuse);
+    EXPECT_EQ(b.lights.size(), 1u);
+    ASSERT_EQ(b.viewpoints.size(), 1u);
+    EXPECT_EQ(b.viewpoints[0].description, "front");
+    EXPECT_EQ(b.viewpoints[0].cameraToWorld, a.viewpoints[0].cameraToWorld);
+    EXPECT_EQ(b.background, a.background);
+    for (std::size_t i = 0; i < a.shapes.size(); ++i)
+        EXPECT_EQ(b.shapes[i].transform, a.shapes[i].transform) << i;
+    EXPECT_EQ(sceneBounds(b).min, sceneBounds(a).min);
+    EXPECT_EQ(sceneBounds(b).max, sceneBounds(a).max);
+}
+
+// --- render on VRML -------------------------------------------------------------------------
+
+TEST(RenderVrml, ViewpointByNumberOrDescriptionAndUnknownExits2) {
+    Scene scene = read(kLights);
+    EXPECT_EQ(findViewpoint(scene, "1"), 0u);
+    EXPECT_EQ(findViewpoint(scene, "2"), 1u);
+    EXPECT_EQ(findViewpoint(scene, "top"), 1u);
+    EXPECT_EQ(findViewpoint(scene, "overview"), 0u);
+    EXPECT_FALSE(findViewpoint(scene, "3"));
+    EXPECT_FALSE(findViewpoint(scene, "0"));
+    EXPECT_FALSE(findViewpoint(scene, "side"));
+
+    std::string top = scratch("top.png"), two = scratch("two.png");
+    ASSERT_EQ(
+        facet({"render", kLights, "-o", top, "--resolution", "80,60", "--viewpoint", "top"}).code,
+        0);
+    ASSERT_EQ(
+        facet({"render", kLights, "-o", two, "--resolution", "80,60", "--viewpoint", "2"}).code, 0);
+    test::ImageDiff same = test::compareImages(readImage(top), readImage(two), 0);
+    EXPECT_EQ(same.differingPixels, 0u);
+    std::string first = scratch("first.png");
+    ASSERT_EQ(facet({"render", kLights, "-o", first, "--resolution", "80,60"}).code, 0);
+    EXPECT_GT(test::compareImages(readImage(first), readImage(top), 0).differingPixels, 1000u);
+
+    RunResult bad = facet({"render", kLights, "-o", scratch("bad.png"), "--resolution", "8,6",
+                           "--viewpoint", "side"});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("no such viewpoint; the file has 2: 1 \"overview\", 2 \"top\""),
+              std::string::npos)
+        << bad.err;
+}
+
+TEST(RenderVrml, FirstViewpointIsTheCameraUnlessViewIsGiven) {
+    Scene scene = read(kLights);
+    RenderRequest request;
+    Camera c = renderCamera(scene, request, 0, 4.0f / 3.0f);
+    EXPECT_EQ(c.position, glm::vec3(0, 4.5f, 13));
+    EXPECT_FLOAT_EQ(c.viewAngle, glm::degrees(0.6f)); // wider than tall: fov is vertical
+    Camera tall = renderCamera(scene, request, 0, 0.75f);
+    EXPECT_FLOAT_EQ(tall.viewAngle, glm::degrees(2.0f * std::atan(std::tan(0.3f) / 0.75f)));
+    request.camera.viewAngle = 50.0f;
+    request.viewAngleGiven = true;
+    EXPECT_EQ(renderCamera(scene, request, 0, 1.0f).viewAngle, 50.0f);
+    request.camera.position = glm::vec3(1, 2, 30);
+    EXPECT_EQ(renderCamera(scene, request, 0, 1.0f).position, glm::vec3(1, 2, 30));
+}
+
+TEST(RenderVrml, BackgroundComesFromTheFileUnlessGiven) {
+    std::string file = scratch("bg_file.png"), given = scratch("bg_given.png");
+    ASSERT_EQ(facet({"render", kLights, "-o", file, "--resolution", "40,30"}).code, 0);
+    ASSERT_EQ(facet({"render", kLights, "-o", given, "--resolution", "40,30", "--background-color",
+                     "1,1,1"})
+                  .code,
+              0);
+    Image a = readImage(file), b = readImage(given);
+    // Top-left corner: sky (0.15 0.1 0.25) -> 38 26 64; given white.
+    EXPECT_EQ(a.rgba[0], 38);
+    EXPECT_EQ(a.rgba[1], 26);
+    EXPECT_EQ(a.rgba[2], 64);
+    EXPECT_EQ(b.rgba[0], 255);
+    EXPECT_EQ(b.rgba[2], 255);
+}
+
+TEST(RenderVrml, NoInlineSkipsInlineFiles) {
+    std::string inner = scratch("inner.wrl"), outer = scratch("outer.wrl");
+    writeText(inner, "#VRML V2.0 utf8\nShape { geometry Box { } }\n");
+    writeText(outer, "#VRML V2.0 utf8\nInline { url \"inner.wrl\" }\n");
+    RunResult with = facet({"render", outer, "-o", scratch("inl.png"), "--resolution", "20,10"});
+    EXPECT_EQ(with.code, 0) << with.err;
+    EXPECT_EQ(with.err.find("no triangles"), std::string::npos) << with.err;
+    RunResult without = facet(
+        {"render", outer, "-o", scratch("noinl.png"), "--resolution", "20,10", "--no-inline"});
+    EXPECT_EQ(without.code, 0) << without.err;
+    EXPECT_NE(without.err.find("no triangles"), std::string::npos) << without.err;
+    RunResult info = facet({"info", "--no-inline", outer});
+    EXPECT_NE(info.out.find("triangles:   0 drawn"), std::string::npos) << info.out;
+}
+
+TEST(RenderVrml, HeadlightOffWithoutLightsIsDarkAndSaysSo) {
+    std::string path = scratch("dark.wrl");
+    writeText(path, "#VRML V2.0 utf8\nNavigationInfo { headlight FALSE }\n"
+                    "Background { skyColor 0 0 1 }\n"
+                    "Shape { appearance Appearance { material Material { diffuseColor 1 1 1 "
+                    "emissiveColor 0.2 0 0 } } geometry Box { } }\n");
+    std::string out = scratch("dark.png");
+    RunResult r = facet({"render", path, "-o", out, "--resolution", "20,20"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("headlight FALSE and no lights"), std::string::npos) << r.err;
+    Image image = readImage(out);
+    const std::uint8_t* centre = &image.rgba[(10 * 20 + 10) * 4];
+    EXPECT_EQ(centre[0], 51); // emission 0.2 only: no ambient, no light (VRML97 4.14.4)
+    EXPECT_EQ(centre[1], 0);
+    EXPECT_EQ(centre[2], 0);
+}
+
+// Goldens of the project's own VRML files (look at them when regenerating with
+// FACET_UPDATE_GOLDEN=1).
+void expectVrmlGolden(const std::string& model, const std::string& name,
+                      std::vector<std::string> options = {}) {
+    std::string out = scratch(name + ".png");
+    std::vector<std::string> args{"render", model, "-o", out, "--resolution", "160,120"};
+    args.insert(args.end(), options.begin(), options.end());
+    RunResult r = facet(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(test::matchesGolden(readImage(out), name));
+}
+
+TEST(RenderVrmlGolden, LightsAndFirstViewpoint) {
+    expectVrmlGolden(kLights, "frontends_vrml_lights_overview");
+}
+
+TEST(RenderVrmlGolden, LightsFromTheTopViewpoint) {
+    expectVrmlGolden(kLights, "frontends_vrml_lights_top", {"--viewpoint", "top"});
+}
+
+TEST(RenderVrmlGolden, Vrml1CameraAndPerFaceMaterials) {
+    expectVrmlGolden(kCameraV1, "frontends_vrml1_camera_materials");
+}
+
+} // namespace
+} // namespace facet
