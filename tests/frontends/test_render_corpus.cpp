@@ -115,5 +115,37 @@ INSTANTIATE_TEST_SUITE_P(Vrml, CorpusVrmlGolden,
                              return n;
                          });
 
+// Golden pictures of real STL files: per-facet colours (VisCAM/SolidView bits), a 50k-facet
+// Blender export with several bodies, and a Z-up teapot, each with the fitted iso camera.
+struct StlGoldenCase {
+    const char* file;
+    const char* up;
+};
+
+class CorpusStlGolden : public ::testing::TestWithParam<StlGoldenCase> {};
+
+TEST_P(CorpusStlGolden, MatchesGolden) {
+    const StlGoldenCase& c = GetParam();
+    std::string model = std::string(FACET_CORPUS_DIR) + "/" + c.file;
+    std::string name = goldenName(c.file);
+    std::string out = test::testOutputPath(name + ".png");
+    std::ostringstream o, e;
+    int code = runRenderCommandLine(
+        {"render", model, "-o", out, "--resolution", "160,120", "--view", "iso", "--up", c.up}, o, e);
+    ASSERT_EQ(code, 0) << e.str();
+    EXPECT_TRUE(test::matchesGolden(readImage(out), name));
+}
+
+INSTANTIATE_TEST_SUITE_P(Stl, CorpusStlGolden,
+                         ::testing::Values(StlGoldenCase{"threejs_colored_viscam_binary.stl", "+Y"},
+                                           StlGoldenCase{"castle_simple_mesh_blender_binary.stl", "+Z"},
+                                           StlGoldenCase{"trimesh_teapot_blender_attr0x2020_binary.stl", "+Z"}),
+                         [](const ::testing::TestParamInfo<StlGoldenCase>& p) {
+                             std::string n = p.param.file;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+
 } // namespace
 } // namespace facet
