@@ -16,6 +16,9 @@
 #include "raster/triangle_raster.h"
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -97,6 +100,22 @@ inline void loadLanes3(const float* src, Lanes3& out) {
     out.x = __builtin_shufflevector(xab, c, 0, 1, 2, 3, 4, 5, 10, 13);
     out.y = __builtin_shufflevector(yab, c, 0, 1, 2, 3, 4, 8, 11, 14);
     out.z = __builtin_shufflevector(zab, c, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+
+// Fills n 32-bit words; with `streaming`, the aligned middle goes through non-temporal stores.
+void fillRow(std::uint32_t* p, int n, std::uint32_t value, bool streaming) {
+#if defined(__SSE2__)
+    if (streaming) {
+        int i = 0;
+        for (; i < n && (reinterpret_cast<std::uintptr_t>(p + i) & 15) != 0; ++i) p[i] = value;
+        const __m128i v = _mm_set1_epi32(static_cast<int>(value));
+        for (; i + 4 <= n; i += 4) _mm_stream_si128(reinterpret_cast<__m128i*>(p + i), v);
+        for (; i < n; ++i) p[i] = value;
+        return;
+    }
+#endif
+    (void)streaming;
+    std::fill(p, p + n, value);
 }
 
 std::int32_t snap(float windowCoordinate) {
@@ -509,14 +528,25 @@ void Renderer::Impl::rasterizeTile(int tile) {
     const PixelRect tileRect{tx * kTileSize, ty * kTileSize, std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
     const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
-    if (clear.bits)
+    if (clear.bits) {
+        // A tile no primitive touches is cleared with streaming stores: nothing will read it
+        // again this frame, so it need not be fetched into the cache first.
+        bool empty = true;
+        for (int r = 0; r < rangeCount && empty; ++r) empty = bins[static_cast<std::size_t>(r) * tileCount() + tile].empty();
+        float depthValue = clear.depth;
+        std::uint32_t depthBits;
+        std::memcpy(&depthBits, &depthValue, sizeof depthBits);
         for (int y = tileRect.y0; y < tileRect.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * target->width;
-            if (clear.bits & kClearColor)
-                std::fill(tt.color + row + tileRect.x0, tt.color + row + tileRect.x1, clear.color);
+            if (clear.bits & kClearColor) fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color, empty);
             if (clear.bits & kClearDepth)
-                std::fill(tt.depth + row + tileRect.x0, tt.depth + row + tileRect.x1, clear.depth);
+                fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0), tileRect.x1 - tileRect.x0, depthBits,
+                        empty);
         }
+#if defined(__SSE2__)
+        if (empty) _mm_sfence(); // streaming stores are weakly ordered: publish them before the tile is done
+#endif
+    }
 
     // Merge the ranges' bins of this tile by (draw index, range): submission order.
     std::size_t cursor[64] = {};
