@@ -348,7 +348,7 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
 
     // Cull, orient counter-clockwise and bin one triangle whose vertices are a, b, c.
     auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, glm::ivec2 a, glm::ivec2 b, glm::ivec2 c,
-                    int provoking) {
+                    int provoking) __attribute__((always_inline)) {
         const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                                    (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
         if (area2 == 0) {

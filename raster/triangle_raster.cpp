@@ -54,67 +54,49 @@ inline bool depthPasses(CompareFunc f, float z, float stored) {
     return false;
 }
 
-// Sixteen pixels at a time: a stamp of 4 x 4 pixels, one AVX-512 register (two AVX2 ones). The
-// lanes use the same GCC vector extensions as raster/simd.h.
-constexpr int kStampW = 4, kStampH = 4, kStampLanes = kStampW * kStampH;
-typedef float SF __attribute__((vector_size(64)));
-typedef std::int32_t SI __attribute__((vector_size(64)));
-typedef std::int64_t SL __attribute__((vector_size(128)));
-
-inline bool anyLane(SI m) {
-    const VI folded = __builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
-                      __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15);
-    return ::facet::anyLane(folded); // the 8-lane test of raster/simd.h
-}
+// Eight pixels at a time (raster/simd.h): a stamp of 4 x 2 pixels.
+constexpr int kStampW = 4, kStampH = 2;
 
 const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
 
 
-// A stamp's four rows of 4 pixels as one 16-lane vector. The rows are combined in registers
-// (shuffles), not through memory: a wide load of narrower stores stalls store forwarding.
-template <typename V16, typename V4, typename T>
-inline V16 loadStamp(const T* row, int stride) {
-    V4 r0, r1, r2, r3;
-    std::memcpy(&r0, row, 16);
-    std::memcpy(&r1, row + stride, 16);
-    std::memcpy(&r2, row + 2 * stride, 16);
-    std::memcpy(&r3, row + 3 * stride, 16);
-    const auto lo = __builtin_shufflevector(r0, r1, 0, 1, 2, 3, 4, 5, 6, 7);
-    const auto hi = __builtin_shufflevector(r2, r3, 0, 1, 2, 3, 4, 5, 6, 7);
-    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+// A stamp's two rows of 4 pixels as one 8-lane vector. The halves are combined in registers
+// (a shuffle), not through memory: a 32-byte load of two 16-byte stores stalls store forwarding.
+template <typename V8, typename V4, typename T>
+inline V8 loadStamp(const T* row0, const T* row1) {
+    V4 lo, hi;
+    std::memcpy(&lo, row0, 16);
+    std::memcpy(&hi, row1, 16);
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
 }
-template <typename V16, typename V4, typename T>
-inline void storeStamp(V16 v, T* row, int stride) {
-    const V4 r0 = __builtin_shufflevector(v, v, 0, 1, 2, 3);
-    const V4 r1 = __builtin_shufflevector(v, v, 4, 5, 6, 7);
-    const V4 r2 = __builtin_shufflevector(v, v, 8, 9, 10, 11);
-    const V4 r3 = __builtin_shufflevector(v, v, 12, 13, 14, 15);
-    std::memcpy(row, &r0, 16);
-    std::memcpy(row + stride, &r1, 16);
-    std::memcpy(row + 2 * stride, &r2, 16);
-    std::memcpy(row + 3 * stride, &r3, 16);
+template <typename V8, typename V4, typename T>
+inline void storeStamp(V8 v, T* row0, T* row1) {
+    const V4 lo = __builtin_shufflevector(v, v, 0, 1, 2, 3);
+    const V4 hi = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    std::memcpy(row0, &lo, 16);
+    std::memcpy(row1, &hi, 16);
 }
 
-inline SI depthPassMask(CompareFunc f, SF z, SF stored) {
+inline VI depthPassMask(CompareFunc f, VF z, VF stored) {
     switch (f) {
-    case CompareFunc::Never: return SI{};
+    case CompareFunc::Never: return VI{};
     case CompareFunc::Less: return z < stored;
     case CompareFunc::Equal: return z == stored;
     case CompareFunc::LessEqual: return z <= stored;
     case CompareFunc::Greater: return z > stored;
     case CompareFunc::NotEqual: return z != stored;
     case CompareFunc::GreaterEqual: return z >= stored;
-    case CompareFunc::Always: return SI{} - 1;
+    case CompareFunc::Always: return VI{} - 1;
     }
-    return SI{};
+    return VI{};
 }
 
 // The colour planes carry c * 255 (2.14.9's scale folded into the set-up), so quantisation is
 // clamp to [0, 255], then trunc(v + 0.5): round(c * 255) as quantizeUnorm8, NaN to 0.
-inline SI quantizeLanes(SF v) {
+inline VI quantizeLanes(VF v) {
     v = v > 0.0f ? v : 0.0f;
     v = v < 255.0f ? v : 255.0f;
-    return __builtin_convertvector(v + 0.5f, SI);
+    return __builtin_convertvector(v + 0.5f, VI);
 }
 inline std::uint32_t quantize255(float v) {
     v = v > 0.0f ? v : 0.0f;
@@ -223,20 +205,20 @@ void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* dept
     colorRow[px] = out;
 }
 
-// Pixels are shaded in 4x4 stamps (16 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
-// to multiples of 4 in x and y, so a stamp never crosses a tile boundary (tiles are 64x64):
+// Pixels are shaded in 4x2 stamps (8 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
+// to multiples of 4 in x and 2 in y, so a stamp never crosses a tile boundary (tiles are 64x64):
 // its lanes are loaded, blended under the coverage & depth mask and stored back without touching
 // another thread's pixels.
-const SI kStampDX = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
-const SI kStampDY = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
-const SF kStampFX = __builtin_convertvector(kStampDX * 256, SF); // lane offsets on the 1/256 grid
-const SF kStampFY = __builtin_convertvector(kStampDY * 256, SF);
+const VI kStampDX = {0, 1, 2, 3, 0, 1, 2, 3};
+const VI kStampDY = {0, 0, 0, 0, 1, 1, 1, 1};
+const VF kStampFX = {0, 256, 512, 768, 0, 256, 512, 768}; // lane offsets on the 1/256 grid
+const VF kStampFY = {0, 0, 0, 0, 256, 256, 256, 256};
 static_assert(kSubpixelOne == 256);
 
 // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
-__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, SI mask) {
+__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, VI mask) {
     const int stride = t.target.stride;
-    for (int k = 0; k < kStampLanes; ++k)
+    for (int k = 0; k < kLanes; ++k)
         if (mask[k]) {
             const int py = sy + k / kStampW;
             const float fy = float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
@@ -249,59 +231,61 @@ __attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int
 // The parts of the plane equations that depend only on the stamp row: fy and a0 + ay * fy for
 // depth (base[0]) and the five colour planes (base[1..5]).
 struct StampRow {
-    SF fy;
-    SF base[6];
+    VF fy;
+    VF base[6];
 };
 
-inline SF stampRowFy(const TriangleShading& sh, int sy) {
+inline VF stampRowFy(const TriangleShading& sh, int sy) {
     // fy = (py * 256 + 128 - y0) / 256 from the exact integers, as in the scalar path.
     return (kStampFY + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
 }
-inline SF rowBase(const Plane& p, SF fy) { return p.a0 + p.ay * fy; }
+inline VF rowBase(const Plane& p, VF fy) { return p.a0 + p.ay * fy; }
 
 // Depth test, colour and write of the covered lanes `mask` of the stamp at (sx, sy).
 // Eager: the caller built every plane and `row` already (large triangles). Otherwise planes are
 // built on first need and the row part is computed here (small triangles).
 template <bool Eager>
-__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, SI mask, const StampRow* row) {
+__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, VI mask, const StampRow* row) {
     TriangleShading& sh = t.shading;
     const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     const int stride = t.target.stride;
-    if (sy + kStampH > t.target.height || sx + kStampW > stride) {
+    if (sy + 1 >= t.target.height || sx + kStampW > stride) {
         shadeStampByPixel(t, sx, sy, mask);
         return;
     }
     if (!Eager) sh.needGeometry();
     // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is exact.
-    const SF fx = (kStampFX + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
-    SF fy{};
+    const VF fx = (kStampFX + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
+    VF fy{};
     if (!Eager) fy = stampRowFy(sh, sy);
     const std::size_t offset = std::size_t(sy) * stride + sx;
-    float* depthRow = t.target.depth + offset;
+    float* d0 = t.target.depth + offset;
+    float* d1 = d0 + stride;
     if (t.fragment.depthTest) {
         if (!Eager) sh.needDepth();
-        const SF z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
-        const SF stored = loadStamp<SF, VF4>(depthRow, stride);
+        const VF z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
+        const VF stored = loadStamp<VF, VF4>(d0, d1);
         mask &= depthPassMask(t.fragment.depthFunc, z, stored);
         if (!anyLane(mask)) return;
-        if (t.fragment.depthMask) storeStamp<SF, VF4>(mask ? z : stored, depthRow, stride);
+        if (t.fragment.depthMask) storeStamp<VF, VF4>(mask ? z : stored, d0, d1);
     }
     if (!Eager) sh.needColor();
-    SI out;
+    VI out;
     if (sh.uniformColor) {
-        out = SI{} + static_cast<std::int32_t>(sh.flatColor);
+        out = VI{} + static_cast<std::int32_t>(sh.flatColor);
     } else {
         const Plane* cp = sh.colorPlanes;
         auto at = [&](int k) { return (Eager ? row->base[1 + k] : rowBase(cp[k], fy)) + cp[k].ax * fx; };
-        const SF w = 1.0f / at(0);
+        const VF w = 1.0f / at(0);
         out = quantizeLanes(at(1) * w) | quantizeLanes(at(2) * w) << 8 | quantizeLanes(at(3) * w) << 16;
         if (sh.uniformAlpha) out |= static_cast<std::int32_t>(sh.alphaBits);
         else out |= quantizeLanes(at(4) * w) << 24;
     }
-    std::uint32_t* colorRow = t.target.color + offset;
-    const SI old = loadStamp<SI, VI4>(colorRow, stride);
-    storeStamp<SI, VI4>(mask ? out : old, colorRow, stride);
+    std::uint32_t* c0 = t.target.color + offset;
+    std::uint32_t* c1 = c0 + stride;
+    const VI old = loadStamp<VI, VI4>(c0, c1);
+    storeStamp<VI, VI4>(mask ? out : old, c0, c1);
 }
 
 // Edge values of a stamp's 8 lanes at the pixel centres of the stamp at (sx, sy).
@@ -325,7 +309,7 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const int sy0 = t.py0 & ~(kStampH - 1), syLast = t.py1 & ~(kStampH - 1);
     const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
     const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
-    SI row0, row1, row2;
+    VI row0, row1, row2;
     stampEdges(e0, cx, cy, row0);
     stampEdges(e1, cx, cy, row1);
     stampEdges(e2, cx, cy, row2);
@@ -336,21 +320,21 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * kStampH);
     const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * kStampH);
     // Only the outer stamps can hold lanes outside [px0, px1] x [py0, py1].
-    const SI firstX = kStampDX >= t.px0 - sx0, lastX = kStampDX <= t.px1 - sxLast;
-    const SI firstY = kStampDY >= t.py0 - sy0, lastY = kStampDY <= t.py1 - syLast;
+    const VI firstX = kStampDX >= t.px0 - sx0, lastX = kStampDX <= t.px1 - sxLast;
+    const VI firstY = kStampDY >= t.py0 - sy0, lastY = kStampDY <= t.py1 - syLast;
 
     for (int sy = sy0; sy <= t.py1; sy += kStampH) {
-        SI w0 = row0, w1 = row1, w2 = row2;
+        VI w0 = row0, w1 = row1, w2 = row2;
         row0 += stepY0;
         row1 += stepY1;
         row2 += stepY2;
-        SI rowMask = SI{} - 1;
+        VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
         StampRow row{};
         bool haveRow = false;
         for (int sx = sx0; sx <= t.px1; sx += kStampW) {
-            SI mask = ((w0 | w1 | w2) >= 0) & rowMask;
+            VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
             w1 += stepX1;
             w2 += stepX2;
@@ -395,7 +379,7 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const int bx0 = t.px0 & ~(kBlock - 1), by0 = t.py0 & ~(kBlock - 1);
     const int blockCount = ((t.px1 & ~(kBlock - 1)) - bx0) / kBlock + 1;
     // The lanes of [px0, px1] x [py0, py1] within an 8-aligned column or row of stamps.
-    const SI xMask = SI{} - 1;
+    const VI xMask = VI{} - 1;
 
     for (int by = by0; by <= t.py1; by += kBlock) {
         // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
@@ -420,25 +404,25 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             row.base[0] = rowBase(sh.pz, row.fy);
             if (!sh.uniformColor)
                 for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
-            const SI y = kStampDY + sy;
-            const SI yMask = (y >= t.py0) & (y <= t.py1);
+            const VI y = kStampDY + sy;
+            const VI yMask = (y >= t.py0) & (y <= t.py1);
             for (int i = 0; i < blockCount; ++i) {
                 if (kind[i] == 0) continue;
                 const int bx = bx0 + i * kBlock;
                 for (int sx = std::max(bx, t.px0 & ~(kStampW - 1)); sx < bx + kBlock && sx <= t.px1; sx += kStampW) {
-                    SI mask = yMask & xMask;
+                    VI mask = yMask & xMask;
                     if (sx < t.px0 || sx + kStampW - 1 > t.px1) {
-                        const SI x = kStampDX + sx;
+                        const VI x = kStampDX + sx;
                         mask &= (x >= t.px0) & (x <= t.px1);
                     }
                     if (kind[i] == 1) {
                         const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + half;
                         const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + half;
-                        SL w0, w1, w2;
+                        VL w0, w1, w2;
                         stampEdges(e0, scx, scy, w0);
                         stampEdges(e1, scx, scy, w1);
                         stampEdges(e2, scx, scy, w2);
-                        mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, SI);
+                        mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, VI);
                     }
                     if (anyLane(mask)) shadeStamp<true>(t, sx, sy, mask, &row);
                 }
