@@ -1,10 +1,11 @@
 #include "formats/file_io.h"
 
+#include "formats/load_error.h"
+
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fcntl.h>
-#include <stdexcept>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -17,8 +18,16 @@ namespace {
 // Below this a read() into a small buffer is as cheap as setting up a mapping.
 constexpr std::size_t kMapThreshold = 256 * 1024;
 
+[[noreturn]] void throwFileError(const std::string& path, const std::string& message) {
+    throw LoadError(path, SourcePlace{}, message);
+}
+
 [[noreturn]] void throwSystemError(const std::string& path, const char* what, int err) {
-    throw std::runtime_error(path + ": " + what + ": " + std::strerror(err));
+    throwFileError(path, std::string(what) + ": " + std::strerror(err));
+}
+
+[[noreturn]] void throwTooLarge(const std::string& path, std::uint64_t maxBytes) {
+    throwFileError(path, "larger than the size limit of " + std::to_string(maxBytes) + " bytes");
 }
 
 struct FdCloser {
@@ -52,13 +61,22 @@ void FileBytes::release() {
     owned_.clear();
 }
 
-FileBytes readWholeFile(const std::string& path) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+FileBytes readWholeFile(const std::string& path, const FileLimits& limits) {
+    struct stat st {};
+    if (limits.regularOnly) {
+        // Decided on the path before open(): opening a FIFO for reading would block.
+        if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+            throwFileError(path, "no such regular file");
+    }
+    // O_NONBLOCK: a regular file swapped for a FIFO since the stat() still does not block.
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (limits.regularOnly ? O_NONBLOCK : 0));
     if (fd < 0) throwSystemError(path, "cannot open", errno);
     FdCloser closer{fd};
-    struct stat st {};
     if (::fstat(fd, &st) != 0) throwSystemError(path, "cannot stat", errno);
-    if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
+    if (limits.regularOnly && !S_ISREG(st.st_mode)) throwFileError(path, "no such regular file");
+    if (S_ISDIR(st.st_mode)) throwFileError(path, "is a directory");
+    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > limits.maxBytes)
+        throwTooLarge(path, limits.maxBytes);
 
     FileBytes result;
     if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) >= kMapThreshold) {
@@ -88,6 +106,7 @@ FileBytes readWholeFile(const std::string& path) {
         }
         if (n == 0) break;
         used += static_cast<std::size_t>(n);
+        if (used > limits.maxBytes) throwTooLarge(path, limits.maxBytes); // a growing file
     }
     buf.resize(used);
     result.data_ = buf.data();

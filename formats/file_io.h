@@ -7,8 +7,12 @@
 //   for a 50 MB STL would cost more than parsing it. Small files, and anything mmap cannot
 //   map (pipes, /proc files), are read with read() into a buffer instead.
 // - An empty file gives an empty span (no mapping). Errors (missing file, directory, read
-//   error) throw std::runtime_error naming the path and the system's reason; readers turn
-//   that into their LoadError.
+//   error, a FileLimits rule broken) throw LoadError (formats/load_error.h) naming the path
+//   and the reason: "PATH: error: cannot open: No such file or directory". Every reader's
+//   *File() function, the info command and VRML Inline read files through this one function.
+// - FileLimits: for files a reader opens on its own (VRML Inline), regularOnly refuses
+//   anything but a regular file ("no such regular file", decided before opening, so a FIFO
+//   or device never blocks the reader) and maxBytes refuses larger files.
 // - adviseHugePages() asks the kernel for transparent huge pages on the page-aligned interior
 //   of a large buffer that has not been touched yet (halves the first-touch cost here); it is
 //   only advice, never fails, and does nothing for buffers under 4 MiB.
@@ -16,6 +20,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,7 +46,12 @@ struct FileBytes {
     std::vector<std::byte> owned_;
 };
 
-FileBytes readWholeFile(const std::string& path);
+struct FileLimits {
+    bool regularOnly = false;
+    std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max();
+};
+
+FileBytes readWholeFile(const std::string& path, const FileLimits& limits = {});
 
 void adviseHugePages(void* data, std::size_t bytes);
 

@@ -36,14 +36,7 @@ Scene readModel(std::span<const std::byte> data, const std::string& name,
 }
 
 Scene readModelFile(const std::string& path, const ModelOptions& options) {
-    FileBytes file;
-    try {
-        file = readWholeFile(path);
-    } catch (const std::runtime_error& e) {
-        std::string message = e.what();
-        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
-        throw LoadError(path, SourcePlace{}, message);
-    }
+    FileBytes file = readWholeFile(path);
     return readModel(file.bytes(), path, options);
 }
 

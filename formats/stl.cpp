@@ -448,15 +448,7 @@ Scene readStl(std::span<const std::byte> data, const std::string& name, const St
 }
 
 Scene readStlFile(const std::string& path, const StlOptions& options) {
-    FileBytes file;
-    try {
-        file = readWholeFile(path);
-    } catch (const std::runtime_error& e) {
-        // readWholeFile's message already starts with the path.
-        std::string message = e.what();
-        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
-        throw LoadError(path, SourcePlace{}, message);
-    }
+    FileBytes file = readWholeFile(path);
     return readStl(file.bytes(), path, options);
 }
 

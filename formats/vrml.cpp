@@ -72,17 +72,15 @@ void addInline(Builder& b, const std::vector<std::string>& urls, const glm::mat4
         std::filesystem::path full = std::filesystem::path(path).is_absolute()
                                          ? std::filesystem::path(path)
                                          : std::filesystem::path(base) / path;
+        FileBytes bytes;
+        try {
+            bytes = readWholeFile(full.string(),
+                                  {.regularOnly = true, .maxBytes = b.options.maxInlineBytes});
+        } catch (const LoadError& e) {
+            reasons += " '" + full.string() + "': " + e.message() + ";";
+            continue;
+        }
         std::error_code ec;
-        auto status = std::filesystem::status(full, ec);
-        if (ec || !std::filesystem::is_regular_file(status)) {
-            reasons += " '" + full.string() + "': no such regular file;";
-            continue;
-        }
-        auto size = std::filesystem::file_size(full, ec);
-        if (ec || size > b.options.maxInlineBytes) {
-            reasons += " '" + full.string() + "': larger than the Inline size limit;";
-            continue;
-        }
         std::string canonical = std::filesystem::weakly_canonical(full, ec).string();
         if (ec) canonical = full.string();
         for (const std::string& open : b.inlineStack)
@@ -90,13 +88,6 @@ void addInline(Builder& b, const std::vector<std::string>& urls, const glm::mat4
                 b.warn(at, at.type + " '" + url + "' includes itself (cycle): not loaded again");
                 return;
             }
-        FileBytes bytes;
-        try {
-            bytes = readWholeFile(full.string());
-        } catch (const std::runtime_error& e) {
-            reasons += std::string(" ") + e.what() + ";";
-            continue;
-        }
         std::string outerName = b.name;
         b.name = full.string();
         b.inlineStack.push_back(canonical);
@@ -133,14 +124,7 @@ Scene readVrml(std::span<const std::byte> data, const std::string& name,
 }
 
 Scene readVrmlFile(const std::string& path, const VrmlOptions& options) {
-    FileBytes file;
-    try {
-        file = readWholeFile(path);
-    } catch (const std::runtime_error& e) {
-        std::string message = e.what();
-        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
-        throw LoadError(path, SourcePlace{}, message);
-    }
+    FileBytes file = readWholeFile(path);
     return readVrml(file.bytes(), path, options);
 }
 

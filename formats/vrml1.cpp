@@ -246,13 +246,7 @@ struct Reader1 {
         std::span<const double> coordIndex = getNumbers(n, "coordIndex");
         const bool ccw = state.vertexOrdering != "CLOCKWISE";
         Triangulation tri = triangulateFaces(points, coordIndex, ccw, true);
-        if (tri.badFaces > 0) {
-            const Value* v = n.find("coordIndex");
-            b.warn(v->line, v->column,
-                   std::to_string(tri.badFaces) + " of " + std::to_string(tri.faceCount) +
-                       " face(s) have a coordIndex outside the " +
-                       std::to_string(points.size()) + " coordinates (Coordinate3) or a non-finite point: dropped");
-        }
+        warnDroppedFaces(b, n, tri, points.size(), "Coordinate3");
         // Running vertex number of each corner (PER_VERTEX, not indexed): corners that are
         // not -1, counted in order.
         std::vector<std::uint32_t> vertexNumber(coordIndex.size(), 0);
@@ -260,11 +254,6 @@ struct Reader1 {
             vertexNumber[i] = static_cast<std::uint32_t>(count);
             if (coordIndex[i] != -1.0) ++count;
         }
-        auto indexAt = [](std::span<const double> list, std::size_t i) -> long long {
-            if (i >= list.size()) return -1;
-            double d = list[i];
-            return (d >= 0 && d < 4294967296.0) ? static_cast<long long>(d) : -1;
-        };
         // Which value (material or normal) a triangle corner k takes under a binding.
         auto bound = [&](const std::string& binding, std::span<const double> index,
                          std::size_t k) -> long long {
@@ -319,21 +308,8 @@ struct Reader1 {
                 b.warn(n, std::to_string(bad) + " corner(s) have no valid material under " +
                               state.materialBinding + ": the first one used there");
         }
-        PositionWelder welder(points.size());
-        std::vector<std::uint32_t> remap(points.size(), PositionWelder::kEmpty);
-        std::vector<std::uint32_t> indices(tri.corners.size());
-        for (std::size_t k = 0; k < tri.corners.size(); ++k) {
-            auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
-            if (remap[p] == PositionWelder::kEmpty) remap[p] = welder.add(points[p]);
-            indices[k] = remap[p];
-        }
-        MeshBuildInput in;
-        in.positions = welder.positions;
-        in.indices = indices;
-        in.cornerNormals = cornerNormals;
-        in.cornerColors = cornerColors;
-        in.creaseAngleDegrees = std::max(0.0f, state.creaseAngle) * float(180.0 / 3.14159265358979);
-        return buildDisplayMesh(in);
+        return faceSetMesh(points, coordIndex, tri, cornerNormals, cornerColors,
+                           std::max(0.0f, state.creaseAngle) * float(180.0 / 3.14159265358979));
     }
 
     void lines(const Node& n, const State1& state) {

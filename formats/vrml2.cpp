@@ -224,18 +224,34 @@ struct Reader2 {
         const bool ccw = getBool(b, g, "ccw", true);
         Triangulation tri =
             triangulateFaces(points, coordIndex, ccw, getBool(b, g, "convex", true));
-        if (tri.badFaces > 0) {
-            const Value* v = g.find("coordIndex");
-            b.warn(v->line, v->column,
-                   std::to_string(tri.badFaces) + " of " + std::to_string(tri.faceCount) +
-                       " face(s) have a coordIndex outside the " +
-                       std::to_string(points.size()) + " coordinates or a non-finite point: dropped");
-        }
-        auto faceOfCorner = [&](std::size_t t) { return tri.faces[t / 3]; };
-        auto indexAt = [](std::span<const double> list, std::size_t i) -> long long {
-            if (i >= list.size()) return -1;
-            double d = list[i];
-            return (d >= 0 && d < 4294967296.0) ? static_cast<long long>(d) : -1;
+        warnDroppedFaces(b, g, tri, points.size());
+        // Which value (normal or colour) triangle corner k takes: per vertex through `index`
+        // (or coordIndex when it is empty), per face through `index` (or in face order).
+        auto valueIndex = [&](bool perVertex, std::span<const double> index,
+                              std::size_t k) -> long long {
+            if (perVertex) return indexAt(index.empty() ? coordIndex : index, tri.corners[k]);
+            const std::uint32_t face = tri.faces[k / 3];
+            return index.empty() ? face : indexAt(index, face);
+        };
+        // Every corner's value from `values`; `missing` where the index is out of range,
+        // counted in `bad`.
+        auto perCorner = [&](const auto& values, bool perVertex, std::span<const double> index,
+                             auto missing, std::size_t& bad) {
+            std::vector<decltype(missing)> result(tri.corners.size(), missing);
+            for (std::size_t k = 0; k < tri.corners.size(); ++k) {
+                long long i = valueIndex(perVertex, index, k);
+                if (i >= 0 && std::size_t(i) < values.size())
+                    result[k] = values[std::size_t(i)];
+                else
+                    ++bad;
+            }
+            return result;
+        };
+        // A warning at the index field (or coordIndex, or the node) for `bad` corners.
+        auto warnAtIndex = [&](const char* indexField, const std::string& message) {
+            const Value* v = g.find(indexField);
+            if (!v) v = g.find("coordIndex");
+            b.warn(v ? v->line : g.line, v ? v->column : g.column, message);
         };
 
         // Normals: per vertex through normalIndex (or coordIndex), per face through
@@ -245,73 +261,30 @@ struct Reader2 {
             std::vector<glm::vec3> normals = getVec3List(b, *normalNode, "vector");
             std::span<const double> normalIndex = getNumbers(g, "normalIndex");
             const bool perVertex = getBool(b, g, "normalPerVertex", true);
-            cornerNormals.resize(tri.corners.size());
             std::size_t bad = 0;
-            for (std::size_t k = 0; k < tri.corners.size(); ++k) {
-                std::uint32_t corner = tri.corners[k];
-                long long i = perVertex
-                                  ? (normalIndex.empty() ? indexAt(coordIndex, corner)
-                                                         : indexAt(normalIndex, corner))
-                                  : (normalIndex.empty() ? faceOfCorner(k)
-                                                         : indexAt(normalIndex, faceOfCorner(k)));
-                if (i >= 0 && std::size_t(i) < normals.size()) cornerNormals[k] = normals[std::size_t(i)];
-                else ++bad;
-            }
-            if (bad > 0) {
-                const Value* v = g.find("normalIndex");
-                if (!v) v = g.find("coordIndex");
-                b.warn(v ? v->line : g.line, v ? v->column : g.column,
-                       std::to_string(bad) + " corner(s) have no valid normal (normalIndex or "
-                                             "Normal too short): computed ones used there");
-            }
+            cornerNormals = perCorner(normals, perVertex, normalIndex, glm::vec3(0.0f), bad);
+            if (bad > 0)
+                warnAtIndex("normalIndex", std::to_string(bad) +
+                                               " corner(s) have no valid normal (normalIndex or "
+                                               "Normal too short): computed ones used there");
         }
         std::vector<glm::u8vec4> cornerColors;
         if (const Node* colorNode = getNode(g, "color")) {
             std::vector<glm::u8vec4> colors = colorList(colorNode);
             std::span<const double> colorIndex = getNumbers(g, "colorIndex");
             const bool perVertex = getBool(b, g, "colorPerVertex", true);
-            cornerColors.resize(tri.corners.size());
             std::size_t bad = 0;
-            for (std::size_t k = 0; k < tri.corners.size(); ++k) {
-                std::uint32_t corner = tri.corners[k];
-                long long i = perVertex
-                                  ? (colorIndex.empty() ? indexAt(coordIndex, corner)
-                                                        : indexAt(colorIndex, corner))
-                                  : (colorIndex.empty() ? faceOfCorner(k)
-                                                        : indexAt(colorIndex, faceOfCorner(k)));
-                if (i >= 0 && std::size_t(i) < colors.size()) cornerColors[k] = colors[std::size_t(i)];
-                else {
-                    cornerColors[k] = glm::u8vec4(255);
-                    ++bad;
-                }
-            }
-            if (bad > 0) {
-                const Value* v = g.find("colorIndex");
-                if (!v) v = g.find("coordIndex");
-                b.warn(v ? v->line : g.line, v ? v->column : g.column,
-                       std::to_string(bad) +
-                           " corner(s) have no valid colour (colorIndex or Color too short): "
-                           "white used there");
-            }
+            cornerColors = perCorner(colors, perVertex, colorIndex, glm::u8vec4(255), bad);
+            if (bad > 0)
+                warnAtIndex("colorIndex",
+                            std::to_string(bad) +
+                                " corner(s) have no valid colour (colorIndex or Color too short): "
+                                "white used there");
         }
-        // Weld the coordinates the triangles use.
-        PositionWelder welder(points.size());
-        std::vector<std::uint32_t> remap(points.size(), PositionWelder::kEmpty);
-        std::vector<std::uint32_t> indices(tri.corners.size());
-        for (std::size_t k = 0; k < tri.corners.size(); ++k) {
-            auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
-            if (remap[p] == PositionWelder::kEmpty) remap[p] = welder.add(points[p]);
-            indices[k] = remap[p];
-        }
-        MeshBuildInput in;
-        in.positions = welder.positions;
-        in.indices = indices;
-        in.cornerNormals = cornerNormals;
-        in.cornerColors = cornerColors;
         // creaseAngle in radians, default 0 (flat).
-        in.creaseAngleDegrees =
-            getClamped(b, g, "creaseAngle", 0.0f, 0.0f, 1e9f) * float(180.0 / 3.14159265358979);
-        return buildDisplayMesh(in);
+        return faceSetMesh(points, coordIndex, tri, cornerNormals, cornerColors,
+                           getClamped(b, g, "creaseAngle", 0.0f, 0.0f, 1e9f) *
+                               float(180.0 / 3.14159265358979));
     }
 
     // 6.18 ElevationGrid: heights on an xDimension x zDimension grid in the y = 0 plane.

@@ -342,6 +342,43 @@ Triangulation triangulateFaces(std::span<const glm::vec3> points,
 
 // --- primitives -----------------------------------------------------------------------------
 
+void warnDroppedFaces(Builder& b, const Node& faceSet, const Triangulation& tri,
+                      std::size_t pointCount, const char* coordinateNode) {
+    if (tri.badFaces == 0) return;
+    const Value* v = faceSet.find("coordIndex");
+    b.warn(v->line, v->column,
+           std::to_string(tri.badFaces) + " of " + std::to_string(tri.faceCount) +
+               " face(s) have a coordIndex outside the " + std::to_string(pointCount) +
+               " coordinates" + (coordinateNode ? std::string(" (") + coordinateNode + ")" : "") +
+               " or a non-finite point: dropped");
+}
+
+long long indexAt(std::span<const double> list, std::size_t i) {
+    if (i >= list.size()) return -1;
+    double d = list[i];
+    return (d >= 0 && d < 4294967296.0) ? static_cast<long long>(d) : -1;
+}
+
+Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coordIndex,
+                 const Triangulation& tri, std::span<const glm::vec3> cornerNormals,
+                 std::span<const glm::u8vec4> cornerColors, float creaseAngleDegrees) {
+    PositionWelder welder(points.size());
+    std::vector<std::uint32_t> remap(points.size(), PositionWelder::kEmpty);
+    std::vector<std::uint32_t> indices(tri.corners.size());
+    for (std::size_t k = 0; k < tri.corners.size(); ++k) {
+        auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
+        if (remap[p] == PositionWelder::kEmpty) remap[p] = welder.add(points[p]);
+        indices[k] = remap[p];
+    }
+    MeshBuildInput in;
+    in.positions = welder.positions;
+    in.indices = indices;
+    in.cornerNormals = cornerNormals;
+    in.cornerColors = cornerColors;
+    in.creaseAngleDegrees = creaseAngleDegrees;
+    return buildDisplayMesh(in);
+}
+
 Mesh soupToMesh(const TriangleSoup& soup) {
     PositionWelder welder(soup.positions.size());
     std::vector<std::uint32_t> indices(soup.positions.size());
@@ -368,6 +405,12 @@ void addQuad(TriangleSoup& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d
 
 float angleOf(int i, int segments) {
     return float(2.0 * std::numbers::pi * double(i) / double(segments));
+}
+
+// Unit direction of rim point i of `segments` around the Y axis (phi = 0 at +Z).
+glm::vec3 rimDirection(int i, int segments) {
+    float phi = angleOf(i, segments);
+    return glm::vec3(std::sin(phi), 0.0f, std::cos(phi));
 }
 
 } // namespace
@@ -413,13 +456,9 @@ TriangleSoup sphereSoup(float radius, int segments) {
 TriangleSoup coneSoup(float bottomRadius, float height, bool side, bool bottom, int segments) {
     TriangleSoup s;
     const float h = height * 0.5f;
-    auto rim = [&](int i) {
-        float phi = angleOf(i, segments);
-        return glm::vec3(std::sin(phi), 0.0f, std::cos(phi));
-    };
     // Side normal: perpendicular to the slant, (r-dir * height, bottomRadius) normalised.
     for (int i = 0; i < segments; ++i) {
-        glm::vec3 a = rim(i), b = rim(i + 1);
+        glm::vec3 a = rimDirection(i, segments), b = rimDirection(i + 1, segments);
         glm::vec3 pa = a * bottomRadius + glm::vec3(0, -h, 0);
         glm::vec3 pb = b * bottomRadius + glm::vec3(0, -h, 0);
         auto sideNormal = [&](glm::vec3 dir) {
@@ -446,12 +485,8 @@ TriangleSoup cylinderSoup(float radius, float height, bool side, bool top, bool 
                           int segments) {
     TriangleSoup s;
     const float h = height * 0.5f;
-    auto rim = [&](int i) {
-        float phi = angleOf(i, segments);
-        return glm::vec3(std::sin(phi), 0.0f, std::cos(phi));
-    };
     for (int i = 0; i < segments; ++i) {
-        glm::vec3 a = rim(i), b = rim(i + 1);
+        glm::vec3 a = rimDirection(i, segments), b = rimDirection(i + 1, segments);
         glm::vec3 a0 = a * radius + glm::vec3(0, -h, 0), b0 = b * radius + glm::vec3(0, -h, 0);
         glm::vec3 a1 = a * radius + glm::vec3(0, h, 0), b1 = b * radius + glm::vec3(0, h, 0);
         if (side) {

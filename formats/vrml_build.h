@@ -77,6 +77,22 @@ struct Triangulation {
 Triangulation triangulateFaces(std::span<const glm::vec3> points,
                                std::span<const double> coordIndex, bool ccw, bool convexHint);
 
+// When tri dropped faces: the warning at faceSet's coordIndex, "N of M face(s) have a
+// coordIndex outside the P coordinates[ (coordinateNode)] or a non-finite point: dropped".
+void warnDroppedFaces(Builder& b, const Node& faceSet, const Triangulation& tri,
+                      std::size_t pointCount, const char* coordinateNode = nullptr);
+
+// list[i] as an index into something: -1 when i is past the end or the value lies outside
+// [0, 2^32) (a fraction is cut off).
+long long indexAt(std::span<const double> list, std::size_t i);
+
+// An IndexedFaceSet's display mesh: welds the coordinates its triangles use (coordIndex at
+// each corner of `tri`) and builds it with the per-corner normals and colours (each empty or
+// one per corner of `tri`).
+Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coordIndex,
+                 const Triangulation& tri, std::span<const glm::vec3> cornerNormals,
+                 std::span<const glm::u8vec4> cornerColors, float creaseAngleDegrees);
+
 // Triangles with explicit per-corner normals -> display mesh (positions welded).
 struct TriangleSoup {
     std::vector<glm::vec3> positions; // 3 per triangle

@@ -1,9 +1,11 @@
 #include "frontends/camera.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <utility>
 
 namespace facet {
 
@@ -13,6 +15,39 @@ std::string lowercase(std::string_view text) {
     std::string s(text);
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
+}
+
+// Each value with the name upAxisName / viewNameString give it; parsing ignores case.
+template <class Enum, std::size_t N>
+using NameTable = std::array<std::pair<Enum, std::string_view>, N>;
+
+constexpr NameTable<UpAxis, 6> kUpAxisNames{{{UpAxis::PosX, "+X"},
+                                             {UpAxis::NegX, "-X"},
+                                             {UpAxis::PosY, "+Y"},
+                                             {UpAxis::NegY, "-Y"},
+                                             {UpAxis::PosZ, "+Z"},
+                                             {UpAxis::NegZ, "-Z"}}};
+
+constexpr NameTable<ViewName, 7> kViewNames{{{ViewName::Front, "front"},
+                                             {ViewName::Back, "back"},
+                                             {ViewName::Top, "top"},
+                                             {ViewName::Bottom, "bottom"},
+                                             {ViewName::Left, "left"},
+                                             {ViewName::Right, "right"},
+                                             {ViewName::Iso, "iso"}}};
+
+template <class Enum, std::size_t N>
+std::optional<Enum> valueNamed(const NameTable<Enum, N>& table, const std::string& lowercaseName) {
+    for (const auto& [value, name] : table)
+        if (lowercase(name) == lowercaseName) return value;
+    return std::nullopt;
+}
+
+template <class Enum, std::size_t N>
+std::string nameOf(const NameTable<Enum, N>& table, Enum value, std::string_view fallback) {
+    for (const auto& [v, name] : table)
+        if (v == value) return std::string(name);
+    return std::string(fallback);
 }
 
 constexpr float kClipMargin = 0.01f; // of the radius, on both near and far
@@ -35,63 +70,21 @@ glm::vec3 perpendicularUp(glm::vec3 direction, glm::vec3 wanted, glm::vec3 fallb
 std::optional<UpAxis> parseUpAxis(std::string_view text) {
     std::string s = lowercase(text);
     if (s.size() == 1) s = "+" + s;
-    if (s == "+x") return UpAxis::PosX;
-    if (s == "-x") return UpAxis::NegX;
-    if (s == "+y") return UpAxis::PosY;
-    if (s == "-y") return UpAxis::NegY;
-    if (s == "+z") return UpAxis::PosZ;
-    if (s == "-z") return UpAxis::NegZ;
-    return std::nullopt;
+    return valueNamed(kUpAxisNames, s);
 }
 
 std::string upAxisName(UpAxis up) {
-    switch (up) {
-    case UpAxis::PosX:
-        return "+X";
-    case UpAxis::NegX:
-        return "-X";
-    case UpAxis::PosY:
-        return "+Y";
-    case UpAxis::NegY:
-        return "-Y";
-    case UpAxis::PosZ:
-        return "+Z";
-    case UpAxis::NegZ:
-        return "-Z";
-    }
-    return "+Y";
+    return nameOf(kUpAxisNames, up, "+Y");
 }
 
 std::optional<ViewName> parseViewName(std::string_view text) {
     std::string s = lowercase(text);
-    if (s == "front") return ViewName::Front;
-    if (s == "back") return ViewName::Back;
-    if (s == "top") return ViewName::Top;
-    if (s == "bottom") return ViewName::Bottom;
-    if (s == "left") return ViewName::Left;
-    if (s == "right") return ViewName::Right;
-    if (s == "iso" || s == "isometric") return ViewName::Iso;
-    return std::nullopt;
+    if (s == "isometric") return ViewName::Iso;
+    return valueNamed(kViewNames, s);
 }
 
 std::string viewNameString(ViewName view) {
-    switch (view) {
-    case ViewName::Front:
-        return "front";
-    case ViewName::Back:
-        return "back";
-    case ViewName::Top:
-        return "top";
-    case ViewName::Bottom:
-        return "bottom";
-    case ViewName::Left:
-        return "left";
-    case ViewName::Right:
-        return "right";
-    case ViewName::Iso:
-        return "iso";
-    }
-    return "front";
+    return nameOf(kViewNames, view, "front");
 }
 
 ModelFrame modelFrame(UpAxis up) {

@@ -10,8 +10,7 @@ namespace facet {
 
 int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
                         std::ostream& err) {
-    CLI::App app{"facet: STL and VRML models on a CPU OpenGL 1.x pipeline", "facet"};
-    app.require_subcommand(1);
+    CLI::App app{kFacetDescription, "facet"};
     RenderCommandLine renderLine;
     CLI::App* render = addRenderCommand(app, renderLine);
     InfoCommandLine infoLine;
@@ -21,14 +20,11 @@ int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
 
     RenderRequest renderRequest;
     ConvertRequest convertRequest;
-    try {
-        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
-        app.parse(reversed);
+    std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
         if (render->parsed()) renderRequest = makeRenderRequest(renderLine);
         if (convert->parsed()) convertRequest = makeConvertRequest(convertLine);
-    } catch (const CLI::ParseError& e) {
-        return parseErrorExitCode(app, e, out, err);
-    }
+    });
+    if (parseError) return *parseError;
     if (render->parsed()) return runRender(renderRequest, out, err);
     if (info->parsed()) return runInfo(infoLine, out, err);
     if (convert->parsed()) return runConvert(convertRequest, out, err);

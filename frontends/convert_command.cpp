@@ -92,10 +92,7 @@ int runConvert(const ConvertRequest& request, std::ostream& out, std::ostream& e
         options.vrml.allowInline = request.allowInline;
         scene = loadModel(request.input, options);
     } catch (const std::exception& e) {
-        std::string message = e.what();
-        if (message.find(request.input) == std::string::npos)
-            message = request.input + ": error: " + message;
-        err << message << "\n";
+        err << errorNamingFile(request.input, e) << "\n";
         return 1;
     }
     for (const std::string& w : scene.warnings) err << w << "\n";
@@ -111,10 +108,7 @@ int runConvert(const ConvertRequest& request, std::ostream& out, std::ostream& e
                                                                   : StlEncoding::Binary);
         }
     } catch (const std::exception& e) {
-        std::string message = e.what();
-        if (message.find(request.output) == std::string::npos)
-            message = request.output + ": error: " + message;
-        err << message << "\n";
+        err << errorNamingFile(request.output, e) << "\n";
         return 1;
     }
     out << "wrote " << request.output << " (" << outputFormatName(request.format) << ", "

@@ -1,7 +1,7 @@
 #include "frontends/info_command.h"
 
 #include "formats/file_io.h"
-#include "formats/load_error.h"
+#include "frontends/render_command.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,12 +66,6 @@ std::uint64_t distinctPositions(const Mesh& mesh) {
     return std::uint64_t(std::unique(p.begin(), p.end()) - p.begin());
 }
 
-std::string errorMessage(const std::string& path, const std::exception& e) {
-    std::string message = e.what();
-    if (message.find(path) == std::string::npos) message = path + ": error: " + message;
-    return message;
-}
-
 } // namespace
 
 CLI::App* addInfoCommand(CLI::App& app, InfoCommandLine& line) {
@@ -85,14 +79,7 @@ CLI::App* addInfoCommand(CLI::App& app, InfoCommandLine& line) {
 }
 
 ModelInfo modelInfo(const std::string& path, const ModelOptions& options) {
-    FileBytes file;
-    try {
-        file = readWholeFile(path);
-    } catch (const std::runtime_error& e) {
-        std::string message = e.what();
-        if (message.starts_with(path + ": ")) message.erase(0, path.size() + 2);
-        throw LoadError(path, SourcePlace{}, message);
-    }
+    FileBytes file = readWholeFile(path);
     Scene scene = readModel(file.bytes(), path, options);
     ModelInfo info;
     info.file = path;
@@ -225,7 +212,7 @@ int runInfo(const InfoCommandLine& line, std::ostream& out, std::ostream& err) {
             ModelInfo info = modelInfo(path, options);
             text = line.json ? infoJson(info) : infoText(info);
         } catch (const std::exception& e) {
-            std::string message = errorMessage(path, e);
+            std::string message = errorNamingFile(path, e);
             err << message << "\n";
             code = 1;
             if (!line.json) continue;

@@ -331,10 +331,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
         return 1;
     } catch (const std::exception& e) {
         progress.clear();
-        std::string message = e.what();
-        if (message.find(request.model) == std::string::npos)
-            message = request.model + ": error: " + message;
-        err << message << "\n";
+        err << errorNamingFile(request.model, e) << "\n";
         return 1;
     }
     for (const std::string& w : scene.warnings) err << w << "\n";
@@ -425,27 +422,43 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     return 0;
 }
 
+std::string errorNamingFile(const std::string& path, const std::exception& e) {
+    std::string message = e.what();
+    if (message.find(path) == std::string::npos) message = path + ": error: " + message;
+    return message;
+}
+
 int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
                        std::ostream& err) {
     int code = app.exit(error, out, err);
     return code == 0 ? 0 : 2;
 }
 
-int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
-                         std::ostream& err) {
-    CLI::App app{"facet: STL and VRML models on a CPU OpenGL 1.x pipeline", "facet"};
+std::optional<int> parseFacetCommandLine(CLI::App& app, const std::vector<std::string>& args,
+                                         std::ostream& out, std::ostream& err,
+                                         const std::function<void()>& makeRequests) {
     app.require_subcommand(1);
-    RenderCommandLine line;
-    CLI::App* render = addRenderCommand(app, line);
-    RenderRequest request;
     try {
         std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
         app.parse(reversed);
-        if (!render->parsed()) return 2;
-        request = makeRenderRequest(line);
+        makeRequests();
     } catch (const CLI::ParseError& e) {
         return parseErrorExitCode(app, e, out, err);
     }
+    return std::nullopt;
+}
+
+int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
+                         std::ostream& err) {
+    CLI::App app{kFacetDescription, "facet"};
+    RenderCommandLine line;
+    CLI::App* render = addRenderCommand(app, line);
+    RenderRequest request;
+    std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
+        if (render->parsed()) request = makeRenderRequest(line);
+    });
+    if (parseError) return *parseError;
+    if (!render->parsed()) return 2;
     return runRender(request, out, err);
 }
 

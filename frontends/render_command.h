@@ -28,6 +28,8 @@
 
 #include <CLI/CLI.hpp>
 #include <array>
+#include <exception>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -104,6 +106,22 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
 // 2 for every real error.
 int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
                        std::ostream& err);
+
+// e.what() for the user: "PATH: error: WHAT" unless the message names `path` already (every
+// LoadError does). For the subcommands' error lines.
+std::string errorNamingFile(const std::string& path, const std::exception& e);
+
+// The `facet` application's description, for the CLI::App the subcommands are added to.
+inline constexpr const char* kFacetDescription =
+    "facet: STL and VRML models on a CPU OpenGL 1.x pipeline";
+
+// Parses `facet ARGS...` (args without the program name) into `app`, which holds the
+// subcommands and needs exactly one of them, then calls makeRequests (the parsed options to
+// requests; it may throw CLI::ParseError too). nullopt when both went well, else the exit code
+// of parseErrorExitCode.
+std::optional<int> parseFacetCommandLine(CLI::App& app, const std::vector<std::string>& args,
+                                         std::ostream& out, std::ostream& err,
+                                         const std::function<void()>& makeRequests);
 
 // `facet ARGS...` restricted to the render subcommand (args without the program name):
 // parse, validate, run. For tests, and what main() does for `render`.

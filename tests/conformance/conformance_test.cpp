@@ -48,6 +48,11 @@ PipelineState cameraState(glm::vec3 eye, glm::vec3 target, float zNear, float zF
     return makeLookAtState(kWidth, kHeight, eye, target, {0, 1, 0}, 30.0f, zNear, zFar);
 }
 
+// The camera's modelview with makeGrid's z = 0 plane laid down as the floor y = 0 (normal +y).
+glm::mat4 floorModelview(const PipelineState& camera) {
+    return glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+}
+
 // A white directional light from `towardsLight` (eye space), as light `index`.
 Light directionalLight(glm::vec3 towardsLight, float diffuse, float specular) {
     Light light;
@@ -250,7 +255,7 @@ TEST(Conformance, PositionalLightAttenuation) {
     PipelineState floorState = camera;
     floorState.lights[0].enabled = false;
     floorState.lights[1] = light;
-    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    floorState.modelview = floorModelview(camera);
     floorState.frontMaterial = materialPreset("white-plastic");
     b.draw(floor, floorState);
     PipelineState sphereState = floorState;
@@ -266,7 +271,7 @@ TEST(Conformance, SpotLight) {
     const Mesh& floor = b.keep(makeGrid(64, 3.0f));
     const PipelineState camera = cameraState({0, 3, 6}, {0, 0, 0}, 2.0f, 14.0f);
     PipelineState state = camera;
-    state.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    state.modelview = floorModelview(camera);
     state.lights[0].enabled = false;
     Light& spot = state.lights[2];
     spot.enabled = true;
@@ -307,7 +312,7 @@ TEST(Conformance, NearPlaneClipping) {
     const Mesh& sphere = b.keep(makeSphere(4000, 0.6f, {0.7f, 0.5f, -2.5f}));
     const PipelineState camera = cameraState({0, 0.6f, 0}, {0, 0.45f, -5}, 0.3f, 30.0f);
     PipelineState floorState = camera;
-    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    floorState.modelview = floorModelview(camera);
     floorState.frontMaterial = materialPreset("white-plastic");
     floorState.lights[1] = directionalLight({0.3f, 1.0f, 0.5f}, 0.7f, 0.3f);
     b.draw(floor, floorState);
@@ -430,7 +435,7 @@ TEST(Conformance, LocalViewerSpecular) {
     shiny.shininess = 100.0f;
     state.frontMaterial = shiny;
     PipelineState floorState = state;
-    floorState.modelview = glm::rotate(camera.modelview, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    floorState.modelview = floorModelview(camera);
     b.draw(floor, floorState);
     state.frontMaterial = materialPreset("silver");
     state.frontMaterial.shininess = 80.0f;

@@ -523,24 +523,28 @@ const std::string kTriangle = "solid t\n"                   // line 1
                               "endfacet\n"                  // 8
                               "endsolid t\n";               // 9
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    s.replace(s.find(from), from.size(), to);
-    return s;
+// kTriangle with the first `from` replaced by `to` must fail to read with `expected`.
+void expectErrorReplacing(const std::string& from, const std::string& to,
+                          const std::string& expected) {
+    std::string text = kTriangle;
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << "'" << from << "' is not in kTriangle";
+    expectError(text.replace(at, from.size(), to), expected);
 }
 
 TEST(StlErrors, AsciiMissingKeywords) {
-    expectError(replaced(kTriangle, "  vertex 1 0 0", "  vortex 1 0 0"),
-                "test.stl:5:3: error: expected 'vertex', found 'vortex'");
-    expectError(replaced(kTriangle, " outer loop", " outer"),
-                "test.stl:4:3: error: expected 'loop', found 'vertex'");
-    expectError(replaced(kTriangle, "facet normal", "facet"),
-                "test.stl:2:7: error: expected 'normal', found '0'");
-    expectError(replaced(kTriangle, " endloop", "  vertex 1 1 1\n endloop"),
-                "test.stl:7:3: error: expected 'endloop', found 'vertex'");
-    expectError(replaced(kTriangle, "endfacet\n", ""),
-                "test.stl:8:1: error: expected 'endfacet', found 'endsolid'");
-    expectError(replaced(kTriangle, "facet normal", "facets normal"),
-                "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'facets'");
+    expectErrorReplacing("  vertex 1 0 0", "  vortex 1 0 0",
+                         "test.stl:5:3: error: expected 'vertex', found 'vortex'");
+    expectErrorReplacing(" outer loop", " outer",
+                         "test.stl:4:3: error: expected 'loop', found 'vertex'");
+    expectErrorReplacing("facet normal", "facet",
+                         "test.stl:2:7: error: expected 'normal', found '0'");
+    expectErrorReplacing(" endloop", "  vertex 1 1 1\n endloop",
+                         "test.stl:7:3: error: expected 'endloop', found 'vertex'");
+    expectErrorReplacing("endfacet\n", "",
+                         "test.stl:8:1: error: expected 'endfacet', found 'endsolid'");
+    expectErrorReplacing("facet normal", "facets normal",
+                         "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'facets'");
     expectError("solid t\n" + std::string(30, 'z'),
                 "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'zzzzzzzzzzzzzzzzzzzzzzzz'");
 }
@@ -558,18 +562,18 @@ TEST(StlErrors, AsciiTruncated) {
 }
 
 TEST(StlErrors, AsciiBadNumbers) {
-    expectError(replaced(kTriangle, "vertex 1 0 0", "vertex 1 abc 0"),
-                "test.stl:5:12: error: expected a number, found 'abc'");
-    expectError(replaced(kTriangle, "vertex 1 0 0", "vertex 1 0x5 0"),
-                "test.stl:5:12: error: expected a number, found '0x5'");
-    expectError(replaced(kTriangle, "vertex 1 0 0", "vertex 1,0 0 0"),
-                "test.stl:5:10: error: expected a number, found '1,0'");
-    expectError(replaced(kTriangle, "vertex 1 0 0", "vertex 1 nan 0"),
-                "test.stl:5:12: error: vertex coordinate is NaN or infinite");
-    expectError(replaced(kTriangle, "vertex 0 1 0", "vertex 0 1 -inf"),
-                "test.stl:6:14: error: vertex coordinate is NaN or infinite");
-    expectError(replaced(kTriangle, "vertex 0 1 0", "vertex 1e39 1 0"),
-                "test.stl:6:10: error: vertex coordinate is NaN or infinite");
+    expectErrorReplacing("vertex 1 0 0", "vertex 1 abc 0",
+                         "test.stl:5:12: error: expected a number, found 'abc'");
+    expectErrorReplacing("vertex 1 0 0", "vertex 1 0x5 0",
+                         "test.stl:5:12: error: expected a number, found '0x5'");
+    expectErrorReplacing("vertex 1 0 0", "vertex 1,0 0 0",
+                         "test.stl:5:10: error: expected a number, found '1,0'");
+    expectErrorReplacing("vertex 1 0 0", "vertex 1 nan 0",
+                         "test.stl:5:12: error: vertex coordinate is NaN or infinite");
+    expectErrorReplacing("vertex 0 1 0", "vertex 0 1 -inf",
+                         "test.stl:6:14: error: vertex coordinate is NaN or infinite");
+    expectErrorReplacing("vertex 0 1 0", "vertex 1e39 1 0",
+                         "test.stl:6:10: error: vertex coordinate is NaN or infinite");
 }
 
 TEST(StlErrors, AsciiGarbageAfterEndsolid) {

@@ -6,6 +6,7 @@
 #include "formats/stl_writer.h"
 #include "formats/vrml.h"
 #include "formats/vrml_writer.h"
+#include "tests/support/test_files.h"
 
 #include <cstring>
 #include <filesystem>
@@ -23,12 +24,7 @@ std::string scratchDir() {
     return dir;
 }
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readText;
 
 std::span<const std::byte> bytesOf(const std::string& s) {
     return std::as_bytes(std::span(s.data(), s.size()));

@@ -8,6 +8,7 @@
 #include "frontends/info_command.h"
 #include "frontends/render_command.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/test_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -23,35 +24,16 @@ const std::string kLights = kVrml + "lights_viewpoints_v2.wrl";
 const std::string kCameraV1 = kVrml + "camera_materials_v1.wrl";
 const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
 
-struct RunResult {
-    int code = -1;
-    std::string out, err;
-};
+using test::readText;
+using test::RunResult;
+using test::writeText;
 
-RunResult facet(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    RunResult r;
-    r.code = runFacetCommandLine(args, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
+RunResult facet(const std::vector<std::string>& args) {
+    return test::runCapturing(runFacetCommandLine, args);
 }
 
 std::string scratch(const std::string& name) {
-    std::string path = test::testOutputPath("frontends_info_convert/" + name);
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    return path;
-}
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
+    return test::scratchPath("frontends_info_convert", name);
 }
 
 // Needed bytes of info_tiny_v2.wrl, counted by hand from the file: the header line (15),

@@ -3,6 +3,7 @@
 #include "formats/image_io.h"
 #include "frontends/render_command.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/test_files.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -17,35 +18,16 @@ namespace {
 
 const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
 
-struct RunResult {
-    int code = -1;
-    std::string out, err;
-};
+using test::readText;
+using test::RunResult;
+using test::writeText;
 
-RunResult run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    RunResult r;
-    r.code = runRenderCommandLine(args, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
+RunResult run(const std::vector<std::string>& args) {
+    return test::runCapturing(runRenderCommandLine, args);
 }
 
 std::string scratch(const std::string& name) {
-    std::string path = test::testOutputPath("frontends_scratch/" + name);
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    return path;
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return test::scratchPath("frontends_scratch", name);
 }
 
 // Parses `render ARGS...` and returns the request (or fails the test).

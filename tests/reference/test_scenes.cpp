@@ -1,5 +1,7 @@
 #include "tests/reference/test_scenes.h"
 
+#include "frontends/materials.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -193,77 +195,8 @@ PipelineState makeStandardState(int width, int height, glm::vec3 center, float r
 }
 
 Material materialPreset(const std::string& name) {
-    // Values copied from shared/docs/MATERIALS.tsv; GL shininess = preset * 128.
-    struct Preset {
-        const char* name;
-        glm::vec3 ambient, diffuse, specular;
-        float shininess;
-    };
-    static const Preset presets[] = {
-        {"emerald",
-         {0.0215f, 0.1745f, 0.0215f},
-         {0.07568f, 0.61424f, 0.07568f},
-         {0.633f, 0.727811f, 0.633f},
-         0.6f},
-        {"jade",
-         {0.135f, 0.2225f, 0.1575f},
-         {0.54f, 0.89f, 0.63f},
-         {0.316228f, 0.316228f, 0.316228f},
-         0.1f},
-        {"pearl",
-         {0.25f, 0.20725f, 0.20725f},
-         {1.0f, 0.829f, 0.829f},
-         {0.296648f, 0.296648f, 0.296648f},
-         0.088f},
-        {"ruby",
-         {0.1745f, 0.01175f, 0.01175f},
-         {0.61424f, 0.04136f, 0.04136f},
-         {0.727811f, 0.626959f, 0.626959f},
-         0.6f},
-        {"brass",
-         {0.329412f, 0.223529f, 0.027451f},
-         {0.780392f, 0.568627f, 0.113725f},
-         {0.992157f, 0.941176f, 0.807843f},
-         0.21794872f},
-        {"chrome",
-         {0.25f, 0.25f, 0.25f},
-         {0.4f, 0.4f, 0.4f},
-         {0.774597f, 0.774597f, 0.774597f},
-         0.6f},
-        {"copper",
-         {0.19125f, 0.0735f, 0.0225f},
-         {0.7038f, 0.27048f, 0.0828f},
-         {0.256777f, 0.137622f, 0.086014f},
-         0.1f},
-        {"gold",
-         {0.24725f, 0.1995f, 0.0745f},
-         {0.75164f, 0.60648f, 0.22648f},
-         {0.628281f, 0.555802f, 0.366065f},
-         0.4f},
-        {"silver",
-         {0.19225f, 0.19225f, 0.19225f},
-         {0.50754f, 0.50754f, 0.50754f},
-         {0.508273f, 0.508273f, 0.508273f},
-         0.4f},
-        {"cyan-plastic",
-         {0.0f, 0.1f, 0.06f},
-         {0.0f, 0.50980392f, 0.50980392f},
-         {0.50196078f, 0.50196078f, 0.50196078f},
-         0.25f},
-        {"red-plastic", {0.0f, 0.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, {0.7f, 0.6f, 0.6f}, 0.25f},
-        {"white-plastic", {0.0f, 0.0f, 0.0f}, {0.55f, 0.55f, 0.55f}, {0.7f, 0.7f, 0.7f}, 0.25f},
-        {"red-rubber", {0.05f, 0.0f, 0.0f}, {0.5f, 0.4f, 0.4f}, {0.7f, 0.04f, 0.04f}, 0.078125f},
-    };
-    for (const Preset& preset : presets)
-        if (name == preset.name) {
-            Material material;
-            material.ambient = glm::vec4(preset.ambient, 1.0f);
-            material.diffuse = glm::vec4(preset.diffuse, 1.0f);
-            material.specular = glm::vec4(preset.specular, 1.0f);
-            material.emission = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-            material.shininess = preset.shininess * 128.0f;
-            return material;
-        }
+    for (const MaterialPreset& preset : materialPresets())
+        if (name == preset.name) return toMaterial(preset);
     throw std::invalid_argument("unknown material preset: " + name);
 }
 

@@ -91,9 +91,8 @@ PipelineState makeLookAtState(int width, int height, glm::vec3 eye, glm::vec3 ta
                               float fovyDegrees, float zNear, float zFar);
 
 // A classic material preset from shared/docs/MATERIALS.tsv (ambient, diffuse, specular, GL
-// shininess = preset value * 128). Known names: emerald, jade, ruby, brass, gold, silver,
-// chrome, pearl, copper, cyan-plastic, red-plastic, white-plastic, red-rubber. Throws
-// std::invalid_argument for others.
+// shininess = preset value * 128): frontends/materials.h's table, by name ("emerald",
+// "red-plastic", ...; not "default"). Throws std::invalid_argument for other names.
 Material materialPreset(const std::string& name);
 
 // Clear + every draw + finish with facet::Renderer into fb (resized to the scene).
