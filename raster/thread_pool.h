@@ -5,7 +5,8 @@
 //   workers and the calling thread, and returns when all have finished. Tasks are taken from a
 //   shared counter, so which thread runs a task is not fixed: a task must write only data that
 //   belongs to it (its tile, its range), which is what keeps images thread-count independent.
-// - Not reentrant; call run() from one thread at a time. Workers sleep between runs.
+// - Not reentrant; call run() from one thread at a time. Between runs workers spin briefly, then
+//   sleep.
 #pragma once
 
 #include <atomic>
@@ -40,8 +41,9 @@ private:
     int taskCount_ = 0;
     std::atomic<int> nextTask_{0};
     int busyWorkers_ = 0;
-    std::uint64_t generation_ = 0;
+    std::atomic<std::uint64_t> generation_{0}; // changed under mutex_, read by spinning workers
     bool stop_ = false;
+    std::atomic<bool> stopFlag_{false};
 };
 
 } // namespace facet
