@@ -2,9 +2,13 @@
 find_package(benchmark REQUIRED)
 # bench_raster: facet frames, and Mesa llvmpipe frames of the same scenes (FACET_MESA).
 # bench_stl: STL parsing and welding.
+# bench_vrml: VRML97 parsing and loading.
 # (targets are added by the raster/conformance and formats work)
 add_executable(bench_stl bench_stl.cpp)
 target_link_libraries(bench_stl PRIVATE facet_formats benchmark::benchmark benchmark::benchmark_main)
+# bench_vrml: VRML97 parse and whole-load throughput, peak heap against the mesh produced.
+add_executable(bench_vrml bench_vrml.cpp)
+target_link_libraries(bench_vrml PRIVATE facet_formats benchmark::benchmark benchmark::benchmark_main)
 
 # bench_raster (tests/conformance work): facet vs Mesa llvmpipe frame times, same run.
 if(TARGET facet_osmesa_reference)

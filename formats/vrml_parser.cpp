@@ -172,12 +172,26 @@ private:
     void advance() {
         consumedEnd_ = cur_.end;
         cur_ = next_;
-        // The string contents of cur_ live in the tokenizer's scratch, which next() reuses:
-        // keep a copy before scanning on.
+        holdString();
+        next_ = tokenizer_.next();
+    }
+    // The string contents of cur_ live in the tokenizer's scratch, which next() reuses: keep a
+    // copy before scanning on.
+    void holdString() {
         if (cur_.kind == TokenKind::String) {
             held_ = std::string(cur_.text);
             cur_.text = held_;
         }
+    }
+    // cur_ is a valid number (already stored in `out`) and next_ one too: stores next_ and
+    // the plain numbers after it straight from the text (Tokenizer::appendNumbers), then
+    // continues with the tokens after the run, as if advance() had been called for each.
+    void numberRun(std::vector<double>& out) {
+        out.push_back(next_.number);
+        consumedEnd_ = next_.end;
+        if (std::size_t end = tokenizer_.appendNumbers(out)) consumedEnd_ = end;
+        cur_ = tokenizer_.next();
+        holdString();
         next_ = tokenizer_.next();
     }
 
@@ -281,10 +295,12 @@ private:
         protoScopes_.back()[proto->name] = proto;
     }
 
-    const Proto* findProto(std::string_view type) const {
+    // Shared ownership: a PROTO statement inside an instance's body may redefine the very PROTO
+    // being instantiated (found by fuzzing), which must not free it under the caller.
+    std::shared_ptr<const Proto> findProto(std::string_view type) const {
         for (auto scope = protoScopes_.rbegin(); scope != protoScopes_.rend(); ++scope) {
             auto it = scope->find(std::string(type));
-            if (it != scope->end()) return it->second.get();
+            if (it != scope->end()) return it->second;
         }
         return nullptr;
     }
@@ -328,7 +344,7 @@ private:
         node->column = cur_.column;
         advance();
         expect(TokenKind::LBrace, "'{' after the node type '" + node->type + "'");
-        const Proto* proto = version_ == Version::V2 ? findProto(node->type) : nullptr;
+        const std::shared_ptr<const Proto> proto = version_ == Version::V2 ? findProto(node->type) : nullptr;
         const auto& table = version_ == Version::V2 ? knownV2() : knownV1();
         auto known = table.find(node->type);
         if (!proto && known == table.end())
@@ -431,7 +447,8 @@ private:
         case TokenKind::Number:
             if (!cur_.valid) fail(cur_, "expected a number, got " + describe(cur_));
             v.numbers.push_back(cur_.number);
-            advance();
+            if (next_.kind == TokenKind::Number && next_.valid) numberRun(v.numbers);
+            else advance();
             return;
         case TokenKind::String:
             v.strings.emplace_back(cur_.text);

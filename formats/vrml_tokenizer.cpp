@@ -30,6 +30,49 @@ bool isIdFirst(unsigned char c, Version v) {
     return isIdRest(c, v) && !isDigit(c) && c != '+' && c != '-';
 }
 
+// Bytes that end a number token (and any token scanned to the next separator).
+bool endsNumber(unsigned char ch) {
+    return ch <= 0x20 || ch == ',' || ch == '#' || ch == '[' || ch == ']' || ch == '{' ||
+           ch == '}' || ch == '"' || ch == ')' || ch == '|' || ch == '(';
+}
+
+// Powers of ten exactly representable in a double (10^22 is the last one).
+constexpr double kExactPowersOf10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The magnitude of the plain decimal number at [p, end) (digits, optionally '.' and digits, at
+// least one digit; no sign, no exponent) when it is exact: all digits form an integer below
+// 2^53 and at most 22 follow the point. Then integer / 10^fraction is one correctly rounded
+// IEEE division of two exact doubles (Clinger's fast path), the same double fast_float returns.
+// Returns the end of the number, or nullptr when the number is not of that form (then the
+// caller uses fast_float).
+const char* parseExactDecimal(const char* p, const char* end, double& value) {
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    while (p < end && isDigit(static_cast<unsigned char>(*p)) && digits < 19) {
+        mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+        ++p;
+        ++digits;
+    }
+    int fraction = 0;
+    if (p < end && *p == '.') {
+        ++p;
+        while (p < end && isDigit(static_cast<unsigned char>(*p)) && digits < 19) {
+            mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+            ++p;
+            ++digits;
+            ++fraction;
+        }
+    }
+    if (digits == 0 || digits >= 19 || mantissa > (std::uint64_t(1) << 53) || fraction > 22)
+        return nullptr;
+    if (p < end && (*p == 'e' || *p == 'E' || *p == '.' || isDigit(static_cast<unsigned char>(*p))))
+        return nullptr;
+    value = double(mantissa) / kExactPowersOf10[fraction];
+    return p;
+}
+
 } // namespace
 
 std::string describe(const Token& token) {
@@ -62,21 +105,61 @@ bool parseHeader(std::string_view data, Header& header) {
 Tokenizer::Tokenizer(std::string_view data, Version version) : data_(data), version_(version) {}
 
 void Tokenizer::skipSpace() {
-    while (pos_ < data_.size()) {
-        char c = data_[pos_];
-        if (c == '\n' || c == '\r') {
-            ++pos_;
-            if (c == '\r' && pos_ < data_.size() && data_[pos_] == '\n') ++pos_;
+    const char* const data = data_.data();
+    const std::size_t size = data_.size();
+    std::size_t pos = pos_;
+    while (pos < size) {
+        char c = data[pos];
+        if (c == ' ' || c == ',' || c == '\t' || c == '\f' || c == '\v') {
+            ++pos;
+        } else if (c == '\n' || c == '\r') {
+            ++pos;
+            if (c == '\r' && pos < size && data[pos] == '\n') ++pos;
             ++line_;
-            lineStart_ = pos_;
-        } else if (c == ' ' || c == '\t' || c == ',' || c == '\f' || c == '\v') {
-            ++pos_;
+            lineStart_ = pos;
         } else if (c == '#') {
-            while (pos_ < data_.size() && data_[pos_] != '\n' && data_[pos_] != '\r') ++pos_;
+            while (pos < size && data[pos] != '\n' && data[pos] != '\r') ++pos;
         } else {
             break;
         }
     }
+    pos_ = pos;
+}
+
+std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
+    const char* const data = data_.data();
+    const char* const dataEnd = data + data_.size();
+    std::size_t lastEnd = 0;
+    for (;;) {
+        skipSpace();
+        const char* first = data + pos_;
+        if (first >= dataEnd) break;
+        // The same test as scan(): a digit, or + - . followed by a digit (+ - also by '.' digit).
+        const auto c = static_cast<unsigned char>(*first);
+        bool number = isDigit(c);
+        if (c == '+' || c == '-' || c == '.') {
+            const char* i = first + 1;
+            if (c != '.' && i < dataEnd && *i == '.') ++i;
+            number = i < dataEnd && isDigit(static_cast<unsigned char>(*i));
+        }
+        if (!number) break;
+        const bool negative = c == '-';
+        const char* p = c == '+' || c == '-' ? first + 1 : first;
+        // Hexadecimal integers take the general path.
+        if (p + 1 < dataEnd && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) break;
+        double v = 0;
+        const char* last = parseExactDecimal(p, dataEnd, v);
+        if (!last) {
+            auto result = fast_float::from_chars(p, dataEnd, v);
+            if (result.ec != std::errc()) break;
+            last = result.ptr;
+        }
+        if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) break;
+        out.push_back(negative ? -v : v);
+        pos_ = std::size_t(last - data);
+        lastEnd = pos_;
+    }
+    return lastEnd;
 }
 
 Token Tokenizer::next() {
@@ -155,10 +238,7 @@ Token Tokenizer::scan() {
         // The token runs to the next separator; then it must be exactly one number.
         std::size_t end = pos_;
         while (end < data_.size()) {
-            auto ch = static_cast<unsigned char>(data_[end]);
-            if (ch <= 0x20 || ch == ',' || ch == '#' || ch == '[' || ch == ']' || ch == '{' ||
-                ch == '}' || ch == '"' || ch == ')' || ch == '|' || ch == '(')
-                break;
+            if (endsNumber(static_cast<unsigned char>(data_[end]))) break;
             ++end;
         }
         t.kind = TokenKind::Number;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace facet::vrml {
 
@@ -70,6 +71,11 @@ class Tokenizer {
 public:
     Tokenizer(std::string_view data, Version version);
     Token next();
+    // Fast path for runs of numbers (MFFloat, MFVec3f, MFInt32 ...): appends the numbers that
+    // follow to `out` for as long as next() would return valid decimal Number tokens (hex ones
+    // and anything else stop the run, unconsumed), without making tokens. Returns the end
+    // offset of the last number appended, 0 when none was. Lines and columns stay counted.
+    std::size_t appendNumbers(std::vector<double>& out);
     std::uint32_t line() const { return line_; }
     std::uint32_t column() const { return std::uint32_t(pos_ - lineStart_ + 1); }
 
