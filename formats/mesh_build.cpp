@@ -46,8 +46,10 @@ float approxAcos(float x) {
 namespace {
 
 struct FaceNormals {
-    std::vector<glm::vec3> geometric; // unit, or 0 for a degenerate triangle
-    std::vector<glm::vec3> shading;   // unit always
+    std::span<const glm::vec3> geometric; // unit, or 0 for a degenerate triangle
+    std::span<const glm::vec3> shading;   // unit always
+    // Backing for the spans when computed here, not given precomputed.
+    std::vector<glm::vec3> geometricStorage, shadingStorage;
 };
 
 // Unit vector of v computed in double (no overflow for any finite float input), or 0.
@@ -65,47 +67,28 @@ bool usable(glm::vec3 n) {
            (n.x != 0.0f || n.y != 0.0f || n.z != 0.0f);
 }
 
-FaceNormals computeFaceNormals(const MeshBuildInput& in) {
+// Fills faces in place: its spans point into its own storage, so it is never moved.
+void computeFaceNormals(const MeshBuildInput& in, FaceNormals& faces) {
+    if (!in.geometricFaceNormals.empty()) {
+        faces.geometric = in.geometricFaceNormals;
+        faces.shading = in.shadingFaceNormals;
+        return;
+    }
     const std::size_t triangles = in.indices.size() / 3;
-    FaceNormals faces;
-    reserveHuge(faces.geometric, triangles);
-    reserveHuge(faces.shading, triangles);
-    faces.geometric.resize(triangles);
-    faces.shading.resize(triangles);
+    reserveHuge(faces.geometricStorage, triangles);
+    reserveHuge(faces.shadingStorage, triangles);
+    faces.geometricStorage.resize(triangles);
+    faces.shadingStorage.resize(triangles);
     const bool hints = !in.faceNormals.empty();
     for (std::size_t t = 0; t < triangles; ++t) {
-        const glm::vec3& a = in.positions[in.indices[3 * t]];
-        const glm::vec3& b = in.positions[in.indices[3 * t + 1]];
-        const glm::vec3& c = in.positions[in.indices[3 * t + 2]];
-        glm::vec3 crossF = glm::cross(b - a, c - a);
-        float len2 = glm::dot(crossF, crossF);
-        glm::dvec3 cross(crossF);
-        glm::vec3 geometric;
-        if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max()) {
-            geometric = crossF / std::sqrt(len2);
-        } else {
-            // Tiny or huge: redo in double so neither underflow nor overflow loses it.
-            cross = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-            geometric = unitOrZero(cross);
-        }
-        glm::vec3 shading = geometric;
-        if (hints) {
-            glm::vec3 hint = in.faceNormals[t];
-            if (usable(hint)) {
-                glm::dvec3 h(hint);
-                bool agrees = glm::dot(h, cross) > 0.0;
-                bool degenerate = geometric == glm::vec3(0.0f);
-                if (agrees || degenerate) {
-                    glm::vec3 u = unitOrZero(h);
-                    if (u != glm::vec3(0.0f)) shading = u;
-                }
-            }
-        }
-        if (shading == glm::vec3(0.0f)) shading = glm::vec3(0.0f, 0.0f, 1.0f);
-        faces.geometric[t] = geometric;
-        faces.shading[t] = shading;
+        FaceNormal n = computeFaceNormal(
+            in.positions[in.indices[3 * t]], in.positions[in.indices[3 * t + 1]],
+            in.positions[in.indices[3 * t + 2]], hints ? in.faceNormals[t] : glm::vec3(0.0f));
+        faces.geometricStorage[t] = n.geometric;
+        faces.shadingStorage[t] = n.shading;
     }
-    return faces;
+    faces.geometric = faces.geometricStorage;
+    faces.shading = faces.shadingStorage;
 }
 
 glm::u8vec4 cornerColor(const MeshBuildInput& in, std::size_t corner) {
@@ -194,6 +177,7 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     }
 
     const bool explicitNormals = !in.cornerNormals.empty();
+    const bool weights = !in.cornerWeights.empty();
     const float crease = in.creaseAngleDegrees;
     const float cosCrease =
         crease >= 180.0f ? -2.0f : static_cast<float>(std::cos(double(crease) * std::numbers::pi / 180.0));
@@ -294,14 +278,9 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
             const glm::vec3 here = in.positions[p];
             for (std::uint32_t i = 0; i < degree; ++i) s.sums[i] = glm::vec3(0.0f);
             for (std::uint32_t i = 0; i < degree; ++i) {
-                glm::vec3 e1 = in.positions[s.next[i]] - here;
-                glm::vec3 e2 = in.positions[s.prev[i]] - here;
-                float len2 = glm::dot(e1, e1) * glm::dot(e2, e2);
-                float weight = 0.0f;
-                if (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) {
-                    float cosine = glm::dot(e1, e2) / std::sqrt(len2);
-                    if (cosine == cosine) weight = approxAcos(cosine);
-                }
+                float weight = weights ? in.cornerWeights[fanCorners[i]]
+                                       : cornerWeight(here, in.positions[s.next[i]],
+                                                      in.positions[s.prev[i]]);
                 s.sums[findRoot(s.parent, i)] += weight * faces.shading[fanCorners[i] / 3];
             }
             for (std::uint32_t i = 0; i < degree; ++i) {
@@ -407,6 +386,46 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
 
 } // namespace
 
+FaceNormal computeFaceNormal(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 hint) {
+    glm::vec3 crossF = glm::cross(b - a, c - a);
+    float len2 = glm::dot(crossF, crossF);
+    glm::dvec3 cross(crossF);
+    glm::vec3 geometric;
+    if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max()) {
+        geometric = crossF / std::sqrt(len2);
+    } else {
+        // Tiny or huge: redo in double so neither underflow nor overflow loses it.
+        cross = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+        geometric = unitOrZero(cross);
+    }
+    glm::vec3 shading = geometric;
+    if (usable(hint)) {
+        glm::dvec3 h(hint);
+        bool agrees = glm::dot(h, cross) > 0.0;
+        bool degenerate = geometric == glm::vec3(0.0f);
+        if (agrees || degenerate) {
+            glm::vec3 u = unitOrZero(h);
+            if (u != glm::vec3(0.0f)) shading = u;
+        }
+    }
+    if (shading == glm::vec3(0.0f)) shading = glm::vec3(0.0f, 0.0f, 1.0f);
+    return {geometric, shading};
+}
+
+float cornerWeight(glm::vec3 here, glm::vec3 next, glm::vec3 prev) {
+    // Float: it is only a weight; a non-finite or zero weight counts as 0 (a zero sum falls
+    // back to the face normal).
+    glm::vec3 e1 = next - here;
+    glm::vec3 e2 = prev - here;
+    float len2 = glm::dot(e1, e1) * glm::dot(e2, e2);
+    float weight = 0.0f;
+    if (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) {
+        float cosine = glm::dot(e1, e2) / std::sqrt(len2);
+        if (cosine == cosine) weight = approxAcos(cosine);
+    }
+    return weight;
+}
+
 Mesh buildDisplayMesh(const MeshBuildInput& in) {
     const std::size_t corners = in.indices.size();
     const std::size_t triangles = corners / 3;
@@ -423,10 +442,16 @@ Mesh buildDisplayMesh(const MeshBuildInput& in) {
         fail("cornerColors needs one colour per index");
     if (!in.cornerNormals.empty() && in.cornerNormals.size() != corners)
         fail("cornerNormals needs one normal per index");
+    if (in.geometricFaceNormals.size() != in.shadingFaceNormals.size() ||
+        (!in.geometricFaceNormals.empty() && in.geometricFaceNormals.size() != triangles))
+        fail("precomputed face normals need one geometric and one shading normal per triangle");
+    if (!in.cornerWeights.empty() && in.cornerWeights.size() != corners)
+        fail("cornerWeights needs one weight per index");
     for (std::uint32_t index : in.indices)
         if (index >= in.positions.size()) fail("index out of range");
 
-    FaceNormals faces = computeFaceNormals(in);
+    FaceNormals faces;
+    computeFaceNormals(in, faces);
     const bool colors = !in.faceColors.empty() || !in.cornerColors.empty();
     if (in.cornerNormals.empty() && !(in.creaseAngleDegrees > 0.0f))
         return buildFlat(in, faces, colors);

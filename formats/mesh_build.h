@@ -30,6 +30,9 @@
 // - Output vertices: one per distinct (position, normal, colour) among the corners of a
 //   position (bitwise equal normals), numbered in the order of the positions and, within a
 //   position, in the order the keys sort. Deterministic: same input, same Mesh, bit for bit.
+// - A reader may pass the face normals and corner weights precomputed (computeFaceNormal,
+//   cornerWeight: the same functions buildDisplayMesh uses, so the result is the same bit for
+//   bit); binary STL computes them from the file's bytes on a second thread while it welds.
 // - Meshes of 100k+ triangles are smoothed on two threads (two halves of the positions, the
 //   second renumbered after): the result is the same as on one thread.
 // - Thread-safety: no shared state; buildDisplayMesh may run concurrently on distinct inputs.
@@ -50,10 +53,28 @@ struct PositionWelder {
 
     // Index of p in positions, appending p first if it is new.
     std::uint32_t add(glm::vec3 p) {
-        if (p.x == 0.0f) p.x = 0.0f; // -0 -> +0: one position, one hash
+        p = canonical(p);
+        return addHashed(p, hash(p));
+    }
+
+    // p with -0 made +0: one position, one hash. add() applies it; callers that hash ahead
+    // (prefetch) apply it themselves.
+    static glm::vec3 canonical(glm::vec3 p) {
+        if (p.x == 0.0f) p.x = 0.0f;
         if (p.y == 0.0f) p.y = 0.0f;
         if (p.z == 0.0f) p.z = 0.0f;
-        std::size_t slot = hash(p) & mask;
+        return p;
+    }
+
+    // Starts loading the slot where a position of hash h is looked up. The table is far
+    // bigger than the caches and its slots are random, so a reader that hashes some tens of
+    // positions ahead and prefetches them overlaps those cache misses instead of waiting for
+    // each in turn (the weld is otherwise dominated by them).
+    void prefetch(std::uint64_t h) const { __builtin_prefetch(slots.data() + (h & mask)); }
+
+    // add() for p already canonical() and h == hash(p).
+    std::uint32_t addHashed(glm::vec3 p, std::uint64_t h) {
+        std::size_t slot = h & mask;
         for (;;) {
             std::uint32_t index = slots[slot];
             if (index == kEmpty) break;
@@ -95,8 +116,31 @@ struct MeshBuildInput {
     std::span<const glm::u8vec4> faceColors;   // empty, or one per triangle
     std::span<const glm::u8vec4> cornerColors; // empty, or one per index (wins over faceColors)
     std::span<const glm::vec3> cornerNormals;  // empty, or one per index: explicit normals
+    // Empty, or one per triangle each: computeFaceNormal() of the triangle, precomputed by a
+    // reader that has the corners at hand anyway (binary STL computes them on a second
+    // thread while it welds). faceNormals is then ignored.
+    std::span<const glm::vec3> geometricFaceNormals;
+    std::span<const glm::vec3> shadingFaceNormals;
+    // Empty, or one per index: cornerWeight() of that corner, precomputed likewise.
+    std::span<const float> cornerWeights;
     float creaseAngleDegrees = 60.0f;
 };
+
+// One triangle's normals as the contract above defines them: geometric (unit, or 0 when
+// degenerate) from the corner order, and shading (the file's hint where it agrees, else the
+// geometric one; unit always). hint is the file's normal, or 0 when it has none. The corners
+// must be PositionWelder::canonical() (as welded positions are) for the result to be the same,
+// bit for bit, as buildDisplayMesh computes from welded positions.
+struct FaceNormal {
+    glm::vec3 geometric;
+    glm::vec3 shading;
+};
+FaceNormal computeFaceNormal(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 hint);
+
+// The smoothing weight of a triangle's corner at `here` whose other corners are `next` and
+// `prev` (in the triangle's order): approxAcos of the corner's angle, 0 where it is undefined
+// (a zero or non-finite edge). Same canonical() rule as computeFaceNormal.
+float cornerWeight(glm::vec3 here, glm::vec3 next, glm::vec3 prev);
 
 // Throws std::invalid_argument when the spans' sizes or an index break the rules above.
 Mesh buildDisplayMesh(const MeshBuildInput& input);

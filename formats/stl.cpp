@@ -6,11 +6,14 @@
 
 #include <fast_float/fast_float.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <system_error>
+#include <thread>
 
 // Format notes (the sources the decisions rest on)
 // - Binary STL: 80-byte header, uint32 facet count, then per facet 12 little-endian floats
@@ -272,45 +275,105 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
 
     // `count` fits the file size, so these allocations are bounded by it.
     const std::size_t facets = static_cast<std::size_t>(count);
-    PositionWelder welder(facets);
-    std::vector<std::uint32_t> indices;
-    std::vector<glm::vec3> hints;
-    std::vector<std::uint16_t> attributes;
-    reserveHuge(indices, 3 * facets);
-    reserveHuge(hints, facets);
-    indices.resize(3 * facets);
-    hints.resize(facets);
-    attributes.resize(facets);
+    const unsigned char* const facetData = data + kBinaryPrefix;
+    auto facetVertex = [&](std::size_t f, int k) {
+        glm::vec3 p;
+        std::memcpy(&p, facetData + kFacetBytes * f + 12 + 12 * k, 12);
+        return PositionWelder::canonical(p);
+    };
+
+    // Face normals need only the facet's own bytes, not the welded indices, so they are
+    // computed on a second thread while this one welds (the two take about as long). Every
+    // facet is computed by exactly one thread in the same way: the result does not depend on
+    // the thread count. Corners are canonical() like welded positions, so the normals are
+    // the ones buildDisplayMesh would compute from those (bit for bit).
+    std::vector<glm::vec3> geometric, shading;
+    reserveHuge(geometric, facets);
+    reserveHuge(shading, facets);
+    geometric.resize(facets);
+    shading.resize(facets);
+    // Corner weights too, when smoothing will use them.
+    const bool smooth = options.creaseAngleDegrees > 0.0f;
+    std::vector<float> weights;
+    if (smooth) {
+        reserveHuge(weights, 3 * facets);
+        weights.resize(3 * facets);
+    }
     std::size_t badNormals = 0;
     std::size_t firstBadNormal = 0;
+    auto faceNormals = [&] {
+        for (std::size_t f = 0; f < facets; ++f) {
+            glm::vec3 hint;
+            std::memcpy(&hint, facetData + kFacetBytes * f, 12);
+            if (!std::isfinite(hint.x) || !std::isfinite(hint.y) || !std::isfinite(hint.z)) {
+                if (badNormals++ == 0) firstBadNormal = kBinaryPrefix + kFacetBytes * f;
+                hint = glm::vec3(0.0f);
+            }
+            const glm::vec3 a = facetVertex(f, 0), b = facetVertex(f, 1), c = facetVertex(f, 2);
+            FaceNormal n = computeFaceNormal(a, b, c, hint);
+            geometric[f] = n.geometric;
+            shading[f] = n.shading;
+            if (smooth) {
+                weights[3 * f] = cornerWeight(a, b, c);
+                weights[3 * f + 1] = cornerWeight(b, c, a);
+                weights[3 * f + 2] = cornerWeight(c, a, b);
+            }
+        }
+    };
+    // Declared after everything faceNormals writes: if welding throws (NaN coordinate), the
+    // jthread joins before those vectors are destroyed. Small files: one thread is cheaper.
+    // No thread to be had: this thread computes them after welding instead.
+    std::jthread normalsThread;
+    if (facets >= 20000) {
+        try {
+            normalsThread = std::jthread(faceNormals);
+        } catch (const std::system_error&) {
+        }
+    }
+
+    PositionWelder welder(facets);
+    std::vector<std::uint32_t> indices;
+    std::vector<std::uint16_t> attributes;
+    reserveHuge(indices, 3 * facets);
+    indices.resize(3 * facets);
+    attributes.resize(facets);
     bool anyBit15 = false;
 
-    for (std::size_t f = 0; f < facets; ++f) {
-        const unsigned char* facet = data + kBinaryPrefix + kFacetBytes * f;
-        std::array<std::uint32_t, 12> bits;
-        std::memcpy(bits.data(), facet, 48);
-        std::uint32_t infOrNan = 0;
-        for (int i = 3; i < 12; ++i) infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
-        if (infOrNan) {
-            int i = std::countr_zero(infOrNan);
-            throw LoadError(name, bytePlace(kBinaryPrefix + kFacetBytes * f + 4 * i),
-                            "facet " + std::to_string(f) + ": vertex coordinate is NaN or infinite");
+    // Welding in blocks: validate and hash a block's vertices (prefetching their table slots),
+    // then add them, so the table's cache misses overlap (PositionWelder::prefetch).
+    constexpr std::size_t kBlockFacets = 16;
+    glm::vec3 blockPoints[3 * kBlockFacets];
+    std::uint64_t blockHashes[3 * kBlockFacets];
+    for (std::size_t blockBegin = 0; blockBegin < facets; blockBegin += kBlockFacets) {
+        const std::size_t blockEnd = std::min(facets, blockBegin + kBlockFacets);
+        for (std::size_t f = blockBegin; f < blockEnd; ++f) {
+            const unsigned char* facet = facetData + kFacetBytes * f;
+            std::array<std::uint32_t, 9> bits;
+            std::memcpy(bits.data(), facet + 12, 36);
+            std::uint32_t infOrNan = 0;
+            for (int i = 0; i < 9; ++i)
+                infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
+            if (infOrNan) {
+                int i = std::countr_zero(infOrNan) + 3;
+                throw LoadError(name, bytePlace(kBinaryPrefix + kFacetBytes * f + 4 * i),
+                                "facet " + std::to_string(f) +
+                                    ": vertex coordinate is NaN or infinite");
+            }
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t j = 3 * (f - blockBegin) + k;
+                blockPoints[j] = facetVertex(f, k);
+                blockHashes[j] = PositionWelder::hash(blockPoints[j]);
+                welder.prefetch(blockHashes[j]);
+            }
+            std::uint16_t attribute = readU16(facet + 48);
+            attributes[f] = attribute;
+            anyBit15 |= (attribute & 0x8000u) != 0;
         }
-        std::array<float, 12> v;
-        std::memcpy(v.data(), bits.data(), 48);
-        glm::vec3 normal(v[0], v[1], v[2]);
-        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-            if (badNormals++ == 0) firstBadNormal = kBinaryPrefix + kFacetBytes * f;
-            normal = glm::vec3(0.0f);
-        }
-        hints[f] = normal;
-        indices[3 * f] = welder.add({v[3], v[4], v[5]});
-        indices[3 * f + 1] = welder.add({v[6], v[7], v[8]});
-        indices[3 * f + 2] = welder.add({v[9], v[10], v[11]});
-        std::uint16_t attribute = readU16(facet + 48);
-        attributes[f] = attribute;
-        anyBit15 |= (attribute & 0x8000u) != 0;
+        for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
+            indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
     }
+    if (normalsThread.joinable()) normalsThread.join();
+    else faceNormals();
 
     Scene scene;
     scene.format = "stl-binary";
@@ -377,7 +440,9 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     MeshBuildInput input;
     input.positions = welder.positions;
     input.indices = indices;
-    input.faceNormals = hints;
+    input.geometricFaceNormals = geometric;
+    input.shadingFaceNormals = shading;
+    input.cornerWeights = weights;
     input.faceColors = colors;
     input.creaseAngleDegrees = options.creaseAngleDegrees;
     scene.meshes.push_back(buildDisplayMesh(input));

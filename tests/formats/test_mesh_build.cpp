@@ -153,6 +153,44 @@ TEST(BuildDisplayMesh, LargeTorusTakesTheTwoThreadPathWithTheSameRules) {
     EXPECT_EQ(again.normals, m.normals);
 }
 
+TEST(BuildDisplayMesh, PrecomputedFaceNormalsAndWeightsGiveTheSameMesh) {
+    // A folded strip with a file normal that disagrees, one that is unnormalised, and a
+    // degenerate triangle: the precomputed path must match the computed one exactly.
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                {2, 0, 0.3f}, {2, 1, 1.7f}, {0.5f, 0, 0}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2, 0, 6, 1};
+    std::vector<glm::vec3> hints = {{0, 0, 1}, {0, 0, -1}, {-3, 0, 3}, {0, 0, 0}, {0, 0, 2}};
+    MeshBuildInput in = quad(p, idx);
+    in.faceNormals = hints;
+    in.creaseAngleDegrees = 50.0f;
+    std::vector<glm::vec3> geometric, shading;
+    std::vector<float> weights;
+    for (std::size_t t = 0; t < hints.size(); ++t) {
+        const glm::vec3 a = p[idx[3 * t]], b = p[idx[3 * t + 1]], c = p[idx[3 * t + 2]];
+        FaceNormal n = computeFaceNormal(a, b, c, hints[t]);
+        geometric.push_back(n.geometric);
+        shading.push_back(n.shading);
+        for (float w : {cornerWeight(a, b, c), cornerWeight(b, c, a), cornerWeight(c, a, b)})
+            weights.push_back(w);
+    }
+    const Mesh computed = buildDisplayMesh(in);
+    in.geometricFaceNormals = geometric;
+    in.shadingFaceNormals = shading;
+    in.cornerWeights = weights;
+    const Mesh precomputed = buildDisplayMesh(in);
+    EXPECT_EQ(precomputed.positions, computed.positions);
+    EXPECT_EQ(precomputed.normals, computed.normals);
+    EXPECT_EQ(precomputed.indices, computed.indices);
+    EXPECT_GT(computed.positions.size(), 7u); // the fold is sharp at 50 degrees
+    EXPECT_EQ(weights[12], 0.0f); // degenerate: both edges leave p[0] the same way (angle 0)
+    EXPECT_EQ(weights[13], 3.14159265f); // and at p[6] opposite ways (angle pi)
+    in.cornerWeights = std::span<const float>(weights).first(3);
+    EXPECT_THROW(buildDisplayMesh(in), std::invalid_argument);
+    in.cornerWeights = weights;
+    in.shadingFaceNormals = std::span<const glm::vec3>(shading).first(2);
+    EXPECT_THROW(buildDisplayMesh(in), std::invalid_argument);
+}
+
 TEST(BuildDisplayMesh, RejectsInconsistentInput) {
     std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     std::vector<std::uint32_t> bad = {0, 1, 3};

@@ -596,6 +596,138 @@ TEST(StlErrors, MissingFile) {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Output pinned bit for bit
+//
+// A generated model that exercises every path of welding and smoothing: a fine torus (over
+// 100k triangles: the two-thread path), a coarse faceted torus (creases at 60 degrees), a UV
+// sphere (64-corner fans at the poles), degenerate and flipped triangles, -0 coordinates, and
+// file normals that are exact, unnormalised, reversed, zero, NaN or random. The checksums
+// were taken before the loader was optimised; any change in vertex order, normal bits or
+// indices changes them.
+
+std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 0x100000001B3ull;
+    return h;
+}
+
+template <class T>
+std::uint64_t fnv1a(std::uint64_t h, const std::vector<T>& v) {
+    std::uint64_t n = v.size();
+    h = fnv1a(h, &n, sizeof n);
+    return fnv1a(h, v.data(), v.size() * sizeof(T));
+}
+
+std::uint64_t meshChecksum(const Mesh& m) {
+    std::uint64_t h = 0xCBF29CE484222325ull;
+    h = fnv1a(h, m.positions);
+    h = fnv1a(h, m.normals);
+    h = fnv1a(h, m.colors);
+    return fnv1a(h, m.indices);
+}
+
+std::vector<Facet> checksumModel(bool fine) {
+    std::uint32_t rng = 12345;
+    auto next = [&] {
+        rng = rng * 1664525u + 1013904223u;
+        return rng >> 8; // 24 bits
+    };
+    std::vector<Facet> facets;
+    auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+        Facet f{glm::vec3(0), {a, b, c}};
+        if (next() % 16 == 0) std::swap(f.v[1], f.v[2]); // flipped winding
+        glm::vec3 n = glm::cross(f.v[1] - f.v[0], f.v[2] - f.v[0]);
+        float len = glm::length(n);
+        if (len > 0) n /= len;
+        switch (next() % 10) {
+        case 0: f.normal = 2.5f * n; break;                    // unnormalised, agrees
+        case 1: f.normal = -n; break;                          // reversed
+        case 2: f.normal = glm::vec3(0); break;                // none
+        case 3: f.normal = glm::vec3(std::nanf(""), 0, 0); break;
+        case 4:
+            f.normal = glm::vec3(float(next()) - 8e6f, float(next()) - 8e6f, float(next()) - 8e6f);
+            break;
+        default: f.normal = n; break;
+        }
+        f.attribute = std::uint16_t(next() & 0xFFFF);
+        facets.push_back(f);
+    };
+    auto torusAt = [](int i, int j, int ring, int tube, double R, double a) {
+        double u = 2 * std::numbers::pi * (i % ring) / ring;
+        double v = 2 * std::numbers::pi * (j % tube) / tube;
+        return glm::vec3(float((R + a * std::cos(v)) * std::cos(u)),
+                         float((R + a * std::cos(v)) * std::sin(u)), float(a * std::sin(v)));
+    };
+    auto torus = [&](int ring, int tube, double R, double a, glm::vec3 offset) {
+        for (int i = 0; i < ring; ++i)
+            for (int j = 0; j < tube; ++j) {
+                glm::vec3 p00 = torusAt(i, j, ring, tube, R, a) + offset;
+                glm::vec3 p10 = torusAt(i + 1, j, ring, tube, R, a) + offset;
+                glm::vec3 p11 = torusAt(i + 1, j + 1, ring, tube, R, a) + offset;
+                glm::vec3 p01 = torusAt(i, j + 1, ring, tube, R, a) + offset;
+                add(p00, p10, p11);
+                add(p00, p11, p01);
+            }
+    };
+    if (fine) torus(300, 200, 10, 3, glm::vec3(0)); // 120000 triangles
+    torus(9, 5, 4, 1.5, glm::vec3(30, 0, 0));         // faceted: creases
+    // UV sphere around the origin (so some coordinates are exactly 0, some -0).
+    const int segments = 64, rings = 24;
+    auto sphereAt = [&](int ring, int segment) {
+        double theta = std::numbers::pi * ring / rings;
+        double phi = 2 * std::numbers::pi * (segment % segments) / segments;
+        return glm::vec3(float(std::sin(theta) * std::cos(phi)),
+                         float(std::sin(theta) * std::sin(phi)), float(std::cos(theta))) * 5.0f;
+    };
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            glm::vec3 a = sphereAt(r, s), b = sphereAt(r + 1, s), c = sphereAt(r + 1, s + 1),
+                      d = sphereAt(r, s + 1);
+            if (r != rings - 1) add(a, b, c);
+            if (r != 0) add(a, c, d);
+        }
+    // Degenerate triangles: repeated and collinear corners, touching the sphere.
+    for (int i = 0; i < 20; ++i) {
+        glm::vec3 a = sphereAt(i % rings, i), b = sphereAt(i % rings + 1, i);
+        add(a, a, b);
+        add(a, 0.5f * (a + b), b);
+    }
+    add(glm::vec3(-0.0f, 0.0f, 5.0f), glm::vec3(1, 0, 5), glm::vec3(0, -0.0f, 6));
+    return facets;
+}
+
+TEST(StlChecksum, GeneratedModelIsPinnedBitForBit) {
+    const std::vector<Facet> fine = checksumModel(true);
+    std::vector<Facet> plain = fine;
+    for (Facet& f : plain) f.attribute = 0;
+    const std::vector<std::byte> plainBytes = binaryStl("checksum", plain);
+    const std::vector<std::byte> colourBytes = binaryStl("checksum", fine); // VisCAM bits
+    struct Case {
+        const std::vector<std::byte>* bytes;
+        float crease;
+        std::uint64_t expected;
+    };
+    const Case cases[] = {
+        {&plainBytes, 60.0f, 4175851632753278657ull},
+        {&plainBytes, 0.0f, 15725721477986151957ull},
+        {&plainBytes, 180.0f, 13710168199517561140ull},
+        {&plainBytes, 30.0f, 9792453483483309513ull},
+        {&colourBytes, 60.0f, 1368173646441816739ull},
+    };
+    for (const Case& c : cases) {
+        StlOptions options;
+        options.creaseAngleDegrees = c.crease;
+        const Scene scene = readStl(*c.bytes, "checksum.stl", options);
+        EXPECT_EQ(meshChecksum(onlyMesh(scene)), c.expected)
+            << "crease " << c.crease << (c.bytes == &colourBytes ? " colour" : "");
+    }
+    // ASCII: the small part only (the file normals print with 9 digits: exact round trip).
+    const std::vector<Facet> coarse = checksumModel(false);
+    const std::uint64_t asciiExpected = 15635975551536862575ull;
+    EXPECT_EQ(meshChecksum(onlyMesh(readText(asciiStl(coarse)))), asciiExpected);
+}
+
 TEST(LoadErrorFormat, TextBinaryAndNoPlace) {
     EXPECT_STREQ(LoadError("a.stl", SourcePlace{3, 14, std::nullopt}, "bad").what(),
                  "a.stl:3:14: error: bad");
