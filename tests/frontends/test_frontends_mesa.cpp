@@ -1,7 +1,16 @@
-// The viewer's pictures against Mesa (label: conformance): the sample model drawn with the
-// exact draw calls of `facet render` (viewerPipelineState + shapePipelineState) through
-// facet::Renderer and through OSMesa's fixed pipeline, compared pixel by pixel with the
+// The viewer's pictures against Mesa (label: conformance): models drawn with the exact draw
+// calls of `facet render` (viewerPipelineState + applySceneLights + shapePipelineState)
+// through facet::Renderer and through OSMesa's fixed pipeline, compared pixel by pixel with the
 // conformance tests' tolerance (2/255 per channel on 99.5 % of the pixels).
+// - The sample STL: facet's side is renderScene() in-process, with several view / material /
+//   shading / culling settings.
+// - VRML scenes (tests/data/vrml/conformance/*.wrl: colours per vertex and per face, VRML 1.0
+//   material bindings, nested transforms with DEF/USE, concave faces, the file's lights and
+//   viewpoint): facet's side is the real `facet render FILE -o PNG` (runRender, the PNG read
+//   back); Mesa gets the draw calls rebuilt from the same RenderRequest the command line gave,
+//   the file's viewpoint, background and lights included. Both pictures of every VRML scene are
+//   written to BUILD/test-output/vrml_mesa_NAME.{facet,mesa}.png.
+#include "formats/image_io.h"
 #include "frontends/camera.h"
 #include "frontends/materials.h"
 #include "frontends/render_command.h"
@@ -9,13 +18,79 @@
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/support/image_compare.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <gtest/gtest.h>
+#include <sstream>
+#include <vector>
 
 namespace facet {
 namespace {
 
+constexpr int kTolerance = 2;            // per channel, out of 255
+constexpr double kRequiredWithin = 99.5; // percent of pixels
+constexpr double kRequiredCovered = 5.0; // percent of the Mesa picture not the clear colour
+
 const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
+const std::string kVrmlDir = std::string(FACET_TEST_DATA_DIR) + "/vrml/conformance/";
+
+// The draw calls renderScene() issues for `scene`, as a Mesa reference scene. The arrays point
+// into scene.meshes, which must outlive the result.
+test::ReferenceScene viewerDrawCalls(const std::string& name, const Scene& scene,
+                                     const Camera& camera, const DrawSettings& settings, int width,
+                                     int height) {
+    test::ReferenceScene reference;
+    reference.name = name;
+    reference.width = width;
+    reference.height = height;
+    reference.clearColor = settings.background;
+    PipelineState base = viewerPipelineState(camera, width, height, settings);
+    applySceneLights(base, scene, base.modelview);
+    for (const Shape& shape : scene.shapes) {
+        const Mesh& mesh = scene.meshes[shape.mesh];
+        if (mesh.indices.empty()) continue; // drawScene() skips them too
+        reference.draws.push_back({shapePipelineState(base, scene, shape, settings),
+                                   VertexArrays{mesh.positions, mesh.normals, mesh.colors},
+                                   mesh.indices});
+    }
+    return reference;
+}
+
+struct Agreement {
+    double withinPercent = 0;
+    double coveredPercent = 0; // of the Mesa picture: pixels not the clear colour
+    test::ImageDiff diff;
+};
+
+Agreement agreement(const Image& ours, const Image& mesa, glm::vec4 clearColor) {
+    Agreement result;
+    result.diff = test::compareImages(ours, mesa, kTolerance);
+    const double pixels = static_cast<double>(mesa.width) * mesa.height;
+    result.withinPercent =
+        100.0 * (pixels - static_cast<double>(result.diff.differingPixels)) / pixels;
+    const std::uint32_t clear = packRgba8(clearColor);
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i + 3 < mesa.rgba.size(); i += 4) {
+        const std::uint32_t p = std::uint32_t(mesa.rgba[i]) | std::uint32_t(mesa.rgba[i + 1]) << 8 |
+                                std::uint32_t(mesa.rgba[i + 2]) << 16 |
+                                std::uint32_t(mesa.rgba[i + 3]) << 24;
+        covered += p != clear;
+    }
+    result.coveredPercent = 100.0 * static_cast<double>(covered) / pixels;
+    return result;
+}
+
+void printAgreement(const char* tag, const std::string& name, const Agreement& a) {
+    std::printf("[%s] %-28s %7.3f %% within %d/255, max difference %3d, %5zu pixels differ, "
+                "%5.1f %% covered\n",
+                tag, name.c_str(), a.withinPercent, kTolerance, a.diff.maxChannelDifference,
+                a.diff.differingPixels, a.coveredPercent);
+    if (a.diff.differingPixels > 0) std::printf("%s", a.diff.firstDifferences.c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The sample STL, renderScene() in-process.
 
 struct Case {
     const char* name;
@@ -46,34 +121,19 @@ TEST_P(ViewerVersusMesa, SampleMatches) {
     Framebuffer ours;
     ours.resize(width, height);
     renderScene(renderer, ours, scene, camera, settings);
+    Framebuffer mesa =
+        test::renderWithMesa(viewerDrawCalls(c.name, scene, camera, settings, width, height));
 
-    test::ReferenceScene reference;
-    reference.name = c.name;
-    reference.width = width;
-    reference.height = height;
-    reference.clearColor = settings.background;
-    PipelineState base = viewerPipelineState(camera, width, height, settings);
-    for (const Shape& shape : scene.shapes) {
-        const Mesh& mesh = scene.meshes[shape.mesh];
-        reference.draws.push_back({shapePipelineState(base, scene, shape, settings),
-                                   VertexArrays{mesh.positions, mesh.normals, mesh.colors},
-                                   mesh.indices});
-    }
-    Framebuffer mesa = test::renderWithMesa(reference);
-
-    test::ImageDiff diff = test::compareImages(test::toImage(ours), test::toImage(mesa), 2);
-    double pixels = static_cast<double>(width) * height;
-    double within = 100.0 * (pixels - static_cast<double>(diff.differingPixels)) / pixels;
-    std::printf("[viewer vs mesa] %-28s %7.3f %% within 2/255, max difference %3d, %5zu pixels "
-                "differ\n",
-                c.name, within, diff.maxChannelDifference, diff.differingPixels);
-    if (within < 99.5) {
+    const Agreement a = agreement(test::toImage(ours), test::toImage(mesa), settings.background);
+    printAgreement("viewer vs mesa", c.name, a);
+    if (a.withinPercent < kRequiredWithin) {
         writePng(test::testOutputPath(std::string("frontends_mesa_") + c.name + ".facet.png"),
                  test::toImage(ours));
         writePng(test::testOutputPath(std::string("frontends_mesa_") + c.name + ".mesa.png"),
                  test::toImage(mesa));
     }
-    EXPECT_GE(within, 99.5) << "first differences (facet vs Mesa):\n" << diff.firstDifferences;
+    EXPECT_GE(a.withinPercent, kRequiredWithin) << "first differences (facet vs Mesa):\n"
+                                                << a.diff.firstDifferences;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -87,6 +147,198 @@ INSTANTIATE_TEST_SUITE_P(
              false},
         Case{"right_brass", ViewName::Right, "brass", ShadeModel::Smooth, CullMode::Front, true}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+
+// ---------------------------------------------------------------------------------------------
+// VRML scenes through `facet render`.
+
+constexpr int kVrmlWidth = 256;
+constexpr int kVrmlHeight = 192;
+
+// The RenderRequest `facet ARGS...` makes (args without the program name).
+RenderRequest parseRenderRequest(const std::vector<std::string>& args) {
+    CLI::App app{kFacetDescription, "facet"};
+    RenderCommandLine line;
+    CLI::App* render = addRenderCommand(app, line);
+    RenderRequest request;
+    std::ostringstream out, err;
+    std::optional<int> error = parseFacetCommandLine(app, args, out, err, [&] {
+        if (render->parsed()) request = makeRenderRequest(line);
+    });
+    EXPECT_FALSE(error.has_value()) << out.str() << err.str();
+    return request;
+}
+
+// What runRender() draws for `request`, rebuilt for Mesa: the model loaded the same way, the
+// file's first viewpoint unless a view was given, the file's background unless one was given.
+struct ViewerFrame {
+    Scene scene;
+    Camera camera;
+    DrawSettings settings;
+};
+
+ViewerFrame viewerFrame(const RenderRequest& request) {
+    ViewerFrame frame;
+    ModelOptions options;
+    options.stl = request.stl;
+    options.vrml.allowInline = request.allowInline;
+    frame.scene = loadModel(request.model, options);
+    std::optional<std::size_t> viewpoint;
+    if (request.viewpoint)
+        viewpoint = findViewpoint(frame.scene, *request.viewpoint);
+    else if (!request.viewGiven && !frame.scene.viewpoints.empty())
+        viewpoint = 0;
+    frame.settings = request.draw;
+    if (!request.backgroundGiven && frame.scene.background)
+        frame.settings.background = glm::vec4(*frame.scene.background, 1.0f);
+    frame.camera = renderCamera(frame.scene, request, viewpoint,
+                                static_cast<float>(request.width) / request.height);
+    return frame;
+}
+
+// "vrml_mesa_", plus the driver when it is not the default llvmpipe, so that a softpipe run
+// (GALLIUM_DRIVER=softpipe) does not overwrite the llvmpipe pictures.
+std::string vrmlOutputPrefix() {
+    const char* driver = std::getenv("GALLIUM_DRIVER");
+    if (!driver || std::string(driver) == "llvmpipe") return "vrml_mesa_";
+    return std::string("vrml_mesa_") + driver + "_";
+}
+
+struct VrmlRun {
+    Image facet;
+    Image mesa;
+    Agreement measured;
+    ViewerFrame frame;
+};
+
+// `facet render FILE -o BUILD/test-output/vrml_mesa_NAME.facet.png --resolution 256,192 EXTRA`,
+// and the same draw calls through Mesa (written beside it as .mesa.png). `tamper` may change
+// the Mesa draws (the negative control); it is called with the reference scene and the frame.
+VrmlRun renderVrmlBothWays(
+    const std::string& name, const std::string& file, const std::vector<std::string>& extra,
+    const std::function<void(test::ReferenceScene&, ViewerFrame&)>& tamper = nullptr) {
+    VrmlRun run;
+    const std::string facetPng = test::testOutputPath(vrmlOutputPrefix() + name + ".facet.png");
+    const std::string resolution = std::to_string(kVrmlWidth) + "," + std::to_string(kVrmlHeight);
+    std::vector<std::string> args = {"render",       kVrmlDir + file, "-o",        facetPng,
+                                     "--resolution", resolution,      "--threads", "2"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RenderRequest request = parseRenderRequest(args);
+
+    std::ostringstream out, err;
+    EXPECT_EQ(runRender(request, out, err), 0) << err.str();
+    EXPECT_EQ(err.str(), "") << "facet render warned about " << file;
+    run.facet = readImage(facetPng);
+
+    run.frame = viewerFrame(request);
+    test::ReferenceScene reference = viewerDrawCalls(
+        name, run.frame.scene, run.frame.camera, run.frame.settings, request.width, request.height);
+    if (tamper) tamper(reference, run.frame);
+    run.mesa = test::toImage(test::renderWithMesa(reference));
+    if (!tamper) writePng(test::testOutputPath(vrmlOutputPrefix() + name + ".mesa.png"), run.mesa);
+    run.measured = agreement(run.facet, run.mesa, run.frame.settings.background);
+    return run;
+}
+
+struct VrmlCase {
+    const char* name;
+    const char* file;
+    std::vector<std::string> extraArgs;
+};
+
+class VrmlVersusMesa : public ::testing::TestWithParam<VrmlCase> {};
+
+TEST_P(VrmlVersusMesa, SceneMatches) {
+    const VrmlCase& c = GetParam();
+    const VrmlRun run = renderVrmlBothWays(c.name, c.file, c.extraArgs);
+    printAgreement("vrml vs mesa", c.name, run.measured);
+    ASSERT_EQ(run.facet.width, kVrmlWidth);
+    ASSERT_EQ(run.facet.height, kVrmlHeight);
+    EXPECT_GE(run.measured.coveredPercent, kRequiredCovered)
+        << "the Mesa picture of " << c.name << " is nearly empty";
+    EXPECT_GE(run.measured.withinPercent, kRequiredWithin)
+        << c.name << ": first differences (facet vs Mesa):\n"
+        << run.measured.diff.firstDifferences;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Vrml, VrmlVersusMesa,
+    ::testing::Values(
+        VrmlCase{"vertex_colors", "vertex_colors_v2.wrl", {"--view", "iso"}},
+        VrmlCase{"face_colors", "face_colors_v2.wrl", {"--view", "iso"}},
+        VrmlCase{"face_materials_v1", "face_materials_v1.wrl", {"--view", "iso"}},
+        VrmlCase{"transforms_def_use", "transforms_v2.wrl", {}},
+        VrmlCase{"concave", "concave_v2.wrl", {}},
+        VrmlCase{"lights_viewpoint", "lights_v2.wrl", {}},
+        // The same lit scene from its Viewpoint, flat shaded and back faces culled.
+        VrmlCase{"lights_flat_culled", "lights_v2.wrl", {"--shading", "flat", "--cull", "back"}}),
+    [](const ::testing::TestParamInfo<VrmlCase>& p) { return std::string(p.param.name); });
+
+// The scenes exercise what they claim (else the comparison above proves less than it says).
+double triangleArea(const Mesh& mesh) {
+    double area = 0;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const glm::dvec3 a = mesh.positions[mesh.indices[i]];
+        const glm::dvec3 b = mesh.positions[mesh.indices[i + 1]];
+        const glm::dvec3 c = mesh.positions[mesh.indices[i + 2]];
+        area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return area;
+}
+
+TEST(VrmlConformanceScenes, ExerciseWhatTheyClaim) {
+    ModelOptions options;
+    // Concave faces: the triangles cover exactly the star and the L (a fan from the first
+    // corner would overlap and stick out, so its area would differ).
+    const Scene concave = loadModel(kVrmlDir + "concave_v2.wrl", options);
+    ASSERT_EQ(concave.meshes.size(), 2u);
+    EXPECT_EQ(concave.meshes[0].triangleCount(), 8u);
+    EXPECT_EQ(concave.meshes[1].triangleCount(), 4u);
+    EXPECT_NEAR(triangleArea(concave.meshes[0]), 1.76330, 1e-4);
+    EXPECT_NEAR(triangleArea(concave.meshes[1]), 1.86, 1e-5);
+
+    // Colours: per vertex and per face come as colour arrays (GL_COLOR_MATERIAL).
+    for (const char* file :
+         {"vertex_colors_v2.wrl", "face_colors_v2.wrl", "face_materials_v1.wrl"}) {
+        const Scene scene = loadModel(kVrmlDir + file, options);
+        ASSERT_FALSE(scene.meshes.empty()) << file;
+        for (const Mesh& mesh : scene.meshes)
+            EXPECT_EQ(mesh.colors.size(), mesh.positions.size()) << file;
+    }
+
+    // DEF/USE: the Post (box + cone) drawn three times, the Ball sphere twice, one slab.
+    const Scene transforms = loadModel(kVrmlDir + "transforms_v2.wrl", options);
+    EXPECT_EQ(transforms.shapes.size(), 1u + 3u * 2u + 2u);
+    EXPECT_EQ(transforms.meshes.size(), 4u);
+    EXPECT_EQ(transforms.viewpoints.size(), 1u);
+
+    // Lights: no headlight, a PointLight and a SpotLight, one Viewpoint.
+    const Scene lights = loadModel(kVrmlDir + "lights_v2.wrl", options);
+    EXPECT_EQ(lights.headlight, std::optional<bool>(false));
+    ASSERT_EQ(lights.lights.size(), 2u);
+    EXPECT_EQ(lights.lights[0].kind, SceneLight::Kind::Point);
+    EXPECT_EQ(lights.lights[1].kind, SceneLight::Kind::Spot);
+    EXPECT_EQ(lights.viewpoints.size(), 1u);
+}
+
+// The comparison has teeth: Mesa given the per-face colour cube with its colours 10/255 redder
+// (as if facet had read a wrong colour) must fall below the threshold.
+TEST(VrmlConformanceScenes, ComparisonDetectsAWrongColor) {
+    std::vector<glm::u8vec4> redder;
+    const VrmlRun run =
+        renderVrmlBothWays("face_colors_wrong", "face_colors_v2.wrl", {"--view", "iso"},
+                           [&](test::ReferenceScene& reference, ViewerFrame&) {
+                               ASSERT_FALSE(reference.draws.empty());
+                               redder.assign(reference.draws[0].vertices.colors.begin(),
+                                             reference.draws[0].vertices.colors.end());
+                               ASSERT_FALSE(redder.empty());
+                               for (glm::u8vec4& c : redder)
+                                   c.r = static_cast<std::uint8_t>(std::min(255, c.r + 10));
+                               reference.draws[0].vertices.colors = redder;
+                           });
+    std::printf("[vrml vs mesa] %-28s %7.3f %% within %d/255 (must be below %.1f)\n",
+                "face_colors_wrong", run.measured.withinPercent, kTolerance, kRequiredWithin);
+    EXPECT_LT(run.measured.withinPercent, kRequiredWithin);
+}
 
 } // namespace
 } // namespace facet
