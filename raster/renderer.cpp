@@ -77,9 +77,6 @@ inline glm::vec4 transform(const glm::mat4& m, glm::vec3 p) {
 inline glm::vec4 transform(const glm::mat4& m, glm::vec4 p) {
     return m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3] * p.w;
 }
-inline glm::vec3 transform(const glm::mat3& m, glm::vec3 n) {
-    return m[0] * n.x + m[1] * n.y + m[2] * n.z;
-}
 
 double nowMilliseconds() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();

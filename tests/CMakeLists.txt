@@ -31,9 +31,10 @@ function(facet_add_corpus_gtest name)
   if(FACET_HAVE_CORPUS)
     facet_add_gtest(${name} corpus ${ARGN})
   else()
-    add_test(NAME ${name}_SKIPPED COMMAND ${CMAKE_COMMAND} -E echo
-      "SKIPPED: ${FACET_CORPUS_DIR} not found; the corpus tests of ${name} did not run")
-    set_tests_properties(${name}_SKIPPED PROPERTIES LABELS corpus)
+    # Exit code 77 makes ctest count it as "Skipped", not "Passed".
+    add_test(NAME ${name}_SKIPPED COMMAND sh -c
+      "echo 'SKIPPED: ${FACET_CORPUS_DIR} not found; the corpus tests of ${name} did not run'; exit 77")
+    set_tests_properties(${name}_SKIPPED PROPERTIES LABELS corpus SKIP_RETURN_CODE 77)
   endif()
 endfunction()
 
