@@ -54,49 +54,100 @@ inline bool depthPasses(CompareFunc f, float z, float stored) {
     return false;
 }
 
-// Eight pixels at a time (raster/simd.h): a stamp of 4 x 2 pixels.
-constexpr int kStampW = 4, kStampH = 2;
 
 const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
 
 
-// A stamp's two rows of 4 pixels as one 8-lane vector. The halves are combined in registers
-// (a shuffle), not through memory: a 32-byte load of two 16-byte stores stalls store forwarding.
+// A stamp's rows of 4 pixels as one vector (8 lanes: 2 rows, 16 lanes: 4 rows). The rows are
+// combined in registers (shuffles), not through memory: a wide load of narrower stores stalls
+// store forwarding.
 template <typename V8, typename V4, typename T>
-inline V8 loadStamp(const T* row0, const T* row1) {
+inline V8 loadRows2(const T* row, int stride) {
     V4 lo, hi;
-    std::memcpy(&lo, row0, 16);
-    std::memcpy(&hi, row1, 16);
+    std::memcpy(&lo, row, 16);
+    std::memcpy(&hi, row + stride, 16);
     return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
 }
 template <typename V8, typename V4, typename T>
-inline void storeStamp(V8 v, T* row0, T* row1) {
+inline void storeRows2(V8 v, T* row, int stride) {
     const V4 lo = __builtin_shufflevector(v, v, 0, 1, 2, 3);
     const V4 hi = __builtin_shufflevector(v, v, 4, 5, 6, 7);
-    std::memcpy(row0, &lo, 16);
-    std::memcpy(row1, &hi, 16);
+    std::memcpy(row, &lo, 16);
+    std::memcpy(row + stride, &hi, 16);
+}
+template <typename V16, typename V8, typename V4, typename T>
+inline V16 loadRows4(const T* row, int stride) {
+    const V8 lo = loadRows2<V8, V4>(row, stride), hi = loadRows2<V8, V4>(row + 2 * stride, stride);
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+template <typename V16, typename V8, typename V4, typename T>
+inline void storeRows4(V16 v, T* row, int stride) {
+    storeRows2<V8, V4>(__builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7), row, stride);
+    storeRows2<V8, V4>(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15), row + 2 * stride, stride);
 }
 
-inline VI depthPassMask(CompareFunc f, VF z, VF stored) {
+typedef float SF __attribute__((vector_size(64)));        // 16 lanes, for 4x4 stamps
+typedef std::int32_t SI __attribute__((vector_size(64)));
+typedef std::int64_t SL __attribute__((vector_size(128)));
+
+using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
+inline bool anyLane(SI m) {
+    return anyLane(VI(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
+                      __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
+}
+
+// The two stamp shapes: 4x2 (8 lanes) for small triangles, 4x4 (16 lanes) for large ones, where
+// whole stamps are the rule and a wider stamp halves the per-stamp work. Lane k is pixel
+// (k % 4, k / 4) of the stamp.
+struct Stamp4x2 {
+    using F = VF;
+    using I = VI;
+    using L = VL;
+    static constexpr int W = 4, H = 2, N = 8;
+    static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3};
+    static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1};
+    template <typename T>
+    static I loadI(const T* row, int stride) { return loadRows2<VI, VI4>(row, stride); }
+    static F loadF(const float* row, int stride) { return loadRows2<VF, VF4>(row, stride); }
+    static void store(I v, std::uint32_t* row, int stride) { storeRows2<VI, VI4>(v, row, stride); }
+    static void store(F v, float* row, int stride) { storeRows2<VF, VF4>(v, row, stride); }
+};
+struct Stamp4x4 {
+    using F = SF;
+    using I = SI;
+    using L = SL;
+    static constexpr int W = 4, H = 4, N = 16;
+    static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
+    static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
+    template <typename T>
+    static I loadI(const T* row, int stride) { return loadRows4<SI, VI, VI4>(row, stride); }
+    static F loadF(const float* row, int stride) { return loadRows4<SF, VF, VF4>(row, stride); }
+    static void store(I v, std::uint32_t* row, int stride) { storeRows4<SI, VI, VI4>(v, row, stride); }
+    static void store(F v, float* row, int stride) { storeRows4<SF, VF, VF4>(v, row, stride); }
+};
+
+template <typename F, typename I>
+inline I depthPassMask(CompareFunc f, F z, F stored) {
     switch (f) {
-    case CompareFunc::Never: return VI{};
+    case CompareFunc::Never: return I{};
     case CompareFunc::Less: return z < stored;
     case CompareFunc::Equal: return z == stored;
     case CompareFunc::LessEqual: return z <= stored;
     case CompareFunc::Greater: return z > stored;
     case CompareFunc::NotEqual: return z != stored;
     case CompareFunc::GreaterEqual: return z >= stored;
-    case CompareFunc::Always: return VI{} - 1;
+    case CompareFunc::Always: return I{} - 1;
     }
-    return VI{};
+    return I{};
 }
 
 // The colour planes carry c * 255 (2.14.9's scale folded into the set-up), so quantisation is
 // clamp to [0, 255], then trunc(v + 0.5): round(c * 255) as quantizeUnorm8, NaN to 0.
-inline VI quantizeLanes(VF v) {
+template <typename F, typename I>
+inline I quantizeLanes(F v) {
     v = v > 0.0f ? v : 0.0f;
     v = v < 255.0f ? v : 255.0f;
-    return __builtin_convertvector(v + 0.5f, VI);
+    return __builtin_convertvector(v + 0.5f, I);
 }
 inline std::uint32_t quantize255(float v) {
     v = v > 0.0f ? v : 0.0f;
@@ -209,121 +260,134 @@ void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* dept
 // to multiples of 4 in x and 2 in y, so a stamp never crosses a tile boundary (tiles are 64x64):
 // its lanes are loaded, blended under the coverage & depth mask and stored back without touching
 // another thread's pixels.
-const VI kStampDX = {0, 1, 2, 3, 0, 1, 2, 3};
-const VI kStampDY = {0, 0, 0, 0, 1, 1, 1, 1};
-const VF kStampFX = {0, 256, 512, 768, 0, 256, 512, 768}; // lane offsets on the 1/256 grid
-const VF kStampFY = {0, 0, 0, 0, 256, 256, 256, 256};
 static_assert(kSubpixelOne == 256);
 
 // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
-__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, VI mask) {
+template <typename S>
+__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, typename S::I mask) {
     const int stride = t.target.stride;
-    for (int k = 0; k < kLanes; ++k)
+    for (int k = 0; k < S::N; ++k)
         if (mask[k]) {
-            const int py = sy + k / kStampW;
+            const int py = sy + k / S::W;
             const float fy = float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
                              (1.0f / kSubpixelOne);
-            shadePixel(t, sx + k % kStampW, t.target.color + std::size_t(py) * stride,
+            shadePixel(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
                        t.target.depth + std::size_t(py) * stride, fy);
         }
 }
 
 // The parts of the plane equations that depend only on the stamp row: fy and a0 + ay * fy for
 // depth (base[0]) and the five colour planes (base[1..5]).
+template <typename S>
 struct StampRow {
-    VF fy;
-    VF base[6];
+    typename S::F fy;
+    typename S::F base[6];
 };
 
-inline VF stampRowFy(const TriangleShading& sh, int sy) {
+template <typename S>
+inline typename S::F stampRowFy(const TriangleShading& sh, int sy) {
     // fy = (py * 256 + 128 - y0) / 256 from the exact integers, as in the scalar path.
-    return (kStampFY + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
+    const typename S::F fyLane = __builtin_convertvector(S::dy * kSubpixelOne, typename S::F);
+    return (fyLane + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
 }
-inline VF rowBase(const Plane& p, VF fy) { return p.a0 + p.ay * fy; }
+template <typename F>
+inline F rowBase(const Plane& p, F fy) { return p.a0 + p.ay * fy; }
+
+template <typename S>
+inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
+    row.fy = stampRowFy<S>(sh, sy);
+    row.base[0] = rowBase(sh.pz, row.fy);
+    if (!sh.uniformColor)
+        for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+}
 
 // Depth test, colour and write of the covered lanes `mask` of the stamp at (sx, sy).
-// Eager: the caller built every plane and `row` already (large triangles). Otherwise planes are
-// built on first need and the row part is computed here (small triangles).
-template <bool Eager>
-__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, VI mask, const StampRow* row) {
+// Eager: the caller built every plane and `row` already. Otherwise planes are built on first need
+// and the row part is computed here.
+template <typename S, bool Eager>
+__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, typename S::I mask,
+                                                      const StampRow<S>* row) {
+    using F = typename S::F;
+    using I = typename S::I;
     TriangleShading& sh = t.shading;
     const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     const int stride = t.target.stride;
-    if (sy + 1 >= t.target.height || sx + kStampW > stride) {
-        shadeStampByPixel(t, sx, sy, mask);
+    if (sy + S::H > t.target.height || sx + S::W > stride) {
+        shadeStampByPixel<S>(t, sx, sy, mask);
         return;
     }
     if (!Eager) sh.needGeometry();
     // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is exact.
-    const VF fx = (kStampFX + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
-    VF fy{};
-    if (!Eager) fy = stampRowFy(sh, sy);
+    const F fxLane = __builtin_convertvector(S::dx * kSubpixelOne, F);
+    const F fx = (fxLane + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
+    F fy{};
+    if (!Eager) fy = stampRowFy<S>(sh, sy);
     const std::size_t offset = std::size_t(sy) * stride + sx;
-    float* d0 = t.target.depth + offset;
-    float* d1 = d0 + stride;
+    float* depthRow = t.target.depth + offset;
     if (t.fragment.depthTest) {
         if (!Eager) sh.needDepth();
-        const VF z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
-        const VF stored = loadStamp<VF, VF4>(d0, d1);
-        mask &= depthPassMask(t.fragment.depthFunc, z, stored);
+        const F z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
+        const F stored = S::loadF(depthRow, stride);
+        mask &= depthPassMask<F, I>(t.fragment.depthFunc, z, stored);
         if (!anyLane(mask)) return;
-        if (t.fragment.depthMask) storeStamp<VF, VF4>(mask ? z : stored, d0, d1);
+        if (t.fragment.depthMask) S::store(F(mask ? z : stored), depthRow, stride);
     }
     if (!Eager) sh.needColor();
-    VI out;
+    I out;
     if (sh.uniformColor) {
-        out = VI{} + static_cast<std::int32_t>(sh.flatColor);
+        out = I{} + static_cast<std::int32_t>(sh.flatColor);
     } else {
         const Plane* cp = sh.colorPlanes;
         auto at = [&](int k) { return (Eager ? row->base[1 + k] : rowBase(cp[k], fy)) + cp[k].ax * fx; };
-        const VF w = 1.0f / at(0);
-        out = quantizeLanes(at(1) * w) | quantizeLanes(at(2) * w) << 8 | quantizeLanes(at(3) * w) << 16;
+        const F w = 1.0f / at(0);
+        out = quantizeLanes<F, I>(at(1) * w) | quantizeLanes<F, I>(at(2) * w) << 8 |
+              quantizeLanes<F, I>(at(3) * w) << 16;
         if (sh.uniformAlpha) out |= static_cast<std::int32_t>(sh.alphaBits);
-        else out |= quantizeLanes(at(4) * w) << 24;
+        else out |= quantizeLanes<F, I>(at(4) * w) << 24;
     }
-    std::uint32_t* c0 = t.target.color + offset;
-    std::uint32_t* c1 = c0 + stride;
-    const VI old = loadStamp<VI, VI4>(c0, c1);
-    storeStamp<VI, VI4>(mask ? out : old, c0, c1);
+    std::uint32_t* colorRow = t.target.color + offset;
+    const I old = S::loadI(colorRow, stride);
+    S::store(I(mask ? out : old), colorRow, stride);
 }
 
-// Edge values of a stamp's 8 lanes at the pixel centres of the stamp at (sx, sy).
-template <typename VE>
+// Edge values of a stamp's lanes at the pixel centres of the stamp whose first centre is (cx, cy).
+template <typename S, typename VE>
 inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out) {
     using Lane = std::remove_reference_t<decltype(VE{}[0])>;
-    const VE dxE = __builtin_convertvector(kStampDX, VE), dyE = __builtin_convertvector(kStampDY, VE);
+    const VE dxE = __builtin_convertvector(S::dx, VE), dyE = __builtin_convertvector(S::dy, VE);
     out = Lane(e.a * cx + e.b * cy + e.c) + (dxE * Lane(e.a) + dyE * Lane(e.b)) * Lane(kSubpixelOne);
 }
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
 void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+    using S = Stamp4x2;
     const int half = kSubpixelOne / 2;
     TriangleShading& sh = t.shading;
     // Past the micro path a triangle nearly always writes pixels: build its planes up front, so the
     // stamps use per-row bases (as walkLarge does) instead of lazy checks.
     sh.needDepth();
     sh.needColor();
-    const int sx0 = t.px0 & ~(kStampW - 1), sxLast = t.px1 & ~(kStampW - 1);
-    const int sy0 = t.py0 & ~(kStampH - 1), syLast = t.py1 & ~(kStampH - 1);
+    const int sx0 = t.px0 & ~(S::W - 1), sxLast = t.px1 & ~(S::W - 1);
+    const int sy0 = t.py0 & ~(S::H - 1), syLast = t.py1 & ~(S::H - 1);
     const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
     const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
     VI row0, row1, row2;
-    stampEdges(e0, cx, cy, row0);
-    stampEdges(e1, cx, cy, row1);
-    stampEdges(e2, cx, cy, row2);
-    const std::int32_t stepX0 = std::int32_t(e0.a * kSubpixelOne * kStampW);
-    const std::int32_t stepX1 = std::int32_t(e1.a * kSubpixelOne * kStampW);
-    const std::int32_t stepX2 = std::int32_t(e2.a * kSubpixelOne * kStampW);
-    const std::int32_t stepY0 = std::int32_t(e0.b * kSubpixelOne * kStampH);
-    const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * kStampH);
-    const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * kStampH);
+    stampEdges<S>(e0, cx, cy, row0);
+    stampEdges<S>(e1, cx, cy, row1);
+    stampEdges<S>(e2, cx, cy, row2);
+    const std::int32_t stepX0 = std::int32_t(e0.a * kSubpixelOne * S::W);
+    const std::int32_t stepX1 = std::int32_t(e1.a * kSubpixelOne * S::W);
+    const std::int32_t stepX2 = std::int32_t(e2.a * kSubpixelOne * S::W);
+    const std::int32_t stepY0 = std::int32_t(e0.b * kSubpixelOne * S::H);
+    const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * S::H);
+    const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * S::H);
     // Only the outer stamps can hold lanes outside [px0, px1] x [py0, py1].
-    const VI firstX = kStampDX >= t.px0 - sx0, lastX = kStampDX <= t.px1 - sxLast;
-    const VI firstY = kStampDY >= t.py0 - sy0, lastY = kStampDY <= t.py1 - syLast;
+    const VI firstX = S::dx >= t.px0 - sx0, lastX = S::dx <= t.px1 - sxLast;
+    const VI firstY = S::dy >= t.py0 - sy0, lastY = S::dy <= t.py1 - syLast;
 
-    for (int sy = sy0; sy <= t.py1; sy += kStampH) {
+    for (int sy = sy0; sy <= t.py1; sy += S::H) {
         VI w0 = row0, w1 = row1, w2 = row2;
         row0 += stepY0;
         row1 += stepY1;
@@ -331,9 +395,9 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
-        StampRow row{};
+        StampRow<S> row{};
         bool haveRow = false;
-        for (int sx = sx0; sx <= t.px1; sx += kStampW) {
+        for (int sx = sx0; sx <= t.px1; sx += S::W) {
             VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
             w1 += stepX1;
@@ -345,12 +409,9 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             if (!anyLane(mask)) continue;
             if (!haveRow) {
                 haveRow = true;
-                row.fy = stampRowFy(sh, sy);
-                row.base[0] = rowBase(sh.pz, row.fy);
-                if (!sh.uniformColor)
-                    for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+                fillStampRow(sh, sy, row);
             }
-            shadeStamp<true>(t, sx, sy, mask, &row);
+            shadeStamp<S, true>(t, sx, sy, mask, &row);
         }
     }
 }
@@ -360,6 +421,8 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // outside an edge are skipped; blocks inside all three edges are shaded with no edge test; the
 // rest are tested stamp by stamp with 64-bit lanes.
 void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+    using S = Stamp4x4;
+    using I = S::I;
     constexpr int kBlock = 8;
     constexpr int kMaxBlocks = 64 / kBlock; // per tile row
     const int half = kSubpixelOne / 2;
@@ -379,7 +442,7 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const int bx0 = t.px0 & ~(kBlock - 1), by0 = t.py0 & ~(kBlock - 1);
     const int blockCount = ((t.px1 & ~(kBlock - 1)) - bx0) / kBlock + 1;
     // The lanes of [px0, px1] x [py0, py1] within an 8-aligned column or row of stamps.
-    const VI xMask = VI{} - 1;
+    const I xMask = I{} - 1;
 
     for (int by = by0; by <= t.py1; by += kBlock) {
         // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
@@ -398,33 +461,30 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             any |= !outside;
         }
         if (!any) continue;
-        for (int sy = std::max(by, t.py0 & ~(kStampH - 1)); sy < by + kBlock && sy <= t.py1; sy += kStampH) {
-            StampRow row{};
-            row.fy = stampRowFy(sh, sy);
-            row.base[0] = rowBase(sh.pz, row.fy);
-            if (!sh.uniformColor)
-                for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
-            const VI y = kStampDY + sy;
-            const VI yMask = (y >= t.py0) & (y <= t.py1);
+        for (int sy = std::max(by, t.py0 & ~(S::H - 1)); sy < by + kBlock && sy <= t.py1; sy += S::H) {
+            StampRow<S> row{};
+            fillStampRow(sh, sy, row);
+            const I y = S::dy + sy;
+            const I yMask = (y >= t.py0) & (y <= t.py1);
             for (int i = 0; i < blockCount; ++i) {
                 if (kind[i] == 0) continue;
                 const int bx = bx0 + i * kBlock;
-                for (int sx = std::max(bx, t.px0 & ~(kStampW - 1)); sx < bx + kBlock && sx <= t.px1; sx += kStampW) {
-                    VI mask = yMask & xMask;
-                    if (sx < t.px0 || sx + kStampW - 1 > t.px1) {
-                        const VI x = kStampDX + sx;
+                for (int sx = std::max(bx, t.px0 & ~(S::W - 1)); sx < bx + kBlock && sx <= t.px1; sx += S::W) {
+                    I mask = yMask & xMask;
+                    if (sx < t.px0 || sx + S::W - 1 > t.px1) {
+                        const I x = S::dx + sx;
                         mask &= (x >= t.px0) & (x <= t.px1);
                     }
                     if (kind[i] == 1) {
                         const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + half;
                         const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + half;
-                        VL w0, w1, w2;
-                        stampEdges(e0, scx, scy, w0);
-                        stampEdges(e1, scx, scy, w1);
-                        stampEdges(e2, scx, scy, w2);
-                        mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, VI);
+                        S::L w0, w1, w2;
+                        stampEdges<S>(e0, scx, scy, w0);
+                        stampEdges<S>(e1, scx, scy, w1);
+                        stampEdges<S>(e2, scx, scy, w2);
+                        mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, I);
                     }
-                    if (anyLane(mask)) shadeStamp<true>(t, sx, sy, mask, &row);
+                    if (anyLane(mask)) shadeStamp<S, true>(t, sx, sy, mask, &row);
                 }
             }
         }
