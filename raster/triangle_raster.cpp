@@ -297,8 +297,8 @@ template <typename S>
 inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
     row.fy = stampRowFy<S>(sh, sy);
     row.base[0] = rowBase(sh.pz, row.fy);
-    if (!sh.uniformColor)
-        for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
+    if (sh.uniformColor) return; // the colour bases are not read then
+    for (int k = 0; k < 5; ++k) row.base[1 + k] = rowBase(sh.colorPlanes[k], row.fy);
 }
 
 // Depth test, colour and write of the covered lanes `mask` of the stamp at (sx, sy).
@@ -395,7 +395,7 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         VI rowMask = VI{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
-        StampRow<S> row{};
+        StampRow<S> row; // filled at the first covered stamp of the row
         bool haveRow = false;
         for (int sx = sx0; sx <= t.px1; sx += S::W) {
             VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
