@@ -10,15 +10,35 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <new>
 #include <vector>
 
 namespace facet {
 
+// Buffers start on a cache line (64 bytes): with a width that is a multiple of 16 every tile row
+// then starts on a line, which lets the streaming clear write whole lines (unaligned, it is
+// several times slower on the machines measured).
+template <typename T>
+struct CacheLineAllocator {
+    using value_type = T;
+    static constexpr std::align_val_t kAlignment{64};
+    CacheLineAllocator() = default;
+    template <typename U>
+    CacheLineAllocator(const CacheLineAllocator<U>&) {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+    void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+    template <typename U>
+    bool operator==(const CacheLineAllocator<U>&) const { return true; }
+};
+
+using ColorBuffer = std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>>;
+using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
+
 struct Framebuffer {
     int width = 0;
     int height = 0;
-    std::vector<std::uint32_t> color; // width * height, row 0 at the bottom
-    std::vector<float> depth;         // width * height
+    ColorBuffer color; // width * height, row 0 at the bottom
+    DepthBuffer depth; // width * height
 
     void resize(int w, int h);
     std::uint32_t& colorAt(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }

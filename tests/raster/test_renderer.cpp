@@ -48,7 +48,7 @@ PipelineState litCamera(int w, int h) {
     return s;
 }
 
-std::vector<std::uint32_t> renderSphereScene(int threads) {
+ColorBuffer renderSphereScene(int threads) {
     const int w = 301, h = 203; // not a multiple of the tile size
     Renderer r(threads);
     Framebuffer fb;

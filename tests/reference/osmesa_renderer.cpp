@@ -320,7 +320,7 @@ void MesaContext::readBack(Framebuffer& fb) {
     glFinish();
     fb.width = impl.width;
     fb.height = impl.height;
-    fb.color = impl.color;
+    fb.color.assign(impl.color.begin(), impl.color.end());
     fb.depth.assign(impl.color.size(), 0.0f);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, impl.width, impl.height, GL_DEPTH_COMPONENT, GL_FLOAT, fb.depth.data());
