@@ -5,7 +5,6 @@
 #include "formats/stl.h"
 
 #include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -41,8 +40,8 @@ const Torus& torus() {
                 for (glm::vec3 q : {p00, p10, p11, p00, p11, p01}) r.corners.push_back(q);
             }
         for (size_t c = 0; c < r.corners.size(); c += 3)
-            r.normals.push_back(glm::normalize(glm::cross(r.corners[c + 1] - r.corners[c],
-                                                          r.corners[c + 2] - r.corners[c])));
+            r.normals.push_back(glm::normalize(
+                glm::cross(r.corners[c + 1] - r.corners[c], r.corners[c + 2] - r.corners[c])));
         return r;
     }();
     return t;
@@ -72,7 +71,8 @@ const std::string& asciiStl() {
         char line[256];
         for (size_t f = 0; f < t.normals.size(); ++f) {
             const glm::vec3& n = t.normals[f];
-            std::snprintf(line, sizeof line, "  facet normal %e %e %e\n    outer loop\n", n.x, n.y, n.z);
+            std::snprintf(line, sizeof line, "  facet normal %e %e %e\n    outer loop\n", n.x, n.y,
+                          n.z);
             s += line;
             for (int k = 0; k < 3; ++k) {
                 const glm::vec3& p = t.corners[3 * f + k];

@@ -16,9 +16,8 @@
 #include "formats/vrml.h"
 #include "formats/vrml_parser.h"
 
-#include <benchmark/benchmark.h>
-
 #include <atomic>
+#include <benchmark/benchmark.h>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -34,8 +33,8 @@ std::atomic<std::size_t> gPeak{0};
 
 void noteAlloc(void* p) {
     if (!p) return;
-    std::size_t now = gLive.fetch_add(malloc_usable_size(p), std::memory_order_relaxed) +
-                      malloc_usable_size(p);
+    std::size_t now =
+        gLive.fetch_add(malloc_usable_size(p), std::memory_order_relaxed) + malloc_usable_size(p);
     std::size_t peak = gPeak.load(std::memory_order_relaxed);
     while (now > peak && !gPeak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
     }
@@ -54,8 +53,12 @@ void* countedAlloc(std::size_t n) {
 
 } // namespace
 
-void* operator new(std::size_t n) { return countedAlloc(n); }
-void* operator new[](std::size_t n) { return countedAlloc(n); }
+void* operator new(std::size_t n) {
+    return countedAlloc(n);
+}
+void* operator new[](std::size_t n) {
+    return countedAlloc(n);
+}
 void operator delete(void* p) noexcept {
     noteFree(p);
     std::free(p);
@@ -166,9 +169,8 @@ std::size_t numberBytes(const facet::vrml::Node& node) {
 std::size_t meshBytes(const facet::Scene& scene) {
     std::size_t n = 0;
     for (const facet::Mesh& m : scene.meshes)
-        n += m.positions.size() * sizeof(m.positions[0]) +
-             m.normals.size() * sizeof(m.normals[0]) + m.colors.size() * sizeof(m.colors[0]) +
-             m.indices.size() * sizeof(m.indices[0]);
+        n += m.positions.size() * sizeof(m.positions[0]) + m.normals.size() * sizeof(m.normals[0]) +
+             m.colors.size() * sizeof(m.colors[0]) + m.indices.size() * sizeof(m.indices[0]);
     return n;
 }
 
@@ -202,8 +204,7 @@ BENCHMARK(BM_VrmlParse)->Unit(benchmark::kMillisecond);
 
 void BM_VrmlLoad(benchmark::State& state) {
     const std::string& text = vrmlText();
-    std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(text.data()),
-                                     text.size());
+    std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(text.data()), text.size());
     std::size_t peak = 0, result = 0, triangles = 0;
     for (auto _ : state) {
         const std::size_t before = gLive.load();

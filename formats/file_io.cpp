@@ -37,7 +37,9 @@ struct FdCloser {
 
 } // namespace
 
-FileBytes::FileBytes(FileBytes&& other) noexcept { *this = std::move(other); }
+FileBytes::FileBytes(FileBytes&& other) noexcept {
+    *this = std::move(other);
+}
 
 FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
     if (this != &other) {
@@ -51,7 +53,9 @@ FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
     return *this;
 }
 
-FileBytes::~FileBytes() { release(); }
+FileBytes::~FileBytes() {
+    release();
+}
 
 void FileBytes::release() {
     if (mapped_ && data_) ::munmap(const_cast<std::byte*>(data_), size_);

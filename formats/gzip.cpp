@@ -2,9 +2,8 @@
 
 #include "formats/load_error.h"
 
-#include <zlib.h>
-
 #include <algorithm>
+#include <zlib.h>
 
 namespace facet {
 
@@ -19,7 +18,8 @@ std::vector<std::byte> gunzip(std::span<const std::byte> data, const std::string
     if (inflateInit2(&zs, 15 + 16) != Z_OK)
         throw LoadError(name, SourcePlace{}, "gzip: zlib could not start");
     std::vector<std::byte> out;
-    out.resize(std::min<std::uint64_t>(std::max<std::uint64_t>(data.size() * 4, 4096), maxBytes + 1));
+    out.resize(
+        std::min<std::uint64_t>(std::max<std::uint64_t>(data.size() * 4, 4096), maxBytes + 1));
     std::size_t inPos = 0, outPos = 0;
     auto fail = [&](const std::string& message) {
         inflateEnd(&zs);

@@ -2,11 +2,10 @@
 
 #include "formats/atomic_file.h"
 
+#include <span>
 #include <stb_image.h>
 #include <stb_image_write.h>
-
 #include <stdexcept>
-#include <span>
 
 namespace facet {
 
@@ -27,8 +26,8 @@ void writePng(const std::string& path, const Image& image) {
 
     // Encode in memory first: a failure then never touches the file system.
     std::vector<std::uint8_t> png;
-    if (!stbi_write_png_to_func(appendToVector, &png, image.width, image.height, 4, image.rgba.data(),
-                                image.width * 4))
+    if (!stbi_write_png_to_func(appendToVector, &png, image.width, image.height, 4,
+                                image.rgba.data(), image.width * 4))
         throw std::runtime_error(path + ": PNG encoding failed");
 
     writeFileAtomically(path, std::as_bytes(std::span(png)));

@@ -4,7 +4,8 @@ namespace facet {
 
 namespace {
 
-// "FILE:LINE:COLUMN: error: MESSAGE", "FILE: byte OFFSET: error: MESSAGE" or "FILE: error: MESSAGE".
+// "FILE:LINE:COLUMN: error: MESSAGE", "FILE: byte OFFSET: error: MESSAGE" or "FILE: error:
+// MESSAGE".
 std::string formatLoadError(const std::string& file, const SourcePlace& place,
                             const std::string& message) {
     std::string text = file;

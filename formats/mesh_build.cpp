@@ -39,7 +39,8 @@ void PositionWelder::grow() {
 float approxAcos(float x) {
     x = std::clamp(x, -1.0f, 1.0f);
     float a = std::fabs(x);
-    float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
+    float r =
+        std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
     return x >= 0.0f ? r : 3.14159265f - r;
 }
 
@@ -124,12 +125,14 @@ struct VertexKey {
     auto operator<=>(const VertexKey&) const = default;
 };
 
-std::uint32_t zeroFreeBits(float f) { return std::bit_cast<std::uint32_t>(f == 0.0f ? 0.0f : f); }
+std::uint32_t zeroFreeBits(float f) {
+    return std::bit_cast<std::uint32_t>(f == 0.0f ? 0.0f : f);
+}
 
 // Scratch memory for one position's fan of corners, grown on demand and reused.
 struct FanScratch {
-    std::vector<std::uint32_t> parent;      // union-find over local corner numbers
-    std::vector<std::uint32_t> next, prev;  // the other two positions of each corner's triangle
+    std::vector<std::uint32_t> parent;     // union-find over local corner numbers
+    std::vector<std::uint32_t> next, prev; // the other two positions of each corner's triangle
     std::vector<std::uint32_t> firstOfKey, vertexOfKey, order, emitted;
     std::vector<std::uint64_t> edgeEntries; // (other position << 32) | local corner
     std::vector<glm::vec3> sums;            // per root: weighted sum of shading normals
@@ -155,8 +158,10 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
     a = findRoot(parent, a);
     b = findRoot(parent, b);
     if (a == b) return;
-    if (a < b) parent[b] = a; // smallest local index is the root: deterministic
-    else parent[a] = b;
+    if (a < b)
+        parent[b] = a; // smallest local index is the root: deterministic
+    else
+        parent[a] = b;
 }
 
 Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors) {
@@ -180,7 +185,8 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     const bool weights = !in.cornerWeights.empty();
     const float crease = in.creaseAngleDegrees;
     const float cosCrease =
-        crease >= 180.0f ? -2.0f : static_cast<float>(std::cos(double(crease) * std::numbers::pi / 180.0));
+        crease >= 180.0f ? -2.0f
+                         : static_cast<float>(std::cos(double(crease) * std::numbers::pi / 180.0));
     auto compatible = [&](std::uint32_t faceA, std::uint32_t faceB) {
         const glm::vec3& a = faces.geometric[faceA];
         const glm::vec3& b = faces.geometric[faceB];
@@ -198,156 +204,156 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
         std::vector<glm::u8vec4> colors;
     };
     auto processRange = [&](std::size_t pBegin, std::size_t pEnd, Part& mesh) {
-    std::uint32_t* const indicesOut = outIndices.data();
-    const std::size_t bound = offsets[pEnd] - offsets[pBegin];
-    reserveHuge(mesh.positions, bound);
-    reserveHuge(mesh.normals, bound);
-    if (colors) reserveHuge(mesh.colors, bound);
-    FanScratch s;
-    for (std::size_t p = pBegin; p < pEnd; ++p) {
-        const std::uint32_t begin = offsets[p];
-        const std::uint32_t degree = offsets[p + 1] - begin;
-        if (degree == 0) continue;
-        const std::uint32_t* fanCorners = fan.data() + begin;
-        if (s.normals.size() < degree) {
-            for (auto* v : {&s.parent, &s.next, &s.prev, &s.firstOfKey, &s.vertexOfKey, &s.order,
-                            &s.emitted})
-                v->resize(degree);
-            s.edgeEntries.resize(2 * std::size_t(degree));
-            s.sums.resize(degree);
-            s.normals.resize(degree);
-            s.keys.resize(degree);
-        }
+        std::uint32_t* const indicesOut = outIndices.data();
+        const std::size_t bound = offsets[pEnd] - offsets[pBegin];
+        reserveHuge(mesh.positions, bound);
+        reserveHuge(mesh.normals, bound);
+        if (colors) reserveHuge(mesh.colors, bound);
+        FanScratch s;
+        for (std::size_t p = pBegin; p < pEnd; ++p) {
+            const std::uint32_t begin = offsets[p];
+            const std::uint32_t degree = offsets[p + 1] - begin;
+            if (degree == 0) continue;
+            const std::uint32_t* fanCorners = fan.data() + begin;
+            if (s.normals.size() < degree) {
+                for (auto* v : {&s.parent, &s.next, &s.prev, &s.firstOfKey, &s.vertexOfKey,
+                                &s.order, &s.emitted})
+                    v->resize(degree);
+                s.edgeEntries.resize(2 * std::size_t(degree));
+                s.sums.resize(degree);
+                s.normals.resize(degree);
+                s.keys.resize(degree);
+            }
 
-        if (explicitNormals) {
-            for (std::uint32_t i = 0; i < degree; ++i) {
-                std::uint32_t c = fanCorners[i];
-                glm::vec3 n = usable(in.cornerNormals[c])
-                                  ? unitOrZero(glm::dvec3(in.cornerNormals[c]))
-                                  : glm::vec3(0.0f);
-                s.normals[i] = n == glm::vec3(0.0f) ? faces.shading[c / 3] : n;
+            if (explicitNormals) {
+                for (std::uint32_t i = 0; i < degree; ++i) {
+                    std::uint32_t c = fanCorners[i];
+                    glm::vec3 n = usable(in.cornerNormals[c])
+                                      ? unitOrZero(glm::dvec3(in.cornerNormals[c]))
+                                      : glm::vec3(0.0f);
+                    s.normals[i] = n == glm::vec3(0.0f) ? faces.shading[c / 3] : n;
+                }
+            } else {
+                // Smoothing groups: unite corners whose triangles share an edge at p and agree.
+                for (std::uint32_t i = 0; i < degree; ++i) {
+                    std::uint32_t c = fanCorners[i];
+                    std::uint32_t t = c / 3, k = c % 3;
+                    s.next[i] = in.indices[3 * t + kNext[k]];
+                    s.prev[i] = in.indices[3 * t + kPrev[k]];
+                    s.parent[i] = i;
+                }
+                auto tryUnite = [&](std::uint32_t i, std::uint32_t j) {
+                    if (i != j && compatible(fanCorners[i] / 3, fanCorners[j] / 3))
+                        unite(s.parent, i, j);
+                };
+                if (degree <= kSmallFan) {
+                    // Every pair that shares an edge (either direction: a flipped neighbour shares
+                    // it too, and its normal then decides).
+                    for (std::uint32_t i = 0; i < degree; ++i)
+                        for (std::uint32_t j = i + 1; j < degree; ++j)
+                            if (s.next[i] == s.prev[j] || s.prev[i] == s.next[j] ||
+                                s.next[i] == s.next[j] || s.prev[i] == s.prev[j])
+                                tryUnite(i, j);
+                } else {
+                    // Large fans (poles, non-manifold edges): sort the edges by their other end and
+                    // unite along runs, first-to-each and neighbour-to-neighbour: O(d log d).
+                    for (std::uint32_t i = 0; i < degree; ++i) {
+                        s.edgeEntries[2 * i] = std::uint64_t(s.next[i]) << 32 | i;
+                        s.edgeEntries[2 * i + 1] = std::uint64_t(s.prev[i]) << 32 | i;
+                    }
+                    const std::size_t entries = 2 * std::size_t(degree);
+                    std::sort(s.edgeEntries.begin(), s.edgeEntries.begin() + entries);
+                    for (std::size_t runBegin = 0; runBegin < entries;) {
+                        std::size_t runEnd = runBegin + 1;
+                        std::uint32_t other = std::uint32_t(s.edgeEntries[runBegin] >> 32);
+                        while (runEnd < entries &&
+                               std::uint32_t(s.edgeEntries[runEnd] >> 32) == other)
+                            ++runEnd;
+                        for (std::size_t b = runBegin + 1; b < runEnd; ++b) {
+                            tryUnite(std::uint32_t(s.edgeEntries[runBegin]),
+                                     std::uint32_t(s.edgeEntries[b]));
+                            tryUnite(std::uint32_t(s.edgeEntries[b - 1]),
+                                     std::uint32_t(s.edgeEntries[b]));
+                        }
+                        runBegin = runEnd;
+                    }
+                }
+
+                // Angle-weighted sum of shading normals per group (float: it is only a weight;
+                // a non-finite or zero weight counts as 0, and a zero sum falls back below).
+                const glm::vec3 here = in.positions[p];
+                for (std::uint32_t i = 0; i < degree; ++i) s.sums[i] = glm::vec3(0.0f);
+                for (std::uint32_t i = 0; i < degree; ++i) {
+                    float weight = weights ? in.cornerWeights[fanCorners[i]]
+                                           : cornerWeight(here, in.positions[s.next[i]],
+                                                          in.positions[s.prev[i]]);
+                    s.sums[findRoot(s.parent, i)] += weight * faces.shading[fanCorners[i] / 3];
+                }
+                for (std::uint32_t i = 0; i < degree; ++i) {
+                    std::uint32_t root = findRoot(s.parent, i);
+                    if (root == i) {
+                        glm::vec3 sum = s.sums[i];
+                        float len2 = glm::dot(sum, sum);
+                        glm::vec3 n(0.0f);
+                        if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max())
+                            n = sum / std::sqrt(len2);
+                        else
+                            n = unitOrZero(glm::dvec3(sum));
+                        s.sums[i] = n == glm::vec3(0.0f) ? faces.shading[fanCorners[i] / 3] : n;
+                    }
+                    s.normals[i] = s.sums[root];
+                }
             }
-        } else {
-            // Smoothing groups: unite corners whose triangles share an edge at p and agree.
+
+            // One output vertex per distinct (normal, colour) at this position, numbered in the
+            // order of their first corner.
             for (std::uint32_t i = 0; i < degree; ++i) {
-                std::uint32_t c = fanCorners[i];
-                std::uint32_t t = c / 3, k = c % 3;
-                s.next[i] = in.indices[3 * t + kNext[k]];
-                s.prev[i] = in.indices[3 * t + kPrev[k]];
-                s.parent[i] = i;
+                const glm::vec3& n = s.normals[i];
+                std::uint32_t rgba = 0;
+                if (colors) rgba = std::bit_cast<std::uint32_t>(cornerColor(in, fanCorners[i]));
+                s.keys[i] = {
+                    VertexKey{zeroFreeBits(n.x), zeroFreeBits(n.y), zeroFreeBits(n.z), rgba}, i};
             }
-            auto tryUnite = [&](std::uint32_t i, std::uint32_t j) {
-                if (i != j && compatible(fanCorners[i] / 3, fanCorners[j] / 3))
-                    unite(s.parent, i, j);
+            auto emit = [&](std::uint32_t i) {
+                mesh.positions.push_back(in.positions[p]);
+                mesh.normals.push_back(s.normals[i]);
+                if (colors) mesh.colors.push_back(cornerColor(in, fanCorners[i]));
+                return static_cast<std::uint32_t>(mesh.positions.size() - 1);
             };
             if (degree <= kSmallFan) {
-                // Every pair that shares an edge (either direction: a flipped neighbour shares
-                // it too, and its normal then decides).
-                for (std::uint32_t i = 0; i < degree; ++i)
-                    for (std::uint32_t j = i + 1; j < degree; ++j)
-                        if (s.next[i] == s.prev[j] || s.prev[i] == s.next[j] ||
-                            s.next[i] == s.next[j] || s.prev[i] == s.prev[j])
-                            tryUnite(i, j);
-            } else {
-                // Large fans (poles, non-manifold edges): sort the edges by their other end and
-                // unite along runs, first-to-each and neighbour-to-neighbour: O(d log d).
+                std::uint32_t distinct = 0; // s.firstOfKey[0..distinct): local corner of each key
                 for (std::uint32_t i = 0; i < degree; ++i) {
-                    s.edgeEntries[2 * i] = std::uint64_t(s.next[i]) << 32 | i;
-                    s.edgeEntries[2 * i + 1] = std::uint64_t(s.prev[i]) << 32 | i;
-                }
-                const std::size_t entries = 2 * std::size_t(degree);
-                std::sort(s.edgeEntries.begin(), s.edgeEntries.begin() + entries);
-                for (std::size_t runBegin = 0; runBegin < entries;) {
-                    std::size_t runEnd = runBegin + 1;
-                    std::uint32_t other = std::uint32_t(s.edgeEntries[runBegin] >> 32);
-                    while (runEnd < entries &&
-                           std::uint32_t(s.edgeEntries[runEnd] >> 32) == other)
-                        ++runEnd;
-                    for (std::size_t b = runBegin + 1; b < runEnd; ++b) {
-                        tryUnite(std::uint32_t(s.edgeEntries[runBegin]),
-                                 std::uint32_t(s.edgeEntries[b]));
-                        tryUnite(std::uint32_t(s.edgeEntries[b - 1]),
-                                 std::uint32_t(s.edgeEntries[b]));
+                    std::uint32_t d = 0;
+                    while (d < distinct && !(s.keys[s.firstOfKey[d]].first == s.keys[i].first)) ++d;
+                    if (d == distinct) {
+                        s.firstOfKey[distinct++] = i;
+                        s.vertexOfKey[d] = emit(i);
                     }
-                    runBegin = runEnd;
+                    indicesOut[fanCorners[i]] = s.vertexOfKey[d];
                 }
-            }
-
-            // Angle-weighted sum of shading normals per group (float: it is only a weight;
-            // a non-finite or zero weight counts as 0, and a zero sum falls back below).
-            const glm::vec3 here = in.positions[p];
-            for (std::uint32_t i = 0; i < degree; ++i) s.sums[i] = glm::vec3(0.0f);
-            for (std::uint32_t i = 0; i < degree; ++i) {
-                float weight = weights ? in.cornerWeights[fanCorners[i]]
-                                       : cornerWeight(here, in.positions[s.next[i]],
-                                                      in.positions[s.prev[i]]);
-                s.sums[findRoot(s.parent, i)] += weight * faces.shading[fanCorners[i] / 3];
-            }
-            for (std::uint32_t i = 0; i < degree; ++i) {
-                std::uint32_t root = findRoot(s.parent, i);
-                if (root == i) {
-                    glm::vec3 sum = s.sums[i];
-                    float len2 = glm::dot(sum, sum);
-                    glm::vec3 n(0.0f);
-                    if (len2 > 1e-30f && len2 <= std::numeric_limits<float>::max())
-                        n = sum / std::sqrt(len2);
-                    else
-                        n = unitOrZero(glm::dvec3(sum));
-                    s.sums[i] = n == glm::vec3(0.0f) ? faces.shading[fanCorners[i] / 3] : n;
+            } else {
+                // Sort by key, then number the keys by their first corner.
+                std::sort(s.keys.begin(), s.keys.begin() + degree);
+                std::uint32_t distinct = 0;
+                for (std::uint32_t j = 0; j < degree; ++j) {
+                    if (j == 0 || s.keys[j].first != s.keys[j - 1].first) {
+                        s.firstOfKey[distinct] = s.keys[j].second; // smallest i: sorted after key
+                        ++distinct;
+                    }
+                    s.vertexOfKey[j] = distinct - 1; // key number of sorted entry j
                 }
-                s.normals[i] = s.sums[root];
+                // Emit keys in the order of their first corner.
+                for (std::uint32_t d = 0; d < distinct; ++d) s.order[d] = d;
+                std::sort(s.order.begin(), s.order.begin() + distinct,
+                          [&](std::uint32_t a, std::uint32_t b) {
+                              return s.firstOfKey[a] < s.firstOfKey[b];
+                          });
+                for (std::uint32_t d = 0; d < distinct; ++d)
+                    s.emitted[s.order[d]] = emit(s.firstOfKey[s.order[d]]);
+                for (std::uint32_t j = 0; j < degree; ++j)
+                    indicesOut[fanCorners[s.keys[j].second]] = s.emitted[s.vertexOfKey[j]];
             }
         }
-
-        // One output vertex per distinct (normal, colour) at this position, numbered in the
-        // order of their first corner.
-        for (std::uint32_t i = 0; i < degree; ++i) {
-            const glm::vec3& n = s.normals[i];
-            std::uint32_t rgba = 0;
-            if (colors) rgba = std::bit_cast<std::uint32_t>(cornerColor(in, fanCorners[i]));
-            s.keys[i] = {VertexKey{zeroFreeBits(n.x), zeroFreeBits(n.y), zeroFreeBits(n.z), rgba},
-                         i};
-        }
-        auto emit = [&](std::uint32_t i) {
-            mesh.positions.push_back(in.positions[p]);
-            mesh.normals.push_back(s.normals[i]);
-            if (colors) mesh.colors.push_back(cornerColor(in, fanCorners[i]));
-            return static_cast<std::uint32_t>(mesh.positions.size() - 1);
-        };
-        if (degree <= kSmallFan) {
-            std::uint32_t distinct = 0; // s.firstOfKey[0..distinct): local corner of each key
-            for (std::uint32_t i = 0; i < degree; ++i) {
-                std::uint32_t d = 0;
-                while (d < distinct && !(s.keys[s.firstOfKey[d]].first == s.keys[i].first)) ++d;
-                if (d == distinct) {
-                    s.firstOfKey[distinct++] = i;
-                    s.vertexOfKey[d] = emit(i);
-                }
-                indicesOut[fanCorners[i]] = s.vertexOfKey[d];
-            }
-        } else {
-            // Sort by key, then number the keys by their first corner.
-            std::sort(s.keys.begin(), s.keys.begin() + degree);
-            std::uint32_t distinct = 0;
-            for (std::uint32_t j = 0; j < degree; ++j) {
-                if (j == 0 || s.keys[j].first != s.keys[j - 1].first) {
-                    s.firstOfKey[distinct] = s.keys[j].second; // smallest i: sorted after key
-                    ++distinct;
-                }
-                s.vertexOfKey[j] = distinct - 1; // key number of sorted entry j
-            }
-            // Emit keys in the order of their first corner.
-            for (std::uint32_t d = 0; d < distinct; ++d) s.order[d] = d;
-            std::sort(s.order.begin(), s.order.begin() + distinct,
-                      [&](std::uint32_t a, std::uint32_t b) {
-                          return s.firstOfKey[a] < s.firstOfKey[b];
-                      });
-            for (std::uint32_t d = 0; d < distinct; ++d)
-                s.emitted[s.order[d]] = emit(s.firstOfKey[s.order[d]]);
-            for (std::uint32_t j = 0; j < degree; ++j)
-                indicesOut[fanCorners[s.keys[j].second]] = s.emitted[s.vertexOfKey[j]];
-        }
-    }
     };
 
     // Two halves (by corner count) on two threads when the mesh is big enough to pay for it;
@@ -375,7 +381,8 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     mesh.colors = std::move(first.colors);
     const auto shift = static_cast<std::uint32_t>(mesh.positions.size());
     if (!second.positions.empty()) {
-        mesh.positions.insert(mesh.positions.end(), second.positions.begin(), second.positions.end());
+        mesh.positions.insert(mesh.positions.end(), second.positions.begin(),
+                              second.positions.end());
         mesh.normals.insert(mesh.normals.end(), second.normals.begin(), second.normals.end());
         mesh.colors.insert(mesh.colors.end(), second.colors.begin(), second.colors.end());
         for (std::size_t c = offsets[split]; c < corners; ++c) outIndices[fan[c]] += shift;

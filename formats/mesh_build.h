@@ -104,9 +104,9 @@ struct PositionWelder {
     void grow();
 
     static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-    std::vector<glm::vec3> positions;  // distinct positions, in order of first appearance
-    std::vector<std::uint32_t> slots;  // indices into positions, kEmpty where free
-    std::size_t mask = 0;              // slots.size() - 1 (a power of two)
+    std::vector<glm::vec3> positions; // distinct positions, in order of first appearance
+    std::vector<std::uint32_t> slots; // indices into positions, kEmpty where free
+    std::size_t mask = 0;             // slots.size() - 1 (a power of two)
 };
 
 struct MeshBuildInput {

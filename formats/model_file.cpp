@@ -30,8 +30,10 @@ Scene readModel(std::span<const std::byte> data, const std::string& name,
     }
     switch (detectModelFormat(data)) {
     case ModelFormat::Vrml1:
-    case ModelFormat::Vrml2: return readVrml(data, name, options.vrml);
-    default: return readStl(data, name, options.stl);
+    case ModelFormat::Vrml2:
+        return readVrml(data, name, options.vrml);
+    default:
+        return readStl(data, name, options.stl);
     }
 }
 

@@ -20,8 +20,8 @@ namespace facet {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;   // unit length, one per position
-    std::vector<glm::u8vec4> colors;  // empty, or one RGBA8 per position (e.g. STL facet colours)
+    std::vector<glm::vec3> normals;     // unit length, one per position
+    std::vector<glm::u8vec4> colors;    // empty, or one RGBA8 per position (e.g. STL facet colours)
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise = front
 
     std::size_t triangleCount() const { return indices.size() / 3; }
@@ -43,8 +43,9 @@ struct SceneMaterial {
 // One drawn instance of a mesh.
 struct Shape {
     std::uint32_t mesh = 0;
-    std::optional<std::uint32_t> material; // index into Scene::materials; none: the viewer's default
-    glm::mat4 transform{1.0f};            // object -> model (world) coordinates
+    std::optional<std::uint32_t>
+        material;              // index into Scene::materials; none: the viewer's default
+    glm::mat4 transform{1.0f}; // object -> model (world) coordinates
     // true: the file says the surface is closed and seen only from the front (VRML97
     // IndexedFaceSet solid TRUE, VRML 1.0 ShapeHints SOLID + known ordering): back faces may be
     // culled. false: both sides are visible (two-sided). STL leaves it false.
@@ -57,10 +58,10 @@ struct SceneLight {
     enum class Kind { Directional, Point, Spot };
     Kind kind = Kind::Directional;
     glm::vec3 color{1.0f};
-    float intensity = 1.0f;        // 0..1
-    float ambientIntensity = 0.0f; // 0..1
-    glm::vec3 position{0.0f};      // Point, Spot (world)
-    glm::vec3 direction{0, 0, -1}; // Directional, Spot (world, unit)
+    float intensity = 1.0f;         // 0..1
+    float ambientIntensity = 0.0f;  // 0..1
+    glm::vec3 position{0.0f};       // Point, Spot (world)
+    glm::vec3 direction{0, 0, -1};  // Directional, Spot (world, unit)
     glm::vec3 attenuation{1, 0, 0}; // constant, linear, quadratic (Point, Spot)
     float radius = 100.0f;          // Point, Spot: reach in world units (VRML97; 0 = unbounded)
     float beamWidth = 1.570796f;    // Spot, radians
@@ -86,8 +87,8 @@ struct SceneFog {
 
 // Lines and points the file draws (VRML IndexedLineSet, PointSet): stored, not yet drawn.
 struct SceneLines {
-    std::vector<glm::vec3> positions;  // object coordinates
-    std::vector<glm::u8vec4> colors;   // empty, or one per position
+    std::vector<glm::vec3> positions;   // object coordinates
+    std::vector<glm::u8vec4> colors;    // empty, or one per position
     std::vector<std::uint32_t> indices; // 2 per segment (lines); empty for points
     glm::mat4 transform{1.0f};
     std::optional<std::uint32_t> material;
@@ -105,7 +106,7 @@ struct Bounds {
 };
 
 struct Scene {
-    std::string format;     // "stl-ascii", "stl-binary", later "vrml1", "vrml2"
+    std::string format; // "stl-ascii", "stl-binary", later "vrml1", "vrml2"
     std::vector<Mesh> meshes;
     std::vector<SceneMaterial> materials;
     std::vector<Shape> shapes;
@@ -116,7 +117,7 @@ struct Scene {
     std::vector<SceneLines> lines;          // IndexedLineSet / PointSet geometry
     std::optional<glm::vec3> background;    // VRML97 Background.skyColor[0]
     std::optional<SceneFog> fog;
-    std::optional<bool> headlight;          // VRML97 NavigationInfo.headlight; none: not said
+    std::optional<bool> headlight; // VRML97 NavigationInfo.headlight; none: not said
 
     std::size_t triangleCount() const; // over shapes (instances count once per use)
 };

@@ -4,13 +4,12 @@
 #include "formats/load_error.h"
 #include "formats/mesh_build.h"
 
-#include <fast_float/fast_float.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fast_float/fast_float.h>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -51,14 +50,18 @@ bool isSpace(unsigned char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
-unsigned char lower(unsigned char c) { return (c >= 'A' && c <= 'Z') ? c + 32 : c; }
+unsigned char lower(unsigned char c) {
+    return (c >= 'A' && c <= 'Z') ? c + 32 : c;
+}
 
 std::uint32_t readU32(const unsigned char* p) {
     return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
            std::uint32_t(p[3]) << 24;
 }
 
-std::uint16_t readU16(const unsigned char* p) { return std::uint16_t(p[0] | p[1] << 8); }
+std::uint16_t readU16(const unsigned char* p) {
+    return std::uint16_t(p[0] | p[1] << 8);
+}
 
 // 1-based line and column (in bytes) of a byte offset; "\n", "\r\n" and a lone "\r" end lines.
 SourcePlace textPlace(std::string_view text, std::size_t offset) {
@@ -112,8 +115,8 @@ struct AsciiParser {
     std::string found() const {
         if (atEnd()) return "end of file";
         std::string token;
-        for (std::size_t i = pos; i < text.size() && !isSpace(static_cast<unsigned char>(text[i])) &&
-                                  token.size() < 24;
+        for (std::size_t i = pos;
+             i < text.size() && !isSpace(static_cast<unsigned char>(text[i])) && token.size() < 24;
              ++i) {
             unsigned char c = static_cast<unsigned char>(text[i]);
             token += (c >= 0x20 && c < 0x7f) ? char(c) : '?';
@@ -182,8 +185,8 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
             if (!parser.accept("facet"))
                 parser.fail(parser.pos, "expected 'facet' or 'endsolid', found " + parser.found());
             if (hints.size() >= kMaxFacets)
-                parser.fail(parser.pos, "too many facets (more than " +
-                                            std::to_string(kMaxFacets) + ")");
+                parser.fail(parser.pos,
+                            "too many facets (more than " + std::to_string(kMaxFacets) + ")");
             parser.expect("normal");
             glm::vec3 normal;
             bool normalFinite = true;
@@ -228,10 +231,10 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
     Scene scene;
     scene.format = "stl-ascii";
     if (badNormals > 0)
-        scene.warnings.push_back(warningText(
-            name, textPlace(text, firstBadNormal),
-            std::to_string(badNormals) +
-                " facet normal(s) NaN or infinite: recomputed from the vertices"));
+        scene.warnings.push_back(
+            warningText(name, textPlace(text, firstBadNormal),
+                        std::to_string(badNormals) +
+                            " facet normal(s) NaN or infinite: recomputed from the vertices"));
     MeshBuildInput input;
     input.positions = welder.positions;
     input.indices = indices;
@@ -351,8 +354,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
             std::array<std::uint32_t, 9> bits;
             std::memcpy(bits.data(), facet + 12, 36);
             std::uint32_t infOrNan = 0;
-            for (int i = 0; i < 9; ++i)
-                infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
+            for (int i = 0; i < 9; ++i) infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
             if (infOrNan) {
                 int i = std::countr_zero(infOrNan) + 3;
                 throw LoadError(name, bytePlace(kBinaryPrefix + kFacetBytes * f + 4 * i),
@@ -372,8 +374,10 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
         for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
             indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
     }
-    if (normalsThread.joinable()) normalsThread.join();
-    else faceNormals();
+    if (normalsThread.joinable())
+        normalsThread.join();
+    else
+        faceNormals();
 
     Scene scene;
     scene.format = "stl-binary";
@@ -382,10 +386,10 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
             warningText(name, bytePlace(needed),
                         std::to_string(size - needed) + " byte(s) after the last facet ignored"));
     if (badNormals > 0)
-        scene.warnings.push_back(warningText(
-            name, bytePlace(firstBadNormal),
-            std::to_string(badNormals) +
-                " facet normal(s) NaN or infinite: recomputed from the vertices"));
+        scene.warnings.push_back(
+            warningText(name, bytePlace(firstBadNormal),
+                        std::to_string(badNormals) +
+                            " facet normal(s) NaN or infinite: recomputed from the vertices"));
 
     // Colour convention.
     const std::size_t colorAt = findInHeader(data, "COLOR=", 4);
@@ -432,8 +436,8 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
         colors.resize(facets);
         for (std::size_t f = 0; f < facets; ++f) {
             unsigned a = attributes[f];
-            colors[f] = (a & 0x8000u) ? expand555((a >> 10) & 31u, (a >> 5) & 31u, a & 31u)
-                                      : kNeutralColor;
+            colors[f] =
+                (a & 0x8000u) ? expand555((a >> 10) & 31u, (a >> 5) & 31u, a & 31u) : kNeutralColor;
         }
     }
 

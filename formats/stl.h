@@ -46,7 +46,8 @@ struct StlOptions {
 };
 
 // `name` is used in messages only. The returned Scene has one Mesh and one Shape.
-Scene readStl(std::span<const std::byte> data, const std::string& name, const StlOptions& options = {});
+Scene readStl(std::span<const std::byte> data, const std::string& name,
+              const StlOptions& options = {});
 Scene readStlFile(const std::string& path, const StlOptions& options = {});
 
 } // namespace facet

@@ -32,8 +32,10 @@ vrml::Version readInto(vrml::Builder& b, std::span<const std::byte> data, const 
     std::string_view text = asText(data);
     if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3); // UTF-8 BOM
     vrml::Parsed parsed = vrml::parse(text, b.name, b.scene.warnings, limitsOf(b.options));
-    if (parsed.version == vrml::Version::V1) vrml::buildVrml1(b, parsed.roots, matrix);
-    else vrml::buildVrml2(b, parsed.roots, matrix);
+    if (parsed.version == vrml::Version::V1)
+        vrml::buildVrml1(b, parsed.roots, matrix);
+    else
+        vrml::buildVrml2(b, parsed.roots, matrix);
     return parsed.version;
 }
 

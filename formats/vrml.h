@@ -32,9 +32,9 @@ struct VrmlOptions {
     int maxInlineDepth = 8;
     std::uint64_t maxInlineBytes = 256ull << 20;
     std::uint64_t maxInflatedBytes = 1ull << 30; // gzip output cap
-    std::string baseDirectory; // for Inline urls; empty: the directory of `name`
-    int maxNestingDepth = 200; // node / list nesting in the file
-    std::size_t maxShapes = 2'000'000; // drawn instances (USE chains can multiply them)
+    std::string baseDirectory;                   // for Inline urls; empty: the directory of `name`
+    int maxNestingDepth = 200;                   // node / list nesting in the file
+    std::size_t maxShapes = 2'000'000;           // drawn instances (USE chains can multiply them)
     int circleSegments = 32; // Sphere/Cone/Cylinder tessellation around the axis
 };
 

@@ -4,10 +4,9 @@
 // only the matrix (spec section "Traversal state" and each node's description).
 #include "formats/vrml_build.h"
 
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-
-#include <algorithm>
 #include <map>
 #include <tuple>
 
@@ -93,7 +92,8 @@ struct Reader1 {
         } else if (t == "Switch") {
             // whichChild -1: none, -3: all (SO_SWITCH_ALL, Inventor), else that child.
             int which = getInt(*n, "whichChild", -1);
-            if (which == -3) group(*n, state, depth);
+            if (which == -3)
+                group(*n, state, depth);
             else if (which >= 0 && std::size_t(which) < n->children.size())
                 traverse(n->children[std::size_t(which)].get(), state, depth + 1);
         } else if (t == "LOD") {
@@ -125,10 +125,11 @@ struct Reader1 {
             glm::vec3 T = getVec3(b, *n, "translation", glm::vec3(0));
             glm::vec3 C = getVec3(b, *n, "center", glm::vec3(0));
             glm::mat4 sr = rotationMatrix(getRotation(b, *n, "scaleOrientation", {0, 0, 1, 0}));
-            state.matrix = state.matrix * glm::translate(glm::mat4(1.0f), T + C) *
-                           rotationMatrix(getRotation(b, *n, "rotation", {0, 0, 1, 0})) * sr *
-                           glm::scale(glm::mat4(1.0f), getVec3(b, *n, "scaleFactor", glm::vec3(1))) *
-                           glm::transpose(sr) * glm::translate(glm::mat4(1.0f), -C);
+            state.matrix =
+                state.matrix * glm::translate(glm::mat4(1.0f), T + C) *
+                rotationMatrix(getRotation(b, *n, "rotation", {0, 0, 1, 0})) * sr *
+                glm::scale(glm::mat4(1.0f), getVec3(b, *n, "scaleFactor", glm::vec3(1))) *
+                glm::transpose(sr) * glm::translate(glm::mat4(1.0f), -C);
         } else if (t == "MatrixTransform") {
             // SFMatrix: 16 numbers, row-major with row vectors (translation in the last row),
             // which is exactly GL's column-major layout.
@@ -141,9 +142,11 @@ struct Reader1 {
                 b.warn(*n, "MatrixTransform matrix needs 16 numbers: ignored");
             }
         } else if (t == "Translation") {
-            state.matrix = glm::translate(state.matrix, getVec3(b, *n, "translation", glm::vec3(0)));
+            state.matrix =
+                glm::translate(state.matrix, getVec3(b, *n, "translation", glm::vec3(0)));
         } else if (t == "Rotation") {
-            state.matrix = state.matrix * rotationMatrix(getRotation(b, *n, "rotation", {0, 0, 1, 0}));
+            state.matrix =
+                state.matrix * rotationMatrix(getRotation(b, *n, "rotation", {0, 0, 1, 0}));
         } else if (t == "Scale") {
             state.matrix = glm::scale(state.matrix, getVec3(b, *n, "scaleFactor", glm::vec3(1)));
         } else if (t == "IndexedFaceSet" || t == "Cube" || t == "Sphere" || t == "Cone" ||
@@ -167,9 +170,10 @@ struct Reader1 {
             b.scene.lights.push_back(l);
         } else if (t == "PerspectiveCamera" || t == "OrthographicCamera") {
             SceneViewpoint v;
-            v.cameraToWorld = state.matrix *
-                              glm::translate(glm::mat4(1.0f), getVec3(b, *n, "position", {0, 0, 1})) *
-                              rotationMatrix(getRotation(b, *n, "orientation", {0, 0, 1, 0}));
+            v.cameraToWorld =
+                state.matrix *
+                glm::translate(glm::mat4(1.0f), getVec3(b, *n, "position", {0, 0, 1})) *
+                rotationMatrix(getRotation(b, *n, "orientation", {0, 0, 1, 0}));
             v.fieldOfView = getFloat(b, *n, "heightAngle", 0.785398f);
             v.description = n->defName;
             b.scene.viewpoints.push_back(v);
@@ -223,19 +227,19 @@ struct Reader1 {
         const int seg = std::max(3, b.options.circleSegments);
         const std::string& t = n.type;
         if (t == "Cube") // width 2 height 2 depth 2
-            return addMesh(soupToMesh(boxSoup(glm::max(
-                glm::vec3(getFloat(b, n, "width", 2), getFloat(b, n, "height", 2),
-                          getFloat(b, n, "depth", 2)),
-                glm::vec3(0)))));
+            return addMesh(soupToMesh(
+                boxSoup(glm::max(glm::vec3(getFloat(b, n, "width", 2), getFloat(b, n, "height", 2),
+                                           getFloat(b, n, "depth", 2)),
+                                 glm::vec3(0)))));
         if (t == "Sphere") return addMesh(soupToMesh(sphereSoup(getFloat(b, n, "radius", 1), seg)));
         if (t == "Cone") // parts ALL (SIDES, BOTTOM), bottomRadius 1, height 2
-            return addMesh(soupToMesh(coneSoup(getFloat(b, n, "bottomRadius", 1),
-                                               getFloat(b, n, "height", 2), hasPart(n, "SIDES"),
-                                               hasPart(n, "BOTTOM"), seg)));
+            return addMesh(
+                soupToMesh(coneSoup(getFloat(b, n, "bottomRadius", 1), getFloat(b, n, "height", 2),
+                                    hasPart(n, "SIDES"), hasPart(n, "BOTTOM"), seg)));
         if (t == "Cylinder") // parts ALL (SIDES, TOP, BOTTOM), radius 1, height 2
-            return addMesh(soupToMesh(cylinderSoup(
-                getFloat(b, n, "radius", 1), getFloat(b, n, "height", 2), hasPart(n, "SIDES"),
-                hasPart(n, "TOP"), hasPart(n, "BOTTOM"), seg)));
+            return addMesh(soupToMesh(cylinderSoup(getFloat(b, n, "radius", 1),
+                                                   getFloat(b, n, "height", 2), hasPart(n, "SIDES"),
+                                                   hasPart(n, "TOP"), hasPart(n, "BOTTOM"), seg)));
         return addMesh(faceSet(n, state));
     }
 
@@ -279,8 +283,10 @@ struct Reader1 {
                 std::size_t bad = 0;
                 for (std::size_t k = 0; k < tri.corners.size(); ++k) {
                     long long i = bound(state.normalBinding, normalIndex, k);
-                    if (i >= 0 && std::size_t(i) < normals.size()) cornerNormals[k] = normals[std::size_t(i)];
-                    else ++bad;
+                    if (i >= 0 && std::size_t(i) < normals.size())
+                        cornerNormals[k] = normals[std::size_t(i)];
+                    else
+                        ++bad;
                 }
                 if (bad > 0)
                     b.warn(n, std::to_string(bad) + " corner(s) have no valid normal under " +
@@ -301,7 +307,8 @@ struct Reader1 {
                     i = 0;
                 }
                 glm::vec3 d = pick(m.diffuse, std::size_t(i), glm::vec3(0.8f));
-                float alpha = 1.0f - std::clamp(float(pick(m.transparency, std::size_t(i), 0.0)), 0.0f, 1.0f);
+                float alpha =
+                    1.0f - std::clamp(float(pick(m.transparency, std::size_t(i), 0.0)), 0.0f, 1.0f);
                 cornerColors[k] = toColor8(d, alpha);
             }
             if (bad > 0)

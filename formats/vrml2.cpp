@@ -2,10 +2,9 @@
 // standard; section numbers beside each node.
 #include "formats/vrml_build.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 
 namespace facet::vrml {
@@ -66,8 +65,8 @@ struct Reader2 {
             v.description = getWord(*n, "description", "");
             glm::vec3 position = getVec3(b, *n, "position", {0, 0, 10});
             glm::vec4 orientation = getRotation(b, *n, "orientation", {0, 0, 1, 0});
-            v.cameraToWorld = m * glm::translate(glm::mat4(1.0f), position) *
-                              rotationMatrix(orientation);
+            v.cameraToWorld =
+                m * glm::translate(glm::mat4(1.0f), position) * rotationMatrix(orientation);
             v.fieldOfView = getClamped(b, *n, "fieldOfView", 0.785398f, 1e-6f, 3.141592f);
             b.scene.viewpoints.push_back(v);
         } else if (t == "NavigationInfo") {
@@ -191,15 +190,14 @@ struct Reader2 {
         if (g.type == "Sphere") // 6.44: radius 1.
             return addMesh(soupToMesh(sphereSoup(getFloat(b, g, "radius", 1.0f), seg)));
         if (g.type == "Cone") // 6.11: bottomRadius 1, height 2, side TRUE, bottom TRUE.
-            return addMesh(soupToMesh(coneSoup(getFloat(b, g, "bottomRadius", 1.0f),
-                                               getFloat(b, g, "height", 2.0f),
-                                               getBool(b, g, "side", true),
-                                               getBool(b, g, "bottom", true), seg)));
+            return addMesh(soupToMesh(
+                coneSoup(getFloat(b, g, "bottomRadius", 1.0f), getFloat(b, g, "height", 2.0f),
+                         getBool(b, g, "side", true), getBool(b, g, "bottom", true), seg)));
         if (g.type == "Cylinder") // 6.12: radius 1, height 2, bottom side top TRUE.
-            return addMesh(soupToMesh(cylinderSoup(
-                getFloat(b, g, "radius", 1.0f), getFloat(b, g, "height", 2.0f),
-                getBool(b, g, "side", true), getBool(b, g, "top", true),
-                getBool(b, g, "bottom", true), seg)));
+            return addMesh(soupToMesh(
+                cylinderSoup(getFloat(b, g, "radius", 1.0f), getFloat(b, g, "height", 2.0f),
+                             getBool(b, g, "side", true), getBool(b, g, "top", true),
+                             getBool(b, g, "bottom", true), seg)));
         if (g.type == "ElevationGrid") return addMesh(elevationGrid(g));
         if (g.type == "Text" || g.type == "Extrusion") {
             b.warn(g, g.type + " is not supported yet: not drawn");
@@ -307,7 +305,8 @@ struct Reader2 {
         // Quads (x, z), (x, z+1), (x+1, z+1), (x+1, z): counter-clockwise seen from +y.
         for (const glm::vec3& p : points)
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-                b.warn(g, "ElevationGrid point not finite (height or spacing too large): not drawn");
+                b.warn(g,
+                       "ElevationGrid point not finite (height or spacing too large): not drawn");
                 return {};
             }
         std::vector<std::uint32_t> indices;
@@ -362,9 +361,12 @@ struct Reader2 {
             }
             glm::u8vec4 color(255);
             if (!colors.empty()) {
-                double ci = perVertex ? (colorIndex.empty() ? d : (i < colorIndex.size() ? colorIndex[i] : -1))
-                                      : (colorIndex.empty() ? double(polyline)
-                                                            : (polyline < colorIndex.size() ? colorIndex[polyline] : -1));
+                double ci =
+                    perVertex
+                        ? (colorIndex.empty() ? d : (i < colorIndex.size() ? colorIndex[i] : -1))
+                        : (colorIndex.empty()
+                               ? double(polyline)
+                               : (polyline < colorIndex.size() ? colorIndex[polyline] : -1));
                 if (ci >= 0 && ci < double(colors.size())) color = colors[std::size_t(ci)];
             }
             if (previous >= 0) {
@@ -379,7 +381,9 @@ struct Reader2 {
             previousColor = color;
         }
         if (colors.empty()) l.colors.clear();
-        if (bad > 0) b.warn(g, std::to_string(bad) + " coordIndex value(s) outside the coordinates: skipped");
+        if (bad > 0)
+            b.warn(g,
+                   std::to_string(bad) + " coordIndex value(s) outside the coordinates: skipped");
         return l;
     }
 };

@@ -1,9 +1,8 @@
 #include "formats/vrml_build.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 
 namespace facet::vrml {
@@ -264,12 +263,14 @@ Triangulation triangulateFaces(std::span<const glm::vec3> points,
                                std::span<const double> coordIndex, bool ccw, bool convexHint) {
     Triangulation tri;
     (void)convexHint; // convexity is tested, not trusted: CAD exporters leave convex TRUE
-    std::vector<std::uint32_t> face;   // corner numbers of the current face
+    std::vector<std::uint32_t> face; // corner numbers of the current face
     std::vector<glm::dvec2> projected;
     std::vector<std::uint32_t> local;
     auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t f) {
-        if (ccw) tri.corners.insert(tri.corners.end(), {a, b, c});
-        else tri.corners.insert(tri.corners.end(), {a, c, b});
+        if (ccw)
+            tri.corners.insert(tri.corners.end(), {a, b, c});
+        else
+            tri.corners.insert(tri.corners.end(), {a, c, b});
         tri.faces.push_back(f);
     };
     auto finish = [&](bool bad) {
@@ -292,15 +293,20 @@ Triangulation triangulateFaces(std::span<const glm::vec3> points,
             }
             int axis = 2;
             glm::dvec3 an = glm::abs(normal);
-            if (an.x >= an.y && an.x >= an.z) axis = 0;
-            else if (an.y >= an.z) axis = 1;
+            if (an.x >= an.y && an.x >= an.z)
+                axis = 0;
+            else if (an.y >= an.z)
+                axis = 1;
             projected.resize(n);
             for (std::size_t i = 0; i < n; ++i) {
                 glm::dvec3 q(at(i));
                 // (u, v) so that the normal's dominant component points "up" (CCW stays CCW).
-                if (axis == 0) projected[i] = normal.x >= 0 ? glm::dvec2(q.y, q.z) : glm::dvec2(q.z, q.y);
-                else if (axis == 1) projected[i] = normal.y >= 0 ? glm::dvec2(q.z, q.x) : glm::dvec2(q.x, q.z);
-                else projected[i] = normal.z >= 0 ? glm::dvec2(q.x, q.y) : glm::dvec2(q.y, q.x);
+                if (axis == 0)
+                    projected[i] = normal.x >= 0 ? glm::dvec2(q.y, q.z) : glm::dvec2(q.z, q.y);
+                else if (axis == 1)
+                    projected[i] = normal.y >= 0 ? glm::dvec2(q.z, q.x) : glm::dvec2(q.x, q.z);
+                else
+                    projected[i] = normal.z >= 0 ? glm::dvec2(q.x, q.y) : glm::dvec2(q.y, q.x);
             }
             // Convex (all turns the same way)? Then a fan, as VRML97 6.23 describes.
             bool convex = true;
@@ -330,11 +336,13 @@ Triangulation triangulateFaces(std::span<const glm::vec3> points,
             bad = false;
             continue;
         }
-        if (!(d >= 0 && d < double(points.size())) || d != std::floor(d)) bad = true;
+        if (!(d >= 0 && d < double(points.size())) || d != std::floor(d))
+            bad = true;
         else if (const glm::vec3& q = points[std::size_t(d)];
                  !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
             bad = true; // e.g. 1e50 overflows float
-        else face.push_back(static_cast<std::uint32_t>(i));
+        else
+            face.push_back(static_cast<std::uint32_t>(i));
     }
     if (!face.empty() || bad) finish(bad);
     return tri;
@@ -382,7 +390,8 @@ Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coor
 Mesh soupToMesh(const TriangleSoup& soup) {
     PositionWelder welder(soup.positions.size());
     std::vector<std::uint32_t> indices(soup.positions.size());
-    for (std::size_t i = 0; i < soup.positions.size(); ++i) indices[i] = welder.add(soup.positions[i]);
+    for (std::size_t i = 0; i < soup.positions.size(); ++i)
+        indices[i] = welder.add(soup.positions[i]);
     MeshBuildInput in;
     in.positions = welder.positions;
     in.indices = indices;
@@ -392,8 +401,8 @@ Mesh soupToMesh(const TriangleSoup& soup) {
 
 namespace {
 
-void addTriangle(TriangleSoup& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 na,
-                 glm::vec3 nb, glm::vec3 nc) {
+void addTriangle(TriangleSoup& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 na, glm::vec3 nb,
+                 glm::vec3 nc) {
     s.positions.insert(s.positions.end(), {a, b, c});
     s.normals.insert(s.normals.end(), {na, nb, nc});
 }

@@ -15,10 +15,12 @@ namespace {
 // parsed by syntax either way.
 const std::map<std::string_view, std::string_view, std::less<>>& knownV2() {
     static const std::map<std::string_view, std::string_view, std::less<>> table = {
-        {"Anchor", "addChildren removeChildren children description parameter url bboxCenter bboxSize"},
+        {"Anchor",
+         "addChildren removeChildren children description parameter url bboxCenter bboxSize"},
         {"Appearance", "material texture textureTransform"},
         {"AudioClip", "description loop pitch startTime stopTime url"},
-        {"Background", "groundAngle groundColor backUrl bottomUrl frontUrl leftUrl rightUrl topUrl skyAngle skyColor"},
+        {"Background", "groundAngle groundColor backUrl bottomUrl frontUrl leftUrl rightUrl topUrl "
+                       "skyAngle skyColor"},
         {"Billboard", "addChildren removeChildren axisOfRotation children bboxCenter bboxSize"},
         {"Box", "size"},
         {"Collision", "addChildren removeChildren children collide bboxCenter bboxSize proxy"},
@@ -30,17 +32,23 @@ const std::map<std::string_view, std::string_view, std::less<>>& knownV2() {
         {"Cylinder", "bottom height radius side top"},
         {"CylinderSensor", "autoOffset diskAngle enabled maxAngle minAngle offset"},
         {"DirectionalLight", "ambientIntensity color direction intensity on"},
-        {"ElevationGrid", "color normal texCoord height ccw colorPerVertex creaseAngle normalPerVertex solid xDimension xSpacing zDimension zSpacing"},
-        {"Extrusion", "beginCap ccw convex creaseAngle crossSection endCap orientation scale solid spine"},
+        {"ElevationGrid", "color normal texCoord height ccw colorPerVertex creaseAngle "
+                          "normalPerVertex solid xDimension xSpacing zDimension zSpacing"},
+        {"Extrusion",
+         "beginCap ccw convex creaseAngle crossSection endCap orientation scale solid spine"},
         {"Fog", "color fogType visibilityRange"},
-        {"FontStyle", "family horizontal justify language leftToRight size spacing style topToBottom"},
+        {"FontStyle",
+         "family horizontal justify language leftToRight size spacing style topToBottom"},
         {"Group", "addChildren removeChildren children bboxCenter bboxSize"},
         {"ImageTexture", "url repeatS repeatT"},
-        {"IndexedFaceSet", "color coord normal texCoord ccw colorIndex colorPerVertex convex coordIndex creaseAngle normalIndex normalPerVertex solid texCoordIndex"},
+        {"IndexedFaceSet",
+         "color coord normal texCoord ccw colorIndex colorPerVertex convex coordIndex creaseAngle "
+         "normalIndex normalPerVertex solid texCoordIndex"},
         {"IndexedLineSet", "color coord colorIndex colorPerVertex coordIndex"},
         {"Inline", "url bboxCenter bboxSize"},
         {"LOD", "level center range"},
-        {"Material", "ambientIntensity diffuseColor emissiveColor shininess specularColor transparency"},
+        {"Material",
+         "ambientIntensity diffuseColor emissiveColor shininess specularColor transparency"},
         {"MovieTexture", "loop speed startTime stopTime url repeatS repeatT"},
         {"NavigationInfo", "avatarSize headlight speed type visibilityLimit"},
         {"Normal", "vector"},
@@ -55,17 +63,20 @@ const std::map<std::string_view, std::string_view, std::less<>>& knownV2() {
         {"ScalarInterpolator", "key keyValue"},
         {"Script", "url directOutput mustEvaluate"},
         {"Shape", "appearance geometry"},
-        {"Sound", "direction intensity location maxBack maxFront minBack minFront priority source spatialize"},
+        {"Sound", "direction intensity location maxBack maxFront minBack minFront priority source "
+                  "spatialize"},
         {"Sphere", "radius"},
         {"SphereSensor", "autoOffset enabled offset"},
-        {"SpotLight", "ambientIntensity attenuation beamWidth color cutOffAngle direction intensity location on radius"},
+        {"SpotLight", "ambientIntensity attenuation beamWidth color cutOffAngle direction "
+                      "intensity location on radius"},
         {"Switch", "choice whichChoice"},
         {"Text", "string fontStyle length maxExtent"},
         {"TextureCoordinate", "point"},
         {"TextureTransform", "center rotation scale translation"},
         {"TimeSensor", "cycleInterval enabled loop startTime stopTime cycleTime isActive time"},
         {"TouchSensor", "enabled isActive isOver touchTime"},
-        {"Transform", "addChildren removeChildren center children rotation scale scaleOrientation translation bboxCenter bboxSize"},
+        {"Transform", "addChildren removeChildren center children rotation scale scaleOrientation "
+                      "translation bboxCenter bboxSize"},
         {"Viewpoint", "fieldOfView jump orientation position description"},
         {"VisibilitySensor", "center enabled size"},
         {"WorldInfo", "info title"},
@@ -87,7 +98,8 @@ const std::map<std::string_view, std::string_view, std::less<>>& knownV1() {
         {"IndexedLineSet", "coordIndex materialIndex normalIndex textureCoordIndex"},
         {"Info", "string"},
         {"LOD", "range center"},
-        {"Material", "ambientColor diffuseColor specularColor emissiveColor shininess transparency"},
+        {"Material",
+         "ambientColor diffuseColor specularColor emissiveColor shininess transparency"},
         {"MaterialBinding", "value"},
         {"MatrixTransform", "matrix"},
         {"Normal", "vector"},
@@ -344,7 +356,8 @@ private:
         node->column = cur_.column;
         advance();
         expect(TokenKind::LBrace, "'{' after the node type '" + node->type + "'");
-        const std::shared_ptr<const Proto> proto = version_ == Version::V2 ? findProto(node->type) : nullptr;
+        const std::shared_ptr<const Proto> proto =
+            version_ == Version::V2 ? findProto(node->type) : nullptr;
         const auto& table = version_ == Version::V2 ? knownV2() : knownV1();
         auto known = table.find(node->type);
         if (!proto && known == table.end())
@@ -382,7 +395,8 @@ private:
             advance();
             Value value = parseValue(depth + 1);
             bool knownField = true;
-            if (proto) knownField = proto->find(fieldName) != nullptr;
+            if (proto)
+                knownField = proto->find(fieldName) != nullptr;
             else if (known != table.end())
                 knownField = hasWord(known->second, fieldName) || fieldName.starts_with("set_") ||
                              fieldName.ends_with("_changed") || node->type == "Script" ||
@@ -447,8 +461,10 @@ private:
         case TokenKind::Number:
             if (!cur_.valid) fail(cur_, "expected a number, got " + describe(cur_));
             v.numbers.push_back(cur_.number);
-            if (next_.kind == TokenKind::Number && next_.valid) numberRun(v.numbers);
-            else advance();
+            if (next_.kind == TokenKind::Number && next_.valid)
+                numberRun(v.numbers);
+            else
+                advance();
             return;
         case TokenKind::String:
             v.strings.emplace_back(cur_.text);
@@ -465,8 +481,8 @@ private:
             return;
         case TokenKind::Identifier: {
             if (inList && version_ == Version::V2 && statement()) return;
-            bool isNode = isWord("DEF") || isWord("USE") || isWord("NULL") ||
-                          next_.kind == TokenKind::LBrace;
+            bool isNode =
+                isWord("DEF") || isWord("USE") || isWord("NULL") || next_.kind == TokenKind::LBrace;
             if (isNode) {
                 NodePtr node = parseNode(depth + 1);
                 if (node) v.nodes.push_back(std::move(node));
@@ -518,7 +534,8 @@ private:
             if (!f.value.isRef.empty()) {
                 const Value* given = e.instance.find(f.value.isRef);
                 const InterfaceField* decl = e.proto.find(f.value.isRef);
-                if (given) copy->fields.push_back({f.name, *given});
+                if (given)
+                    copy->fields.push_back({f.name, *given});
                 else if (decl && (decl->kind == "field" || decl->kind == "exposedField"))
                     copy->fields.push_back({f.name, decl->defaultValue});
                 // eventIn/eventOut IS, or an undeclared name: no value
@@ -558,12 +575,12 @@ Parsed parse(std::string_view data, const std::string& name, std::vector<std::st
              const ParseLimits& limits) {
     Header header;
     if (!parseHeader(data, header))
-        throw LoadError(name, SourcePlace{1, 1, std::nullopt},
-                        "expected '#VRML V1.0 ascii', '#VRML V2.0 utf8' or '#Inventor V2.1 "
-                        "ascii' header, got '" +
-                            std::string(data.substr(0, std::min<std::size_t>(
-                                                              data.find_first_of("\r\n"), 24))) +
-                            "'");
+        throw LoadError(
+            name, SourcePlace{1, 1, std::nullopt},
+            "expected '#VRML V1.0 ascii', '#VRML V2.0 utf8' or '#Inventor V2.1 "
+            "ascii' header, got '" +
+                std::string(data.substr(0, std::min<std::size_t>(data.find_first_of("\r\n"), 24))) +
+                "'");
     Parsed parsed;
     parsed.version = header.version;
     Parser parser(data, name, warnings, limits, header.version);

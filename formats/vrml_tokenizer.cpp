@@ -1,24 +1,35 @@
 #include "formats/vrml_tokenizer.h"
 
-#include <fast_float/fast_float.h>
-
 #include <cstring>
+#include <fast_float/fast_float.h>
 
 namespace facet::vrml {
 
 namespace {
 
-bool isDigit(unsigned char c) { return c >= '0' && c <= '9'; }
+bool isDigit(unsigned char c) {
+    return c >= '0' && c <= '9';
+}
 
 // ISO/IEC 14772-1 5.1.2: IdRestChars exclude 0x0-0x20, 0x22 " 0x23 # 0x27 ' 0x2c , 0x2e .
 // 0x5b [ 0x5c \ 0x5d ] 0x7b { 0x7d } 0x7f.
 bool isIdRest(unsigned char c, Version v) {
     if (c <= 0x20 || c == 0x7f) return false;
     switch (c) {
-    case '"': case '#': case '\'': case ',': case '.': case '[': case '\\': case ']': case '{':
+    case '"':
+    case '#':
+    case '\'':
+    case ',':
+    case '.':
+    case '[':
+    case '\\':
+    case ']':
+    case '{':
     case '}':
         return false;
-    case '(': case ')': case '|':
+    case '(':
+    case ')':
+    case '|':
         return v == Version::V2;
     default:
         return true;
@@ -77,7 +88,8 @@ const char* parseExactDecimal(const char* p, const char* end, double& value) {
 
 std::string describe(const Token& token) {
     switch (token.kind) {
-    case TokenKind::End: return "end of file";
+    case TokenKind::End:
+        return "end of file";
     case TokenKind::String: {
         std::string s(token.text.substr(0, 24));
         return "string \"" + s + (token.text.size() > 24 ? "...\"" : "\"");
@@ -95,10 +107,14 @@ std::string describe(const Token& token) {
 
 bool parseHeader(std::string_view data, Header& header) {
     std::string_view line = data.substr(0, data.find_first_of("\r\n"));
-    if (line.starts_with("#VRML V1.0 ascii")) header = {Version::V1, line};
-    else if (line.starts_with("#VRML V2.0 utf8")) header = {Version::V2, line};
-    else if (line.starts_with("#Inventor V2.1 ascii")) header = {Version::V1, line};
-    else return false;
+    if (line.starts_with("#VRML V1.0 ascii"))
+        header = {Version::V1, line};
+    else if (line.starts_with("#VRML V2.0 utf8"))
+        header = {Version::V2, line};
+    else if (line.starts_with("#Inventor V2.1 ascii"))
+        header = {Version::V1, line};
+    else
+        return false;
     return true;
 }
 
@@ -184,11 +200,16 @@ Token Tokenizer::scan() {
         return t;
     };
     switch (c) {
-    case '{': return single(TokenKind::LBrace);
-    case '}': return single(TokenKind::RBrace);
-    case '[': return single(TokenKind::LBracket);
-    case ']': return single(TokenKind::RBracket);
-    default: break;
+    case '{':
+        return single(TokenKind::LBrace);
+    case '}':
+        return single(TokenKind::RBrace);
+    case '[':
+        return single(TokenKind::LBracket);
+    case ']':
+        return single(TokenKind::RBracket);
+    default:
+        break;
     }
     if (version_ == Version::V1) {
         if (c == '(') return single(TokenKind::LParen);
@@ -270,8 +291,8 @@ Token Tokenizer::scan() {
         }
         double v = 0;
         auto result = fast_float::from_chars(first, last, v);
-        t.valid = result.ptr == last && (result.ec == std::errc() ||
-                                         result.ec == std::errc::result_out_of_range);
+        t.valid = result.ptr == last &&
+                  (result.ec == std::errc() || result.ec == std::errc::result_out_of_range);
         t.isInteger = std::memchr(first, '.', std::size_t(last - first)) == nullptr &&
                       std::memchr(first, 'e', std::size_t(last - first)) == nullptr &&
                       std::memchr(first, 'E', std::size_t(last - first)) == nullptr;

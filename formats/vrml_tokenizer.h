@@ -44,9 +44,9 @@ enum class TokenKind {
 
 struct Token {
     TokenKind kind = TokenKind::End;
-    std::string_view text; // raw text (String: unescaped contents, without quotes)
-    double number = 0;     // Number only
-    bool valid = true;     // Number: parsed completely
+    std::string_view text;  // raw text (String: unescaped contents, without quotes)
+    double number = 0;      // Number only
+    bool valid = true;      // Number: parsed completely
     bool isInteger = false; // Number: no '.', no exponent (or hex)
     std::uint32_t line = 1, column = 1;
     // Byte offsets into the tokenizer's data: first byte (a string's opening quote) and one past

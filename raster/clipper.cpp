@@ -7,13 +7,20 @@ namespace facet {
 float clipDistance(const ClipVertex& v, int plane, const GuardBand& band) {
     const glm::vec4& c = v.clip;
     switch (plane) {
-    case 0: return c.z + c.w;              // near: z >= -w
-    case 1: return c.w - c.z;              // far: z <= w
-    case 2: return c.x - band.xmin * c.w;  // x >= xmin * w
-    case 3: return band.xmax * c.w - c.x;  // x <= xmax * w
-    case 4: return c.y - band.ymin * c.w;
-    case 5: return band.ymax * c.w - c.y;
-    default: return v.userDistance[plane - 6];
+    case 0:
+        return c.z + c.w; // near: z >= -w
+    case 1:
+        return c.w - c.z; // far: z <= w
+    case 2:
+        return c.x - band.xmin * c.w; // x >= xmin * w
+    case 3:
+        return band.xmax * c.w - c.x; // x <= xmax * w
+    case 4:
+        return c.y - band.ymin * c.w;
+    case 5:
+        return band.ymax * c.w - c.y;
+    default:
+        return v.userDistance[plane - 6];
     }
 }
 
@@ -29,7 +36,8 @@ namespace {
 ClipVertex lerp(const ClipVertex& in, const ClipVertex& out, float t) {
     ClipVertex r;
     r.clip = in.clip + t * (out.clip - in.clip);
-    for (int k = 0; k < 6; ++k) r.userDistance[k] = in.userDistance[k] + t * (out.userDistance[k] - in.userDistance[k]);
+    for (int k = 0; k < 6; ++k)
+        r.userDistance[k] = in.userDistance[k] + t * (out.userDistance[k] - in.userDistance[k]);
     r.colorFront = in.colorFront + t * (out.colorFront - in.colorFront);
     r.colorBack = in.colorBack + t * (out.colorBack - in.colorBack);
     return r;
@@ -56,8 +64,10 @@ int clipTriangle(const ClipVertex in[3], std::uint32_t planeMask, const GuardBan
             if (aIn) dst[m++] = a;
             if (aIn != bIn) {
                 // Cut from the inside end towards the outside end (fixed orientation: no cracks).
-                if (aIn) dst[m++] = lerp(a, b, da / (da - db));
-                else dst[m++] = lerp(b, a, db / (db - da));
+                if (aIn)
+                    dst[m++] = lerp(a, b, da / (da - db));
+                else
+                    dst[m++] = lerp(b, a, db / (db - da));
             }
         }
         n = m;

@@ -21,8 +21,10 @@ glm::u8vec4 unpackRgba8(std::uint32_t p) {
 std::vector<std::uint8_t> topDownRgba(const Framebuffer& fb) {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(fb.width) * fb.height * 4);
     for (int y = 0; y < fb.height; ++y) {
-        const std::uint32_t* src = fb.color.data() + static_cast<std::size_t>(fb.height - 1 - y) * fb.width;
-        std::memcpy(out.data() + static_cast<std::size_t>(y) * fb.width * 4, src, static_cast<std::size_t>(fb.width) * 4);
+        const std::uint32_t* src =
+            fb.color.data() + static_cast<std::size_t>(fb.height - 1 - y) * fb.width;
+        std::memcpy(out.data() + static_cast<std::size_t>(y) * fb.width * 4, src,
+                    static_cast<std::size_t>(fb.width) * 4);
     }
     return out;
 }

@@ -25,10 +25,14 @@ struct CacheLineAllocator {
     CacheLineAllocator() = default;
     template <typename U>
     CacheLineAllocator(const CacheLineAllocator<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+    T* allocate(std::size_t n) {
+        return static_cast<T*>(::operator new(n * sizeof(T), kAlignment));
+    }
     void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
     template <typename U>
-    bool operator==(const CacheLineAllocator<U>&) const { return true; }
+    bool operator==(const CacheLineAllocator<U>&) const {
+        return true;
+    }
 };
 
 using ColorBuffer = std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>>;
@@ -42,7 +46,9 @@ struct Framebuffer {
 
     void resize(int w, int h);
     std::uint32_t& colorAt(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }
-    std::uint32_t colorAt(int x, int y) const { return color[static_cast<std::size_t>(y) * width + x]; }
+    std::uint32_t colorAt(int x, int y) const {
+        return color[static_cast<std::size_t>(y) * width + x];
+    }
     float depthAt(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
 };
 

@@ -41,7 +41,9 @@ LitSide prepareSide(const PipelineState& state, const Material& m, const int* en
     return side;
 }
 
-float clamp01(float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); }
+float clamp01(float v) {
+    return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
+}
 
 } // namespace
 
@@ -61,8 +63,8 @@ namespace {
 
 // The light vector, attenuation x spot factor and half vector of one light at V; false when the
 // spot cone excludes V (spot_i = 0).
-inline bool lightGeometry(const LightingSetup& setup, const LitLight& l, glm::vec3 V, glm::vec3 toEye, glm::vec3& L,
-                          glm::vec3& H, float& factor) {
+inline bool lightGeometry(const LightingSetup& setup, const LitLight& l, glm::vec3 V,
+                          glm::vec3 toEye, glm::vec3& L, glm::vec3& H, float& factor) {
     factor = 1.0f;
     if (l.positional) {
         glm::vec3 d = l.position - V;
@@ -72,7 +74,9 @@ inline bool lightGeometry(const LightingSetup& setup, const LitLight& l, glm::ve
         if (l.spot) {
             float cosAngle = glm::dot(-L, l.spotDirection);
             if (cosAngle < l.spotCosCutoff) return false;
-            factor *= l.spotExponent == 0.0f ? 1.0f : std::pow(cosAngle > 0 ? cosAngle : 0.0f, l.spotExponent);
+            factor *= l.spotExponent == 0.0f
+                          ? 1.0f
+                          : std::pow(cosAngle > 0 ? cosAngle : 0.0f, l.spotExponent);
         }
         H = glm::normalize(L + toEye);
     } else {
@@ -83,7 +87,8 @@ inline bool lightGeometry(const LightingSetup& setup, const LitLight& l, glm::ve
 }
 
 // One light's contribution to one side, given n.L and n.H for that side's normal.
-inline glm::vec3 lightTerm(const LitSide& side, const LitLight& l, bool cm, glm::vec3 cmColor, float nl, float nh) {
+inline glm::vec3 lightTerm(const LitSide& side, const LitLight& l, bool cm, glm::vec3 cmColor,
+                           float nl, float nh) {
     glm::vec3 term = cm ? cmColor * l.lightAmbient : l.ambient;
     if (nl > 0.0f) {
         term += nl * (cm ? cmColor * l.lightDiffuse : l.diffuse);
@@ -99,7 +104,8 @@ inline glm::vec4 finish(const LitSide& side, bool cm, glm::vec4 vertexColor, glm
 
 } // namespace
 
-glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 V, glm::vec3 n, glm::vec4 vertexColor) {
+glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 V, glm::vec3 n,
+                   glm::vec4 vertexColor) {
     // GL_COLOR_MATERIAL(GL_AMBIENT_AND_DIFFUSE): the colour stands for a_m and d_m (2.14.3).
     const bool cm = setup.colorMaterial;
     const glm::vec3 cmColor(vertexColor);
@@ -115,11 +121,12 @@ glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 V,
     return finish(side, cm, vertexColor, c);
 }
 
-void litColorsTwoSided(const LightingSetup& setup, glm::vec3 V, glm::vec3 n, glm::vec4 vertexColor, glm::vec4& front,
-                       glm::vec4& back) {
+void litColorsTwoSided(const LightingSetup& setup, glm::vec3 V, glm::vec3 n, glm::vec4 vertexColor,
+                       glm::vec4& front, glm::vec4& back) {
     const bool cm = setup.colorMaterial;
     const glm::vec3 cmColor(vertexColor);
-    glm::vec3 cf = cm ? setup.front.emission + cmColor * setup.front.sceneAmbient : setup.front.base;
+    glm::vec3 cf =
+        cm ? setup.front.emission + cmColor * setup.front.sceneAmbient : setup.front.base;
     glm::vec3 cb = cm ? setup.back.emission + cmColor * setup.back.sceneAmbient : setup.back.base;
     const glm::vec3 toEye = setup.localViewer ? glm::normalize(-V) : glm::vec3(0, 0, 1);
     for (int k = 0; k < setup.lightCount; ++k) {
@@ -137,8 +144,12 @@ void litColorsTwoSided(const LightingSetup& setup, glm::vec3 V, glm::vec3 n, glm
 
 namespace {
 
-inline VF dot3(const Lanes3& a, const Lanes3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline VF dot3(const Lanes3& a, glm::vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline VF dot3(const Lanes3& a, const Lanes3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline VF dot3(const Lanes3& a, glm::vec3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Lanes3 normalize3(const Lanes3& v) {
     const VF inv = 1.0f / sqrtLanes(dot3(v, v));
     return {v.x * inv, v.y * inv, v.z * inv};
@@ -149,8 +160,8 @@ inline VF clampLanes(VF v) {
 }
 
 // Adds one side's term of one light: ambient, and where n.L > 0 diffuse and (n.H > 0) specular.
-inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const Lanes4& vc, VF factor, VF nl, VF nh,
-                         Lanes3& c) {
+inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const Lanes4& vc,
+                         VF factor, VF nl, VF nh, Lanes3& c) {
     const VI lit = nl > 0.0f;
     const VF diffuseScale = select(lit, nl, VF{});
     Lanes3 term;
@@ -166,7 +177,8 @@ inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const 
     if (l.specular != glm::vec3(0.0f)) {
         const VI shiny = lit & (nh > 0.0f);
         if (anyLane(shiny)) {
-            const VF s = select(shiny, powLanes(select(shiny, nh, VF{}), VF{} + side.shininess), VF{});
+            const VF s =
+                select(shiny, powLanes(select(shiny, nh, VF{}), VF{} + side.shininess), VF{});
             term.x += s * l.specular.r;
             term.y += s * l.specular.g;
             term.z += s * l.specular.b;
@@ -179,18 +191,20 @@ inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const 
 
 inline Lanes3 sideBase(const LitSide& side, bool cm, const Lanes4& vc) {
     if (!cm) return {VF{} + side.base.r, VF{} + side.base.g, VF{} + side.base.b};
-    return {side.emission.r + vc.r * side.sceneAmbient.r, side.emission.g + vc.g * side.sceneAmbient.g,
+    return {side.emission.r + vc.r * side.sceneAmbient.r,
+            side.emission.g + vc.g * side.sceneAmbient.g,
             side.emission.b + vc.b * side.sceneAmbient.b};
 }
 
 inline Lanes4 finishLanes(const LitSide& side, bool cm, const Lanes4& vc, const Lanes3& c) {
-    return {clampLanes(c.x), clampLanes(c.y), clampLanes(c.z), clampLanes(cm ? vc.a : VF{} + side.alpha)};
+    return {clampLanes(c.x), clampLanes(c.y), clampLanes(c.z),
+            clampLanes(cm ? vc.a : VF{} + side.alpha)};
 }
 
 } // namespace
 
-void litColorsLanes(const LightingSetup& setup, const Lanes3& V, const Lanes3& n, const Lanes4& vc, bool twoSide,
-                    Lanes4& front, Lanes4& back) {
+void litColorsLanes(const LightingSetup& setup, const Lanes3& V, const Lanes3& n, const Lanes4& vc,
+                    bool twoSide, Lanes4& front, Lanes4& back) {
     const bool cm = setup.colorMaterial;
     Lanes3 cf = sideBase(setup.front, cm, vc);
     Lanes3 cb = twoSide ? sideBase(setup.back, cm, vc) : cf;
@@ -210,14 +224,18 @@ void litColorsLanes(const LightingSetup& setup, const Lanes3& V, const Lanes3& n
                 const VI inside = cosAngle >= l.spotCosCutoff;
                 if (!anyLane(inside)) continue;
                 if (l.spotExponent != 0.0f)
-                    factor *= powLanes(select(cosAngle > 0.0f, cosAngle, VF{}), VF{} + l.spotExponent);
+                    factor *=
+                        powLanes(select(cosAngle > 0.0f, cosAngle, VF{}), VF{} + l.spotExponent);
                 factor = select(inside, factor, VF{});
             }
             H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
         } else {
             L = {VF{} + l.direction.x, VF{} + l.direction.y, VF{} + l.direction.z};
-            if (setup.localViewer) H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
-            else H = {VF{} + l.halfVectorInfinite.x, VF{} + l.halfVectorInfinite.y, VF{} + l.halfVectorInfinite.z};
+            if (setup.localViewer)
+                H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
+            else
+                H = {VF{} + l.halfVectorInfinite.x, VF{} + l.halfVectorInfinite.y,
+                     VF{} + l.halfVectorInfinite.z};
         }
         const VF nl = dot3(n, L), nh = dot3(n, H);
         addLightTerm(setup.front, l, cm, vc, factor, nl, nh, cf);

@@ -33,10 +33,10 @@ struct LitLight {
 };
 
 struct LitSide {
-    glm::vec3 base;      // e_m + a_m * a_s
-    glm::vec3 emission;  // e_m, for colorMaterial
+    glm::vec3 base;     // e_m + a_m * a_s
+    glm::vec3 emission; // e_m, for colorMaterial
     glm::vec3 sceneAmbient;
-    float alpha;         // d_m alpha
+    float alpha; // d_m alpha
     float shininess;
     std::array<LitLight, kMaxLights> lights;
 };
@@ -52,13 +52,13 @@ LightingSetup prepareLighting(const PipelineState& state);
 
 // eyePosition: the vertex in eye space (w = 1 assumed after division); normal: eye-space normal
 // facing the side being lit; vertexColor: the colorMaterial colour (ignored otherwise).
-glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 eyePosition, glm::vec3 normal,
-                   glm::vec4 vertexColor);
+glm::vec4 litColor(const LightingSetup& setup, const LitSide& side, glm::vec3 eyePosition,
+                   glm::vec3 normal, glm::vec4 vertexColor);
 
 // Both sides at once for two-sided lighting (2.14.1): the back is lit with -normal and the back
 // material. Equal to litColor() for each side, but L, H, attenuation and spot are computed once.
-void litColorsTwoSided(const LightingSetup& setup, glm::vec3 eyePosition, glm::vec3 normal, glm::vec4 vertexColor,
-                       glm::vec4& front, glm::vec4& back);
+void litColorsTwoSided(const LightingSetup& setup, glm::vec3 eyePosition, glm::vec3 normal,
+                       glm::vec4 vertexColor, glm::vec4& front, glm::vec4& back);
 
 // Eight vertices at once, lane k being vertex k (what the vertex stage uses). The same equation;
 // the exponents go through powLanes (relative error < 2e-6 against pow()). With twoSide, `back`

@@ -10,8 +10,8 @@
 
 #include "raster/clipper.h"
 #include "raster/lighting.h"
-#include "raster/simd.h"
 #include "raster/shaded_vertex.h"
+#include "raster/simd.h"
 #include "raster/thread_pool.h"
 #include "raster/triangle_raster.h"
 
@@ -79,7 +79,9 @@ inline glm::vec4 transform(const glm::mat4& m, glm::vec4 p) {
 }
 
 double nowMilliseconds() {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double, std::milli>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 // Eight consecutive glm::vec3 (24 floats) into x, y, z lanes: three loads and shuffles instead
@@ -129,12 +131,12 @@ struct Renderer::Impl {
     int rangeCount;
     Framebuffer* target = nullptr;
     int tilesX = 0, tilesY = 0;
-    std::vector<std::vector<BinEntry>> bins;          // [range * tileCount + tile]
-    std::vector<std::vector<ShadedVertex>> extra;     // [range]: vertices made by clipping
-    std::vector<RenderStats> rangeStats;              // [range]
+    std::vector<std::vector<BinEntry>> bins;              // [range * tileCount + tile]
+    std::vector<std::vector<ShadedVertex>> extra;         // [range]: vertices made by clipping
+    std::vector<RenderStats> rangeStats;                  // [range]
     std::vector<std::vector<ShadedVertex>> vertexBuffers; // one per draw of the frame, reused
-    std::vector<std::uint16_t> outcodes;              // of the current draw
-    std::vector<glm::ivec2> windowXY;                 // of the current draw: what binning reads
+    std::vector<std::uint16_t> outcodes;                  // of the current draw
+    std::vector<glm::ivec2> windowXY;                     // of the current draw: what binning reads
     std::vector<DrawRecord> draws;
     RenderStats last;
     RenderStats pending; // timings of the draws not yet flushed
@@ -146,11 +148,12 @@ struct Renderer::Impl {
 
     int tileCount() const { return tilesX * tilesY; }
     void bindTarget(Framebuffer& fb);
-    void shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
-                       std::size_t begin, std::size_t end);
-    void binRange(int range, const VertexSetup& vs, const VertexArrays& va, const PipelineState& state,
-                  const std::vector<ShadedVertex>& shaded, std::span<const std::uint32_t> indices,
-                  std::size_t triBegin, std::size_t triEnd, std::uint32_t drawIndex, const PixelRect& scissor);
+    void shadeVertices(const VertexSetup& vs, const VertexArrays& va,
+                       std::vector<ShadedVertex>& out, std::size_t begin, std::size_t end);
+    void binRange(int range, const VertexSetup& vs, const VertexArrays& va,
+                  const PipelineState& state, const std::vector<ShadedVertex>& shaded,
+                  std::span<const std::uint32_t> indices, std::size_t triBegin, std::size_t triEnd,
+                  std::uint32_t drawIndex, const PixelRect& scissor);
     void rasterizeTile(int tile);
     void flush();
 };
@@ -164,9 +167,13 @@ Renderer::Renderer(int threads) {
 
 Renderer::~Renderer() = default;
 
-int Renderer::threadCount() const { return impl_->rangeCount; }
+int Renderer::threadCount() const {
+    return impl_->rangeCount;
+}
 
-RenderStats Renderer::lastFrameStats() const { return impl_->last; }
+RenderStats Renderer::lastFrameStats() const {
+    return impl_->last;
+}
 
 void Renderer::Impl::bindTarget(Framebuffer& fb) {
     if (target == &fb && tilesX == (fb.width + kTileSize - 1) / kTileSize &&
@@ -190,8 +197,9 @@ void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float dept
     im.clear.depth = std::clamp(depth, 0.0f, 1.0f);
 }
 
-void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va, std::vector<ShadedVertex>& out,
-                                   std::size_t begin, std::size_t end) {
+void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va,
+                                   std::vector<ShadedVertex>& out, std::size_t begin,
+                                   std::size_t end) {
     // Eight vertices per step (raster/simd.h), lane k = vertex i + k. A short last step repeats its
     // last vertex in the spare lanes and stores only the real ones.
     const bool haveNormals = !va.normals.empty();
@@ -220,7 +228,8 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
                 }
             }
         }
-        if (!haveNormals) n = {VF{} + vs.currentNormal.x, VF{} + vs.currentNormal.y, VF{} + vs.currentNormal.z};
+        if (!haveNormals)
+            n = {VF{} + vs.currentNormal.x, VF{} + vs.currentNormal.y, VF{} + vs.currentNormal.z};
         if (haveColors) {
             for (int k = 0; k < kLanes; ++k) {
                 const glm::u8vec4 c = va.colors[i + std::min(k, count - 1)];
@@ -232,7 +241,8 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
             const float s = 1.0f / 255.0f;
             color = {color.r * s, color.g * s, color.b * s, color.a * s};
         } else {
-            color = {VF{} + vs.currentColor.r, VF{} + vs.currentColor.g, VF{} + vs.currentColor.b, VF{} + vs.currentColor.a};
+            color = {VF{} + vs.currentColor.r, VF{} + vs.currentColor.g, VF{} + vs.currentColor.b,
+                     VF{} + vs.currentColor.a};
         }
         // eye = M p, clip = P eye, column by column: the lane form of transform() (2.11).
         const VF ex = M[0].x * p.x + M[1].x * p.y + M[2].x * p.z + M[3].x;
@@ -247,7 +257,8 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
         Lanes4 front, back;
         if (vs.lighting) {
             // 2.11.3: normals by the inverse transpose of the modelview's upper 3x3.
-            Lanes3 ne{N[0].x * n.x + N[1].x * n.y + N[2].x * n.z, N[0].y * n.x + N[1].y * n.y + N[2].y * n.z,
+            Lanes3 ne{N[0].x * n.x + N[1].x * n.y + N[2].x * n.z,
+                      N[0].y * n.x + N[1].y * n.y + N[2].y * n.z,
                       N[0].z * n.x + N[1].z * n.y + N[2].z * n.z};
             if (vs.normalize) {
                 const VF len = sqrtLanes(ne.x * ne.x + ne.y * ne.y + ne.z * ne.z);
@@ -268,8 +279,10 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
         // Outcodes against near/far, the guard band and the user planes (2.12).
         VI code = (cz < -cw) | ~(cw > 0.0f);
         code = (code & std::int32_t(kClipNear)) | ((cz > cw) & std::int32_t(kClipFar));
-        code |= ((cx < vs.band.xmin * cw) & std::int32_t(kClipLeft)) | ((cx > vs.band.xmax * cw) & std::int32_t(kClipRight));
-        code |= ((cy < vs.band.ymin * cw) & std::int32_t(kClipBottom)) | ((cy > vs.band.ymax * cw) & std::int32_t(kClipTop));
+        code |= ((cx < vs.band.xmin * cw) & std::int32_t(kClipLeft)) |
+                ((cx > vs.band.xmax * cw) & std::int32_t(kClipRight));
+        code |= ((cy < vs.band.ymin * cw) & std::int32_t(kClipBottom)) |
+                ((cy > vs.band.ymax * cw) & std::int32_t(kClipTop));
         for (int k = 0; k < kMaxClipPlanes; ++k)
             if (vs.enabledPlanes >> (6 + k) & 1u) {
                 const glm::vec4& q = vs.userPlanes[k];
@@ -292,14 +305,16 @@ void Renderer::Impl::shadeVertices(const VertexSetup& vs, const VertexArrays& va
             sv.z = wz[k];
             sv.invW = invW[k];
             sv.front = {front.r[k], front.g[k], front.b[k], front.a[k]};
-            if (vs.twoSide) sv.back = {back.r[k], back.g[k], back.b[k], back.a[k]}; // read only then
+            if (vs.twoSide)
+                sv.back = {back.r[k], back.g[k], back.b[k], back.a[k]}; // read only then
         }
     }
 }
 
 namespace {
 
-ClipVertex makeClipVertex(const VertexSetup& vs, const VertexArrays& va, const ShadedVertex& sv, std::uint32_t index) {
+ClipVertex makeClipVertex(const VertexSetup& vs, const VertexArrays& va, const ShadedVertex& sv,
+                          std::uint32_t index) {
     // Recomputed from the object position (a pure function, so bit-identical to the vertex stage).
     ClipVertex cv;
     const glm::vec4 eye = transform(vs.modelview, va.positions[index]);
@@ -318,7 +333,8 @@ ShadedVertex windowVertex(const VertexSetup& vs, const ClipVertex& cv) {
     const float invW = 1.0f / cv.clip.w;
     sv.x = snap(cv.clip.x * invW * vs.scaleX + vs.offsetX);
     sv.y = snap(cv.clip.y * invW * vs.scaleY + vs.offsetY);
-    sv.z = std::clamp(cv.clip.z * invW * vs.scaleZ + vs.offsetZ, std::min(vs.offsetZ - vs.scaleZ, vs.offsetZ + vs.scaleZ),
+    sv.z = std::clamp(cv.clip.z * invW * vs.scaleZ + vs.offsetZ,
+                      std::min(vs.offsetZ - vs.scaleZ, vs.offsetZ + vs.scaleZ),
                       std::max(vs.offsetZ - vs.scaleZ, vs.offsetZ + vs.scaleZ));
     sv.invW = invW;
     sv.front = cv.colorFront;
@@ -328,9 +344,10 @@ ShadedVertex windowVertex(const VertexSetup& vs, const ClipVertex& cv) {
 
 } // namespace
 
-void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArrays& va, const PipelineState& state,
-                              const std::vector<ShadedVertex>& shaded, std::span<const std::uint32_t> indices,
-                              std::size_t triBegin, std::size_t triEnd, std::uint32_t drawIndex,
+void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArrays& va,
+                              const PipelineState& state, const std::vector<ShadedVertex>& shaded,
+                              std::span<const std::uint32_t> indices, std::size_t triBegin,
+                              std::size_t triEnd, std::uint32_t drawIndex,
                               const PixelRect& scissor) {
     // Counted locally and added once at the end: the ranges' counters share cache lines.
     RenderStats stats;
@@ -344,8 +361,8 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
     auto xyOf = [](const ShadedVertex& v) { return glm::ivec2(v.x, v.y); };
 
     // Cull, orient counter-clockwise and bin one triangle whose vertices are a, b, c.
-    auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, glm::ivec2 a, glm::ivec2 b, glm::ivec2 c,
-                    int provoking) __attribute__((always_inline)) {
+    auto emit = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, glm::ivec2 a,
+                    glm::ivec2 b, glm::ivec2 c, int provoking) __attribute__((always_inline)) {
         const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                                    (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
         if (area2 == 0) {
@@ -353,7 +370,8 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
             return;
         }
         const bool front = (area2 > 0) == ccwFront; // 3.5.1: the sign of the window area
-        if (cull == CullMode::FrontAndBack || (cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) {
+        if (cull == CullMode::FrontAndBack || (cull == CullMode::Back && !front) ||
+            (cull == CullMode::Front && front)) {
             ++stats.trianglesCulled;
             return;
         }
@@ -379,10 +397,12 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
             entry.v[2] = ib;
             if (provoking != 0) provoking = 3 - provoking;
         }
-        entry.flags = drawIndex | (std::uint32_t(provoking) << kProvokingShift) | (front ? 0u : kBackFacingBit);
+        entry.flags = drawIndex | (std::uint32_t(provoking) << kProvokingShift) |
+                      (front ? 0u : kBackFacingBit);
         ++stats.trianglesBinned;
         for (int ty = py0 >> kTileShift; ty <= py1 >> kTileShift; ++ty)
-            for (int tx = px0 >> kTileShift; tx <= px1 >> kTileShift; ++tx) rangeBins[ty * tilesX + tx].push_back(entry);
+            for (int tx = px0 >> kTileShift; tx <= px1 >> kTileShift; ++tx)
+                rangeBins[ty * tilesX + tx].push_back(entry);
     };
 
     for (std::size_t t = triBegin; t < triEnd; ++t) {
@@ -398,7 +418,8 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
             continue;
         }
         ++stats.trianglesClipped;
-        ClipVertex in[3] = {makeClipVertex(vs, va, shaded[i0], i0), makeClipVertex(vs, va, shaded[i1], i1),
+        ClipVertex in[3] = {makeClipVertex(vs, va, shaded[i0], i0),
+                            makeClipVertex(vs, va, shaded[i1], i1),
                             makeClipVertex(vs, va, shaded[i2], i2)};
         if (flat) // 2.14.7: the provoking (last) vertex's colour for the whole primitive
             for (auto& cv : in) {
@@ -420,8 +441,9 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
         }
         for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
         for (int k = 1; k + 1 < n; ++k)
-            emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit, (base + k + 1) | kExtraVertexBit,
-                 xyOf(extraVertices[base]), xyOf(extraVertices[base + k]), xyOf(extraVertices[base + k + 1]), 2);
+            emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit,
+                 (base + k + 1) | kExtraVertexBit, xyOf(extraVertices[base]),
+                 xyOf(extraVertices[base + k]), xyOf(extraVertices[base + k + 1]), 2);
     }
     RenderStats& total = rangeStats[range];
     total.trianglesSubmitted += stats.trianglesSubmitted;
@@ -439,8 +461,10 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
         throw std::invalid_argument("drawTriangles: colors must be empty or as many as positions");
     const std::size_t vertexCount = va.positions.size();
     std::uint32_t maxIndex = 0;
-    for (std::uint32_t i : indices) maxIndex = std::max(maxIndex, i); // vectorises, unlike an early exit
-    if (!indices.empty() && maxIndex >= vertexCount) throw std::out_of_range("drawTriangles: index out of range");
+    for (std::uint32_t i : indices)
+        maxIndex = std::max(maxIndex, i); // vectorises, unlike an early exit
+    if (!indices.empty() && maxIndex >= vertexCount)
+        throw std::out_of_range("drawTriangles: index out of range");
     im.bindTarget(fb);
     if (im.draws.size() >= kDrawIndexMask) im.flush();
 
@@ -450,7 +474,8 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
     PixelRect scissor{std::max(0, vp.x), std::max(0, vp.y), std::min(fb.width, vp.x + vp.width),
                       std::min(fb.height, vp.y + vp.height)};
     const std::size_t triangleCount = indices.size() / 3;
-    if (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1 || triangleCount == 0 || vp.width <= 0 || vp.height <= 0) {
+    if (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1 || triangleCount == 0 ||
+        vp.width <= 0 || vp.height <= 0) {
         im.last.trianglesSubmitted += triangleCount;
         return;
     }
@@ -491,7 +516,8 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
 
     const double t0 = nowMilliseconds();
     // 1. Vertex stage.
-    const int vertexTasks = static_cast<int>((vertexCount + kVerticesPerTask - 1) / kVerticesPerTask);
+    const int vertexTasks =
+        static_cast<int>((vertexCount + kVerticesPerTask - 1) / kVerticesPerTask);
     im.pool.run(vertexTasks, [&](int task) {
         std::size_t begin = static_cast<std::size_t>(task) * kVerticesPerTask;
         im.shadeVertices(vs, va, shaded, begin, std::min(vertexCount, begin + kVerticesPerTask));
@@ -500,8 +526,8 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
     const double t1 = nowMilliseconds();
     im.pending.vertexMilliseconds += t1 - t0;
     // 2. Primitive assembly, clipping, culling, binning: contiguous ranges in submission order.
-    const int ranges = static_cast<int>(std::clamp<std::size_t>(triangleCount / kMinTrianglesPerRange, 1,
-                                                                 static_cast<std::size_t>(im.rangeCount)));
+    const int ranges = static_cast<int>(std::clamp<std::size_t>(
+        triangleCount / kMinTrianglesPerRange, 1, static_cast<std::size_t>(im.rangeCount)));
     im.pool.run(ranges, [&](int range) {
         std::size_t begin = triangleCount * range / ranges;
         std::size_t end = triangleCount * (range + 1) / ranges;
@@ -522,26 +548,32 @@ void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const 
 
 void Renderer::Impl::rasterizeTile(int tile) {
     const int tx = tile % tilesX, ty = tile / tilesX;
-    const PixelRect tileRect{tx * kTileSize, ty * kTileSize, std::min(target->width, (tx + 1) * kTileSize),
+    const PixelRect tileRect{tx * kTileSize, ty * kTileSize,
+                             std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
     const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
     if (clear.bits) {
         // A tile no primitive touches is cleared with streaming stores: nothing will read it
         // again this frame, so it need not be fetched into the cache first.
         bool empty = true;
-        for (int r = 0; r < rangeCount && empty; ++r) empty = bins[static_cast<std::size_t>(r) * tileCount() + tile].empty();
+        for (int r = 0; r < rangeCount && empty; ++r)
+            empty = bins[static_cast<std::size_t>(r) * tileCount() + tile].empty();
         float depthValue = clear.depth;
         std::uint32_t depthBits;
         std::memcpy(&depthBits, &depthValue, sizeof depthBits);
         for (int y = tileRect.y0; y < tileRect.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * target->width;
-            if (clear.bits & kClearColor) fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color, empty);
-            if (clear.bits & kClearDepth)
-                fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0), tileRect.x1 - tileRect.x0, depthBits,
+            if (clear.bits & kClearColor)
+                fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color,
                         empty);
+            if (clear.bits & kClearDepth)
+                fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0),
+                        tileRect.x1 - tileRect.x0, depthBits, empty);
         }
 #if defined(__SSE2__)
-        if (empty) _mm_sfence(); // streaming stores are weakly ordered: publish them before the tile is done
+        if (empty)
+            _mm_sfence(); // streaming stores are weakly ordered: publish them before the tile is
+                          // done
 #endif
     }
 
@@ -565,14 +597,16 @@ void Renderer::Impl::rasterizeTile(int tile) {
         const DrawRecord& draw = draws[bestDraw];
         const ShadedVertex* drawVertices = vertexBuffers[draw.vertexBuffer].data();
         const ShadedVertex* extraVertices = extra[best].data();
-        PixelRect clip{std::max(tileRect.x0, draw.scissor.x0), std::max(tileRect.y0, draw.scissor.y0),
-                       std::min(tileRect.x1, draw.scissor.x1), std::min(tileRect.y1, draw.scissor.y1)};
+        PixelRect clip{
+            std::max(tileRect.x0, draw.scissor.x0), std::max(tileRect.y0, draw.scissor.y0),
+            std::min(tileRect.x1, draw.scissor.x1), std::min(tileRect.y1, draw.scissor.y1)};
         std::size_t i = cursor[best];
         for (; i < bin.size() && (bin[i].flags & kDrawIndexMask) == bestDraw; ++i) {
             const BinEntry& e = bin[i];
             const ShadedVertex* v[3];
             for (int k = 0; k < 3; ++k)
-                v[k] = (e.v[k] & kExtraVertexBit) ? &extraVertices[e.v[k] & ~kExtraVertexBit] : &drawVertices[e.v[k]];
+                v[k] = (e.v[k] & kExtraVertexBit) ? &extraVertices[e.v[k] & ~kExtraVertexBit]
+                                                  : &drawVertices[e.v[k]];
             const bool back = draw.twoSide && (e.flags & kBackFacingBit);
             TriangleColors colors;
             for (int k = 0; k < 3; ++k) colors.c[k] = back ? &v[k]->back : &v[k]->front;
@@ -604,6 +638,8 @@ void Renderer::Impl::flush() {
     clear.bits = 0;
 }
 
-void Renderer::finish() { impl_->flush(); }
+void Renderer::finish() {
+    impl_->flush();
+}
 
 } // namespace facet

@@ -35,7 +35,9 @@ inline bool anyLane(VI m) {
 #endif
 }
 
-inline VF select(VI mask, VF a, VF b) { return mask ? a : b; }
+inline VF select(VI mask, VF a, VF b) {
+    return mask ? a : b;
+}
 
 inline VF sqrtLanes(VF v) {
 #if defined(__AVX__)
@@ -71,7 +73,8 @@ inline VF powLanes(VF x, VF y) {
     // log2(m) = 2/ln2 * atanh(t), t = (m - 1) / (m + 1), |t| <= 0.1716.
     const VF t = (m - 1.0f) / (m + 1.0f);
     const VF t2 = t * t;
-    const VF series = t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
+    const VF series =
+        t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
     const VF log2x = __builtin_convertvector(e, VF) + series * 2.88539008f; // 2 / ln 2
     VF z = y * log2x;
     z = z < 126.0f ? z : 126.0f;
@@ -79,9 +82,14 @@ inline VF powLanes(VF x, VF y) {
     z = z > -126.0f ? z : -126.0f;
     // 2^z = 2^i * 2^f, f in [0, 1): 2^f = e^(f ln2) by its Taylor series to the 7th power.
     VF fi = __builtin_convertvector(__builtin_convertvector(z, VI), VF); // trunc
-    fi = select(fi > z, fi - 1.0f, fi);                                   // floor
+    fi = select(fi > z, fi - 1.0f, fi);                                  // floor
     const VF f = (z - fi) * 0.693147181f;
-    const VF p = 1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+    const VF p =
+        1.0f +
+        f * (1.0f +
+             f * (0.5f +
+                  f * (1.0f / 6 +
+                       f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
     const VI scale = (__builtin_convertvector(fi, VI) + 127) << 23;
     VF r = p * reinterpret_cast<VF>(scale);
     r = select(underflow | (x <= 0.0f), VF{}, r);

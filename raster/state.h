@@ -17,7 +17,16 @@
 
 namespace facet {
 
-enum class CompareFunc : std::uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+enum class CompareFunc : std::uint8_t {
+    Never,
+    Less,
+    Equal,
+    LessEqual,
+    Greater,
+    NotEqual,
+    GreaterEqual,
+    Always
+};
 // glEnable(GL_CULL_FACE) + glCullFace: None means culling disabled.
 enum class CullMode : std::uint8_t { None, Back, Front, FrontAndBack };
 enum class FrontFace : std::uint8_t { CCW, CW };
@@ -94,8 +103,9 @@ struct PipelineState {
     // GL_COLOR_MATERIAL with glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): the
     // per-vertex colour (or currentColor) replaces the materials' ambient and diffuse.
     bool colorMaterial = false;
-    std::array<Light, kMaxLights> lights{defaultLight(0), defaultLight(1), defaultLight(2), defaultLight(3),
-                                         defaultLight(4), defaultLight(5), defaultLight(6), defaultLight(7)};
+    std::array<Light, kMaxLights> lights{defaultLight(0), defaultLight(1), defaultLight(2),
+                                         defaultLight(3), defaultLight(4), defaultLight(5),
+                                         defaultLight(6), defaultLight(7)};
     Material frontMaterial;
     Material backMaterial;
     LightModel lightModel;

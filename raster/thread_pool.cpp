@@ -78,7 +78,8 @@ void ThreadPool::workerLoop() {
         }
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
+            wake_.wait(
+                lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
             if (stop_) return;
             seen = generation_.load(std::memory_order_relaxed);
         }

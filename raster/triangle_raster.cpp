@@ -31,7 +31,9 @@ Edge makeEdge(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by
     if (!e.topLeft) e.c -= 1;
     return e;
 }
-Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) { return makeEdge(va.x, va.y, vb.x, vb.y); }
+Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) {
+    return makeEdge(va.x, va.y, vb.x, vb.y);
+}
 
 struct Plane {
     float a0, ax, ay; // value at vertex 0, gradient per pixel
@@ -42,21 +44,27 @@ struct Plane {
 
 inline bool depthPasses(CompareFunc f, float z, float stored) {
     switch (f) {
-    case CompareFunc::Never: return false;
-    case CompareFunc::Less: return z < stored;
-    case CompareFunc::Equal: return z == stored;
-    case CompareFunc::LessEqual: return z <= stored;
-    case CompareFunc::Greater: return z > stored;
-    case CompareFunc::NotEqual: return z != stored;
-    case CompareFunc::GreaterEqual: return z >= stored;
-    case CompareFunc::Always: return true;
+    case CompareFunc::Never:
+        return false;
+    case CompareFunc::Less:
+        return z < stored;
+    case CompareFunc::Equal:
+        return z == stored;
+    case CompareFunc::LessEqual:
+        return z <= stored;
+    case CompareFunc::Greater:
+        return z > stored;
+    case CompareFunc::NotEqual:
+        return z != stored;
+    case CompareFunc::GreaterEqual:
+        return z >= stored;
+    case CompareFunc::Always:
+        return true;
     }
     return false;
 }
 
-
 const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
-
 
 // A stamp's rows of 4 pixels as one vector (8 lanes: 2 rows, 16 lanes: 4 rows). The rows are
 // combined in registers (shuffles), not through memory: a wide load of narrower stores stalls
@@ -83,10 +91,11 @@ inline V16 loadRows4(const T* row, int stride) {
 template <typename V16, typename V8, typename V4, typename T>
 inline void storeRows4(V16 v, T* row, int stride) {
     storeRows2<V8, V4>(__builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7), row, stride);
-    storeRows2<V8, V4>(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15), row + 2 * stride, stride);
+    storeRows2<V8, V4>(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15),
+                       row + 2 * stride, stride);
 }
 
-typedef float SF __attribute__((vector_size(64)));        // 16 lanes, for 4x4 stamps
+typedef float SF __attribute__((vector_size(64))); // 16 lanes, for 4x4 stamps
 typedef std::int32_t SI __attribute__((vector_size(64)));
 typedef std::int64_t SL __attribute__((vector_size(128)));
 
@@ -107,7 +116,9 @@ struct Stamp4x2 {
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1};
     template <typename T>
-    static I loadI(const T* row, int stride) { return loadRows2<VI, VI4>(row, stride); }
+    static I loadI(const T* row, int stride) {
+        return loadRows2<VI, VI4>(row, stride);
+    }
     static F loadF(const float* row, int stride) { return loadRows2<VF, VF4>(row, stride); }
     static void store(I v, std::uint32_t* row, int stride) { storeRows2<VI, VI4>(v, row, stride); }
     static void store(F v, float* row, int stride) { storeRows2<VF, VF4>(v, row, stride); }
@@ -120,23 +131,35 @@ struct Stamp4x4 {
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
     template <typename T>
-    static I loadI(const T* row, int stride) { return loadRows4<SI, VI, VI4>(row, stride); }
+    static I loadI(const T* row, int stride) {
+        return loadRows4<SI, VI, VI4>(row, stride);
+    }
     static F loadF(const float* row, int stride) { return loadRows4<SF, VF, VF4>(row, stride); }
-    static void store(I v, std::uint32_t* row, int stride) { storeRows4<SI, VI, VI4>(v, row, stride); }
+    static void store(I v, std::uint32_t* row, int stride) {
+        storeRows4<SI, VI, VI4>(v, row, stride);
+    }
     static void store(F v, float* row, int stride) { storeRows4<SF, VF, VF4>(v, row, stride); }
 };
 
 template <typename F, typename I>
 inline I depthPassMask(CompareFunc f, F z, F stored) {
     switch (f) {
-    case CompareFunc::Never: return I{};
-    case CompareFunc::Less: return z < stored;
-    case CompareFunc::Equal: return z == stored;
-    case CompareFunc::LessEqual: return z <= stored;
-    case CompareFunc::Greater: return z > stored;
-    case CompareFunc::NotEqual: return z != stored;
-    case CompareFunc::GreaterEqual: return z >= stored;
-    case CompareFunc::Always: return I{} - 1;
+    case CompareFunc::Never:
+        return I{};
+    case CompareFunc::Less:
+        return z < stored;
+    case CompareFunc::Equal:
+        return z == stored;
+    case CompareFunc::LessEqual:
+        return z <= stored;
+    case CompareFunc::Greater:
+        return z > stored;
+    case CompareFunc::NotEqual:
+        return z != stored;
+    case CompareFunc::GreaterEqual:
+        return z >= stored;
+    case CompareFunc::Always:
+        return I{} - 1;
     }
     return I{};
 }
@@ -163,8 +186,10 @@ struct TriangleShading {
     const ShadedVertex& v1;
     const ShadedVertex& v2;
     const TriangleColors& colors;
-    TriangleShading(const ShadedVertex& a, const ShadedVertex& b, const ShadedVertex& c, const TriangleColors& col)
-        : v0(a), v1(b), v2(c), colors(col), haveGeometry(false), haveDepth(false), haveColor(false) {}
+    TriangleShading(const ShadedVertex& a, const ShadedVertex& b, const ShadedVertex& c,
+                    const TriangleColors& col)
+        : v0(a), v1(b), v2(c), colors(col), haveGeometry(false), haveDepth(false),
+          haveColor(false) {}
     bool haveGeometry, haveDepth, haveColor;
     // Filled by the need*() functions below before any use (left uninitialised on purpose: this
     // struct is built for every triangle in every tile).
@@ -211,8 +236,8 @@ struct TriangleShading {
             return;
         }
         // Perspective-correct (3.5.1, eq. 3.9): 1/w and c/w are linear in window space. The five
-        // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does exactly
-        // the scalar plane() arithmetic.
+        // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does
+        // exactly the scalar plane() arithmetic.
         const VF one = VF{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
         const VF two = VF{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
         const VF three = VF{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
@@ -237,7 +262,8 @@ struct ChunkWalk {
 // One pixel, for the framebuffer's last partial chunk: the same arithmetic as a lane.
 void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
     TriangleShading& sh = t.shading;
-    const float fx = float(std::int64_t(px) * kSubpixelOne + kSubpixelOne / 2 - sh.v0.x) * (1.0f / kSubpixelOne);
+    const float fx =
+        float(std::int64_t(px) * kSubpixelOne + kSubpixelOne / 2 - sh.v0.x) * (1.0f / kSubpixelOne);
     if (t.fragment.depthTest) {
         sh.needDepth();
         const float z = sh.pz.at(fx, fy);
@@ -249,9 +275,11 @@ void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* dept
     std::uint32_t out = sh.flatColor;
     if (!sh.uniformColor) {
         const float w = 1.0f / sh.colorPlanes[0].at(fx, fy);
-        out = quantize255(sh.colorPlanes[1].at(fx, fy) * w) | quantize255(sh.colorPlanes[2].at(fx, fy) * w) << 8 |
-              quantize255(sh.colorPlanes[3].at(fx, fy) * w) << 16 |
-              (sh.uniformAlpha ? sh.alphaBits : quantize255(sh.colorPlanes[4].at(fx, fy) * w) << 24);
+        out =
+            quantize255(sh.colorPlanes[1].at(fx, fy) * w) |
+            quantize255(sh.colorPlanes[2].at(fx, fy) * w) << 8 |
+            quantize255(sh.colorPlanes[3].at(fx, fy) * w) << 16 |
+            (sh.uniformAlpha ? sh.alphaBits : quantize255(sh.colorPlanes[4].at(fx, fy) * w) << 24);
     }
     colorRow[px] = out;
 }
@@ -264,13 +292,15 @@ static_assert(kSubpixelOne == 256);
 
 // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
 template <typename S>
-__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy, typename S::I mask) {
+__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy,
+                                                 typename S::I mask) {
     const int stride = t.target.stride;
     for (int k = 0; k < S::N; ++k)
         if (mask[k]) {
             const int py = sy + k / S::W;
-            const float fy = float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
-                             (1.0f / kSubpixelOne);
+            const float fy =
+                float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
+                (1.0f / kSubpixelOne);
             shadePixel(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
                        t.target.depth + std::size_t(py) * stride, fy);
         }
@@ -291,7 +321,9 @@ inline typename S::F stampRowFy(const TriangleShading& sh, int sy) {
     return (fyLane + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
 }
 template <typename F>
-inline F rowBase(const Plane& p, F fy) { return p.a0 + p.ay * fy; }
+inline F rowBase(const Plane& p, F fy) {
+    return p.a0 + p.ay * fy;
+}
 
 template <typename S>
 inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
@@ -305,8 +337,8 @@ inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
 // Eager: the caller built every plane and `row` already. Otherwise planes are built on first need
 // and the row part is computed here.
 template <typename S, bool Eager>
-__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy, typename S::I mask,
-                                                      const StampRow<S>* row) {
+__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy,
+                                                      typename S::I mask, const StampRow<S>* row) {
     using F = typename S::F;
     using I = typename S::I;
     TriangleShading& sh = t.shading;
@@ -318,7 +350,8 @@ __attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx
         return;
     }
     if (!Eager) sh.needGeometry();
-    // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is exact.
+    // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is
+    // exact.
     const F fxLane = __builtin_convertvector(S::dx * kSubpixelOne, F);
     const F fx = (fxLane + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
     F fy{};
@@ -339,12 +372,16 @@ __attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx
         out = I{} + static_cast<std::int32_t>(sh.flatColor);
     } else {
         const Plane* cp = sh.colorPlanes;
-        auto at = [&](int k) { return (Eager ? row->base[1 + k] : rowBase(cp[k], fy)) + cp[k].ax * fx; };
+        auto at = [&](int k) {
+            return (Eager ? row->base[1 + k] : rowBase(cp[k], fy)) + cp[k].ax * fx;
+        };
         const F w = 1.0f / at(0);
         out = quantizeLanes<F, I>(at(1) * w) | quantizeLanes<F, I>(at(2) * w) << 8 |
               quantizeLanes<F, I>(at(3) * w) << 16;
-        if (sh.uniformAlpha) out |= static_cast<std::int32_t>(sh.alphaBits);
-        else out |= quantizeLanes<F, I>(at(4) * w) << 24;
+        if (sh.uniformAlpha)
+            out |= static_cast<std::int32_t>(sh.alphaBits);
+        else
+            out |= quantizeLanes<F, I>(at(4) * w) << 24;
     }
     std::uint32_t* colorRow = t.target.color + offset;
     const I old = S::loadI(colorRow, stride);
@@ -356,7 +393,8 @@ template <typename S, typename VE>
 inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out) {
     using Lane = std::remove_reference_t<decltype(VE{}[0])>;
     const VE dxE = __builtin_convertvector(S::dx, VE), dyE = __builtin_convertvector(S::dy, VE);
-    out = Lane(e.a * cx + e.b * cy + e.c) + (dxE * Lane(e.a) + dyE * Lane(e.b)) * Lane(kSubpixelOne);
+    out =
+        Lane(e.a * cx + e.b * cy + e.c) + (dxE * Lane(e.a) + dyE * Lane(e.b)) * Lane(kSubpixelOne);
 }
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
@@ -461,7 +499,8 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             any |= !outside;
         }
         if (!any) continue;
-        for (int sy = std::max(by, t.py0 & ~(S::H - 1)); sy < by + kBlock && sy <= t.py1; sy += S::H) {
+        for (int sy = std::max(by, t.py0 & ~(S::H - 1)); sy < by + kBlock && sy <= t.py1;
+             sy += S::H) {
             StampRow<S> row{};
             fillStampRow(sh, sy, row);
             const I y = S::dy + sy;
@@ -469,7 +508,8 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
             for (int i = 0; i < blockCount; ++i) {
                 if (kind[i] == 0) continue;
                 const int bx = bx0 + i * kBlock;
-                for (int sx = std::max(bx, t.px0 & ~(S::W - 1)); sx < bx + kBlock && sx <= t.px1; sx += S::W) {
+                for (int sx = std::max(bx, t.px0 & ~(S::W - 1)); sx < bx + kBlock && sx <= t.px1;
+                     sx += S::W) {
                     I mask = yMask & xMask;
                     if (sx < t.px0 || sx + S::W - 1 > t.px1) {
                         const I x = S::dx + sx;
@@ -495,8 +535,9 @@ void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // rule 7): barycentrics b_i = E_i / (2 * area), perspective-corrected with 1/w (3.5.1, eq. 3.9),
 // so no plane equations are set up for a triangle that writes one or two pixels.
 void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
-                    const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors, const Edge& e0,
-                    const Edge& e1, const Edge& e2, int px0, int px1, int py0, int py1) {
+                    const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors,
+                    const Edge& e0, const Edge& e1, const Edge& e2, int px0, int px1, int py0,
+                    int py1) {
     const int half = kSubpixelOne / 2;
     // The biased edge decides coverage; the unbiased value (c + bias) gives the weight.
     const std::int64_t bias1 = e1.topLeft ? 0 : 1, bias2 = e2.topLeft ? 0 : 1;
@@ -515,8 +556,9 @@ void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, con
             if ((w0 | w1 | w2) < 0) continue;
             if (!haveArea) {
                 haveArea = true;
-                const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                           (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+                const std::int64_t area2 =
+                    (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
+                    (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
                 invArea = 1.0f / float(area2);
             }
             const float b1 = float(w1 + bias1) * invArea, b2 = float(w2 + bias2) * invArea;
@@ -546,8 +588,9 @@ void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, con
 
 } // namespace
 
-void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
-                       const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
+void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
+                       const FragmentState& fragment, const ShadedVertex& v0,
+                       const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors) {
     // Bounding box of pixel centres: centre of pixel p is p * 256 + 128 on the fixed grid.
     const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
@@ -566,15 +609,19 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const Fr
     const ChunkWalk walk{target, fragment, shading, px0, px1, py0, py1};
     // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
     // triangle's box (so the choice does not depend on the tile), tested one by one.
-    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits, fullX1 = (maxX - half) >> kSubpixelBits;
-    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits, fullY1 = (maxY - half) >> kSubpixelBits;
+    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits,
+              fullX1 = (maxX - half) >> kSubpixelBits;
+    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits,
+              fullY1 = (maxY - half) >> kSubpixelBits;
     if ((fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4) {
         rasterizeMicro(target, fragment, v0, v1, v2, colors, e0, e1, e2, px0, px1, py0, py1);
         return;
     }
     const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;
-    if (small) walkSmall(walk, e0, e1, e2);
-    else walkLarge(walk, e0, e1, e2);
+    if (small)
+        walkSmall(walk, e0, e1, e2);
+    else
+        walkLarge(walk, e0, e1, e2);
 }
 
 } // namespace facet

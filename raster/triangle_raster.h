@@ -35,8 +35,8 @@ struct FragmentState {
 struct TileTarget {
     std::uint32_t* color; // framebuffer base (row 0 at the bottom)
     float* depth;
-    int stride;           // pixels per row (= framebuffer width)
-    int height;           // rows
+    int stride; // pixels per row (= framebuffer width)
+    int height; // rows
 };
 
 struct TriangleColors {
@@ -48,7 +48,8 @@ struct TriangleColors {
 // True when the counter-clockwise triangle a, b, c (24.8 window coordinates) covers a pixel centre
 // of [px0, px1] x [py0, py1], by the same exact test as rasterizeTriangle(). For the binner's
 // micro triangles (a box of at most 4 pixels), most of which cover none.
-inline bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0, int py1) {
+inline bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0, int px1, int py0,
+                              int py1) {
     // A box of at most 4 candidate pixels bounds the vertices to a few pixels: edge values
     // relative to vertex a stay far below 2^31, so 32-bit arithmetic is exact here.
     const std::int32_t ox = px0 * kSubpixelOne + kSubpixelOne / 2 - a.x;
@@ -64,16 +65,17 @@ inline bool coversPixelCentre(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, int px0,
         const std::int32_t y = oy + j * kSubpixelOne;
         for (int i = 0; i <= px1 - px0; ++i) {
             const std::int32_t x = ox + i * kSubpixelOne;
-            if (((A[0] * x + B[0] * y + C[0]) | (A[1] * x + B[1] * y + C[1]) | (A[2] * x + B[2] * y + C[2])) >= 0)
+            if (((A[0] * x + B[0] * y + C[0]) | (A[1] * x + B[1] * y + C[1]) |
+                 (A[2] * x + B[2] * y + C[2])) >= 0)
                 return true;
         }
     }
     return false;
 }
 
-
-void rasterizeTriangle(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
-                       const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
+void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
+                       const FragmentState& fragment, const ShadedVertex& v0,
+                       const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors);
 
 } // namespace facet

@@ -3,10 +3,9 @@
 #include "formats/load_error.h"
 #include "formats/stl.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <sstream>
 #include <string>
@@ -39,7 +38,9 @@ std::vector<Entry> stlEntries() {
     return entries;
 }
 
-Scene read(const std::string& name) { return readStlFile(kCorpus + "/" + name); }
+Scene read(const std::string& name) {
+    return readStlFile(kCorpus + "/" + name);
+}
 
 TEST(StlCorpus, EveryFileReadsWithTheManifestFacetCount) {
     const auto entries = stlEntries();

@@ -1,10 +1,9 @@
 // tests/formats/test_image_io.cpp: PNG write/read round trip and the no-half-written-file rule.
 #include "formats/image_io.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iterator>
 #include <stdexcept>
 #include <unistd.h>

@@ -1,9 +1,8 @@
 // tests/formats/test_mesh_build.cpp: PositionWelder and buildDisplayMesh on hand-made inputs.
 #include "formats/mesh_build.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <stdexcept>
 
@@ -15,7 +14,8 @@ TEST(PositionWelder, ExactMatchOnlyAndGrowth) {
     std::vector<std::uint32_t> first;
     for (int i = 0; i < 5000; ++i) first.push_back(w.add(glm::vec3(float(i), float(i % 7), 0.5f)));
     for (int i = 0; i < 5000; ++i) EXPECT_EQ(first[i], std::uint32_t(i));
-    for (int i = 0; i < 5000; ++i) EXPECT_EQ(w.add(glm::vec3(float(i), float(i % 7), 0.5f)), first[i]);
+    for (int i = 0; i < 5000; ++i)
+        EXPECT_EQ(w.add(glm::vec3(float(i), float(i % 7), 0.5f)), first[i]);
     EXPECT_EQ(w.positions.size(), 5000u);
     EXPECT_EQ(w.add(glm::vec3(0, 0, std::nextafter(0.5f, 1.0f))), 5000u); // one ulp apart
     EXPECT_EQ(w.add(glm::vec3(-0.0f, 0.0f, 0.5f)), 0u);                   // -0 == +0
@@ -111,7 +111,7 @@ TEST(BuildDisplayMesh, UnusedPositionsAreDropped) {
 }
 
 TEST(BuildDisplayMesh, HugeAndTinyCoordinatesGiveUnitNormals) {
-    std::vector<glm::vec3> p = {{0, 0, 0}, {3e38f, 0, 0}, {0, 3e38f, 0},
+    std::vector<glm::vec3> p = {{0, 0, 0},      {3e38f, 0, 0},       {0, 3e38f, 0},
                                 {0, 0, 1e-30f}, {1e-30f, 0, 1e-30f}, {0, 1e-30f, 1e-30f}};
     std::vector<std::uint32_t> idx = {0, 1, 2, 3, 4, 5};
     Mesh m = buildDisplayMesh(quad(p, idx));
@@ -156,7 +156,7 @@ TEST(BuildDisplayMesh, LargeTorusTakesTheTwoThreadPathWithTheSameRules) {
 TEST(BuildDisplayMesh, PrecomputedFaceNormalsAndWeightsGiveTheSameMesh) {
     // A folded strip with a file normal that disagrees, one that is unnormalised, and a
     // degenerate triangle: the precomputed path must match the computed one exactly.
-    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+    std::vector<glm::vec3> p = {{0, 0, 0},    {1, 0, 0},    {1, 1, 0},   {0, 1, 0},
                                 {2, 0, 0.3f}, {2, 1, 1.7f}, {0.5f, 0, 0}};
     std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2, 0, 6, 1};
     std::vector<glm::vec3> hints = {{0, 0, 1}, {0, 0, -1}, {-3, 0, 3}, {0, 0, 0}, {0, 0, 2}};
@@ -182,7 +182,7 @@ TEST(BuildDisplayMesh, PrecomputedFaceNormalsAndWeightsGiveTheSameMesh) {
     EXPECT_EQ(precomputed.normals, computed.normals);
     EXPECT_EQ(precomputed.indices, computed.indices);
     EXPECT_GT(computed.positions.size(), 7u); // the fold is sharp at 50 degrees
-    EXPECT_EQ(weights[12], 0.0f); // degenerate: both edges leave p[0] the same way (angle 0)
+    EXPECT_EQ(weights[12], 0.0f);        // degenerate: both edges leave p[0] the same way (angle 0)
     EXPECT_EQ(weights[13], 3.14159265f); // and at p[6] opposite ways (angle pi)
     in.cornerWeights = std::span<const float>(weights).first(3);
     EXPECT_THROW(buildDisplayMesh(in), std::invalid_argument);

@@ -3,11 +3,10 @@
 #include "formats/load_error.h"
 #include "formats/stl.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -29,8 +28,8 @@ std::vector<std::byte> binaryStl(const std::string& header, const std::vector<Fa
     std::string h = header;
     h.resize(80, ' ');
     std::memcpy(b.data(), h.data(), 80);
-    std::uint32_t count = countOverride >= 0 ? std::uint32_t(countOverride)
-                                             : std::uint32_t(facets.size());
+    std::uint32_t count =
+        countOverride >= 0 ? std::uint32_t(countOverride) : std::uint32_t(facets.size());
     std::memcpy(b.data() + 80, &count, 4);
     for (std::size_t i = 0; i < facets.size(); ++i) {
         std::byte* p = b.data() + 84 + 50 * i;
@@ -75,14 +74,17 @@ std::string asciiStl(const std::vector<Facet>& facets, const std::string& name =
     for (const Facet& f : facets) {
         s << "  facet normal " << f.normal.x << ' ' << f.normal.y << ' ' << f.normal.z << "\n";
         s << "    outer loop\n";
-        for (const glm::vec3& v : f.v) s << "      vertex " << v.x << ' ' << v.y << ' ' << v.z << "\n";
+        for (const glm::vec3& v : f.v)
+            s << "      vertex " << v.x << ' ' << v.y << ' ' << v.z << "\n";
         s << "    endloop\n  endfacet\n";
     }
     s << "endsolid " << name << "\n";
     return s.str();
 }
 
-std::string dataPath(const std::string& name) { return std::string(FACET_TEST_DATA_DIR) + "/stl/" + name; }
+std::string dataPath(const std::string& name) {
+    return std::string(FACET_TEST_DATA_DIR) + "/stl/" + name;
+}
 
 const Mesh& onlyMesh(const Scene& scene) {
     EXPECT_EQ(scene.meshes.size(), 1u);
@@ -139,7 +141,8 @@ TEST(StlAscii, CubeWeldsTo8PositionsAnd24VerticesAtCrease60) {
     EXPECT_EQ(distinctPositions(m), 8u);
     // Every vertex normal is exactly one of the six axis directions.
     for (std::size_t t = 0; t < 12; ++t)
-        for (int k = 0; k < 3; ++k) EXPECT_EQ(m.normals[m.indices[3 * t + k]], cubeFacets()[t].normal);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(m.normals[m.indices[3 * t + k]], cubeFacets()[t].normal);
 }
 
 TEST(StlAscii, CreaseZeroGivesFlatFacets) {
@@ -289,8 +292,9 @@ TEST(StlNormals, NanFileNormalIsAWarningAndRecomputed) {
     Scene scene = readStl(bytes, "t.stl");
     EXPECT_EQ(onlyMesh(scene).normals[0], glm::vec3(0, 0, 1));
     ASSERT_EQ(scene.warnings.size(), 1u);
-    EXPECT_EQ(scene.warnings[0],
-              "t.stl: byte 84: warning: 1 facet normal(s) NaN or infinite: recomputed from the vertices");
+    EXPECT_EQ(
+        scene.warnings[0],
+        "t.stl: byte 84: warning: 1 facet normal(s) NaN or infinite: recomputed from the vertices");
     Scene ascii = readText("solid\nfacet normal nan inf 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                            "vertex 0 1 0\nendloop\nendfacet\nendsolid\n");
     EXPECT_EQ(onlyMesh(ascii).normals[0], glm::vec3(0, 0, 1));
@@ -300,10 +304,10 @@ TEST(StlNormals, NanFileNormalIsAWarningAndRecomputed) {
 }
 
 TEST(StlNormals, DegenerateTrianglesAreKeptWithUnitNormals) {
-    std::vector<Facet> f = {{{0, 0, 0}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}},   // collinear
-                            {{0, 0, 0}, {{5, 5, 5}, {5, 5, 5}, {5, 5, 5}}},   // a point
-                            {{0, 1, 0}, {{0, 0, 0}, {0, 0, 0}, {3, 0, 0}}},   // file normal kept
-                            {{0, 0, 1}, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}};  // a real one
+    std::vector<Facet> f = {{{0, 0, 0}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}},  // collinear
+                            {{0, 0, 0}, {{5, 5, 5}, {5, 5, 5}, {5, 5, 5}}},  // a point
+                            {{0, 1, 0}, {{0, 0, 0}, {0, 0, 0}, {3, 0, 0}}},  // file normal kept
+                            {{0, 0, 1}, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}}; // a real one
     for (float crease : {0.0f, 60.0f, 180.0f}) {
         StlOptions o;
         o.creaseAngleDegrees = crease;
@@ -379,7 +383,9 @@ std::set<std::tuple<int, int, int, int>> colorSet(const Mesh& m) {
     return s;
 }
 
-glm::u8vec4 triangleColor(const Mesh& m, std::size_t t) { return m.colors.at(m.indices.at(3 * t)); }
+glm::u8vec4 triangleColor(const Mesh& m, std::size_t t) {
+    return m.colors.at(m.indices.at(3 * t));
+}
 
 TEST(StlColor, VisCamBitLayoutAndNeutralForUncolouredFacets) {
     Scene scene = readStlFile(dataPath("cube_viscam_binary.stl"));
@@ -513,15 +519,15 @@ TEST(StlErrors, BinaryNanAndInfiniteCoordinates) {
                 "test.stl: byte 678: error: facet 11: vertex coordinate is NaN or infinite");
 }
 
-const std::string kTriangle = "solid t\n"                   // line 1
-                              "facet normal 0 0 1\n"        // 2
-                              " outer loop\n"               // 3
-                              "  vertex 0 0 0\n"            // 4
-                              "  vertex 1 0 0\n"            // 5
-                              "  vertex 0 1 0\n"            // 6
-                              " endloop\n"                  // 7
-                              "endfacet\n"                  // 8
-                              "endsolid t\n";               // 9
+const std::string kTriangle = "solid t\n"            // line 1
+                              "facet normal 0 0 1\n" // 2
+                              " outer loop\n"        // 3
+                              "  vertex 0 0 0\n"     // 4
+                              "  vertex 1 0 0\n"     // 5
+                              "  vertex 0 1 0\n"     // 6
+                              " endloop\n"           // 7
+                              "endfacet\n"           // 8
+                              "endsolid t\n";        // 9
 
 // kTriangle with the first `from` replaced by `to` must fail to read with `expected`.
 void expectErrorReplacing(const std::string& from, const std::string& to,
@@ -545,8 +551,9 @@ TEST(StlErrors, AsciiMissingKeywords) {
                          "test.stl:8:1: error: expected 'endfacet', found 'endsolid'");
     expectErrorReplacing("facet normal", "facets normal",
                          "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'facets'");
-    expectError("solid t\n" + std::string(30, 'z'),
-                "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'zzzzzzzzzzzzzzzzzzzzzzzz'");
+    expectError(
+        "solid t\n" + std::string(30, 'z'),
+        "test.stl:2:1: error: expected 'facet' or 'endsolid', found 'zzzzzzzzzzzzzzzzzzzzzzzz'");
 }
 
 TEST(StlErrors, AsciiTruncated) {
@@ -577,7 +584,8 @@ TEST(StlErrors, AsciiBadNumbers) {
 }
 
 TEST(StlErrors, AsciiGarbageAfterEndsolid) {
-    expectError(kTriangle + "junk\n", "test.stl:10:1: error: expected 'solid' or end of file, found 'junk'");
+    expectError(kTriangle + "junk\n",
+                "test.stl:10:1: error: expected 'solid' or end of file, found 'junk'");
 }
 
 TEST(StlErrors, ColumnsCountBytesAfterBomAndLoneCr) {
@@ -641,14 +649,24 @@ std::vector<Facet> checksumModel(bool fine) {
         float len = glm::length(n);
         if (len > 0) n /= len;
         switch (next() % 10) {
-        case 0: f.normal = 2.5f * n; break;                    // unnormalised, agrees
-        case 1: f.normal = -n; break;                          // reversed
-        case 2: f.normal = glm::vec3(0); break;                // none
-        case 3: f.normal = glm::vec3(std::nanf(""), 0, 0); break;
+        case 0:
+            f.normal = 2.5f * n;
+            break; // unnormalised, agrees
+        case 1:
+            f.normal = -n;
+            break; // reversed
+        case 2:
+            f.normal = glm::vec3(0);
+            break; // none
+        case 3:
+            f.normal = glm::vec3(std::nanf(""), 0, 0);
+            break;
         case 4:
             f.normal = glm::vec3(float(next()) - 8e6f, float(next()) - 8e6f, float(next()) - 8e6f);
             break;
-        default: f.normal = n; break;
+        default:
+            f.normal = n;
+            break;
         }
         f.attribute = std::uint16_t(next() & 0xFFFF);
         facets.push_back(f);
@@ -671,14 +689,15 @@ std::vector<Facet> checksumModel(bool fine) {
             }
     };
     if (fine) torus(300, 200, 10, 3, glm::vec3(0)); // 120000 triangles
-    torus(9, 5, 4, 1.5, glm::vec3(30, 0, 0));         // faceted: creases
+    torus(9, 5, 4, 1.5, glm::vec3(30, 0, 0));       // faceted: creases
     // UV sphere around the origin (so some coordinates are exactly 0, some -0).
     const int segments = 64, rings = 24;
     auto sphereAt = [&](int ring, int segment) {
         double theta = std::numbers::pi * ring / rings;
         double phi = 2 * std::numbers::pi * (segment % segments) / segments;
         return glm::vec3(float(std::sin(theta) * std::cos(phi)),
-                         float(std::sin(theta) * std::sin(phi)), float(std::cos(theta))) * 5.0f;
+                         float(std::sin(theta) * std::sin(phi)), float(std::cos(theta))) *
+               5.0f;
     };
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {

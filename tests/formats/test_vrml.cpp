@@ -7,13 +7,12 @@
 #include "formats/vrml.h"
 #include "formats/vrml_tokenizer.h"
 
-#include <gtest/gtest.h>
-#include <zlib.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <string>
+#include <zlib.h>
 
 namespace facet {
 namespace {
@@ -59,7 +58,9 @@ double area(const Mesh& m) {
     return a;
 }
 
-glm::vec3 apply(const glm::mat4& m, glm::vec3 p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+glm::vec3 apply(const glm::mat4& m, glm::vec3 p) {
+    return glm::vec3(m * glm::vec4(p, 1.0f));
+}
 
 // --- tokenizer --------------------------------------------------------------------------------
 
@@ -82,8 +83,9 @@ TEST(VrmlTokenizer, MalformedNumberIsFlagged) {
 }
 
 TEST(VrmlTokenizer, StringsCommentsPunctuationAndPlaces) {
-    vrml::Tokenizer t("# comment\r\n  \"a\\\"b\\\\c\" { [ ] } # x\n\tFROM-NODE.field_1 \"two\nlines\" X",
-                      vrml::Version::V2);
+    vrml::Tokenizer t(
+        "# comment\r\n  \"a\\\"b\\\\c\" { [ ] } # x\n\tFROM-NODE.field_1 \"two\nlines\" X",
+        vrml::Version::V2);
     vrml::Token s = t.next();
     EXPECT_EQ(s.kind, vrml::TokenKind::String);
     EXPECT_EQ(std::string(s.text), "a\"b\\c");
@@ -237,7 +239,8 @@ TEST(Vrml2, TransformFollowsTheStandardFormula) {
 
 TEST(Vrml2, SwitchShowsOnlyTheChosenChild) {
     const std::string head = "#VRML V2.0 utf8\nSwitch { ";
-    const std::string tail = " choice [ Shape { geometry Box { } } Shape { geometry Sphere { } } ] }";
+    const std::string tail =
+        " choice [ Shape { geometry Box { } } Shape { geometry Sphere { } } ] }";
     EXPECT_EQ(read(head + tail).shapes.size(), 0u); // default -1
     EXPECT_EQ(read(head + "whichChoice 5" + tail).shapes.size(), 0u);
     Scene s = read(head + "whichChoice 1" + tail);
@@ -285,9 +288,11 @@ TEST(Vrml2, CcwFalseFlipsAndCreaseAngleSmooths) {
         " coordIndex [ 0 3 2 1 -1 4 5 6 7 -1 0 1 5 4 -1 2 3 7 6 -1 1 2 6 5 -1 3 0 4 7 -1 ] } }";
     Scene flat = read("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {" + cube);
     EXPECT_EQ(flat.meshes[0].positions.size(), 36u); // creaseAngle 0: flat, nothing shared
-    Scene smooth = read("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { creaseAngle 3.14" + cube);
+    Scene smooth =
+        read("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { creaseAngle 3.14" + cube);
     EXPECT_EQ(smooth.meshes[0].positions.size(), 8u);
-    Scene cw = read("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { ccw FALSE solid FALSE" + cube);
+    Scene cw =
+        read("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { ccw FALSE solid FALSE" + cube);
     const Mesh& m = cw.meshes[0];
     glm::vec3 n = glm::cross(m.positions[m.indices[1]] - m.positions[m.indices[0]],
                              m.positions[m.indices[2]] - m.positions[m.indices[0]]);
@@ -356,16 +361,18 @@ TEST(Vrml2, ProtoInstancesUseIsAndDefaults) {
     for (glm::vec3 p : s.meshes[s.shapes[1].mesh].positions) b1.extend(p);
     EXPECT_EQ(b0.max, glm::vec3(0.5f)); // default size 1 1 1
     EXPECT_EQ(b1.max, glm::vec3(1.0f)); // size 2 2 2
-    EXPECT_TRUE(hasWarning(s, kData + "proto_v2.wrl:10:1: warning: EXTERNPROTO Missing "
-                                      "(missing.wrl#Missing) is not loaded: its instances are skipped"))
+    EXPECT_TRUE(hasWarning(s, kData +
+                                  "proto_v2.wrl:10:1: warning: EXTERNPROTO Missing "
+                                  "(missing.wrl#Missing) is not loaded: its instances are skipped"))
         << allWarnings(s);
     EXPECT_EQ(s.warnings.size(), 1u) << allWarnings(s); // ROUTE, TimeSensor: silent
 }
 
 TEST(Vrml2, IndexedLineSetAndPointSetAreStored) {
-    Scene s = read("#VRML V2.0 utf8\nShape { geometry IndexedLineSet {\n"
-                   " coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n"
-                   "Shape { geometry PointSet { coord Coordinate { point [ 0 0 0, 1 0 0 ] } } }");
+    Scene s =
+        read("#VRML V2.0 utf8\nShape { geometry IndexedLineSet {\n"
+             " coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n"
+             "Shape { geometry PointSet { coord Coordinate { point [ 0 0 0, 1 0 0 ] } } }");
     ASSERT_EQ(s.lines.size(), 2u);
     EXPECT_EQ(s.lines[0].indices.size(), 4u); // 2 segments
     EXPECT_TRUE(s.lines[1].points);
@@ -374,7 +381,8 @@ TEST(Vrml2, IndexedLineSetAndPointSetAreStored) {
 }
 
 TEST(Vrml2, InlineLoadsRelativeFilesAndStopsCycles) {
-    auto dir = std::filesystem::temp_directory_path() / ("facet_vrml_inline_" + std::to_string(::getpid()));
+    auto dir = std::filesystem::temp_directory_path() /
+               ("facet_vrml_inline_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "child.wrl") << "#VRML V2.0 utf8\nShape { geometry Box { } }\n";
     std::ofstream(dir / "loop.wrl") << "#VRML V2.0 utf8\nInline { url \"loop.wrl\" }\n"
@@ -388,7 +396,8 @@ TEST(Vrml2, InlineLoadsRelativeFilesAndStopsCycles) {
     Scene loop = readVrmlFile((dir / "loop.wrl").string());
     EXPECT_EQ(loop.shapes.size(), 1u);
     ASSERT_EQ(loop.warnings.size(), 1u);
-    EXPECT_NE(loop.warnings[0].find("includes itself (cycle)"), std::string::npos) << loop.warnings[0];
+    EXPECT_NE(loop.warnings[0].find("includes itself (cycle)"), std::string::npos)
+        << loop.warnings[0];
     VrmlOptions off;
     off.allowInline = false;
     Scene none = readVrmlFile((dir / "main.wrl").string(), off);

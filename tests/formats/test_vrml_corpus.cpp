@@ -8,9 +8,8 @@
 #include "formats/load_error.h"
 #include "formats/model_file.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 namespace facet {

@@ -10,7 +10,8 @@ namespace facet {
 namespace {
 
 TEST(VrmlRegressions, EveryFileReadsOrFailsCleanly) {
-    const std::filesystem::path dir = std::filesystem::path(FACET_TEST_DATA_DIR) / "vrml" / "regressions";
+    const std::filesystem::path dir =
+        std::filesystem::path(FACET_TEST_DATA_DIR) / "vrml" / "regressions";
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         ++files;
@@ -18,7 +19,9 @@ TEST(VrmlRegressions, EveryFileReadsOrFailsCleanly) {
             Scene scene = readModelFile(entry.path().string());
             for (const Mesh& mesh : scene.meshes) checkMesh(mesh);
         } catch (const LoadError& e) {
-            EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()),
+                      std::string::npos)
+                << e.what();
         }
     }
     EXPECT_GE(files, 1);

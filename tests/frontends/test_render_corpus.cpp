@@ -131,21 +131,23 @@ TEST_P(CorpusStlGolden, MatchesGolden) {
     std::string out = test::testOutputPath(name + ".png");
     std::ostringstream o, e;
     int code = runRenderCommandLine(
-        {"render", model, "-o", out, "--resolution", "160,120", "--view", "iso", "--up", c.up}, o, e);
+        {"render", model, "-o", out, "--resolution", "160,120", "--view", "iso", "--up", c.up}, o,
+        e);
     ASSERT_EQ(code, 0) << e.str();
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
 
-INSTANTIATE_TEST_SUITE_P(Stl, CorpusStlGolden,
-                         ::testing::Values(StlGoldenCase{"threejs_colored_viscam_binary.stl", "+Y"},
-                                           StlGoldenCase{"castle_simple_mesh_blender_binary.stl", "+Z"},
-                                           StlGoldenCase{"trimesh_teapot_blender_attr0x2020_binary.stl", "+Z"}),
-                         [](const ::testing::TestParamInfo<StlGoldenCase>& p) {
-                             std::string n = p.param.file;
-                             for (char& ch : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Stl, CorpusStlGolden,
+    ::testing::Values(StlGoldenCase{"threejs_colored_viscam_binary.stl", "+Y"},
+                      StlGoldenCase{"castle_simple_mesh_blender_binary.stl", "+Z"},
+                      StlGoldenCase{"trimesh_teapot_blender_attr0x2020_binary.stl", "+Z"}),
+    [](const ::testing::TestParamInfo<StlGoldenCase>& p) {
+        std::string n = p.param.file;
+        for (char& ch : n)
+            if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+        return n;
+    });
 
 } // namespace
 } // namespace facet

@@ -32,7 +32,8 @@ TEST(Clipper, NearPlaneCutsOneVertexIntoQuad) {
     // The cut on edge (0 -> 2): z goes 0 -> -3, reaches -1 at t = 1/3.
     bool found = false;
     for (int i = 0; i < n; ++i)
-        if (std::abs(out[i].clip.x) < 1e-6f && std::abs(out[i].clip.y - 1.0f / 3) < 1e-6f) found = true;
+        if (std::abs(out[i].clip.x) < 1e-6f && std::abs(out[i].clip.y - 1.0f / 3) < 1e-6f)
+            found = true;
     EXPECT_TRUE(found);
 }
 

@@ -9,7 +9,8 @@ namespace facet::test {
 namespace {
 
 // Draws every triangle alone and counts, per pixel, how many triangles wrote it.
-std::vector<int> hitCounts(Renderer& r, const PipelineState& s, int w, int h, const std::vector<glm::vec3>& positions,
+std::vector<int> hitCounts(Renderer& r, const PipelineState& s, int w, int h,
+                           const std::vector<glm::vec3>& positions,
                            const std::vector<std::uint32_t>& indices) {
     Framebuffer fb;
     fb.resize(w, h);
@@ -33,8 +34,10 @@ TEST(Coverage, FanAroundSubpixelCentreTouchesEveryPixelOnce) {
         float t = float(i) / n * 4;
         int side = int(t);
         float f = t - side;
-        glm::vec2 p = side == 0 ? glm::vec2(64 * f, 0) : side == 1 ? glm::vec2(64, 64 * f)
-                    : side == 2 ? glm::vec2(64 - 64 * f, 64) : glm::vec2(0, 64 - 64 * f);
+        glm::vec2 p = side == 0   ? glm::vec2(64 * f, 0)
+                      : side == 1 ? glm::vec2(64, 64 * f)
+                      : side == 2 ? glm::vec2(64 - 64 * f, 64)
+                                  : glm::vec2(0, 64 - 64 * f);
         ring.push_back(p);
     }
     for (int i = 0; i < n; ++i) soup.add(c, ring[i], ring[(i + 1) % n]);
@@ -54,7 +57,8 @@ TEST(Coverage, JitteredGridWithRandomDiagonalsTouchesEveryPixelOnce) {
         for (int i = 0; i <= cells; ++i) {
             bool border = i == 0 || j == 0 || i == cells || j == cells;
             // Interior points get sub-pixel jitter, some of them exactly onto pixel centres.
-            float x = i * step + (border ? 0 : jitter(rng) * step), y = j * step + (border ? 0 : jitter(rng) * step);
+            float x = i * step + (border ? 0 : jitter(rng) * step),
+                  y = j * step + (border ? 0 : jitter(rng) * step);
             if (!border && (i + j) % 3 == 0) {
                 x = std::floor(x) + 0.5f;
                 y = std::floor(y) + 0.5f;
@@ -68,13 +72,16 @@ TEST(Coverage, JitteredGridWithRandomDiagonalsTouchesEveryPixelOnce) {
     for (int j = 0; j < cells; ++j)
         for (int i = 0; i < cells; ++i) {
             std::uint32_t a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
-            if (flip(rng)) idx.insert(idx.end(), {a, b, d, a, d, c});
-            else idx.insert(idx.end(), {a, b, c, b, d, c});
+            if (flip(rng))
+                idx.insert(idx.end(), {a, b, d, a, d, c});
+            else
+                idx.insert(idx.end(), {a, b, c, b, d, c});
         }
     Renderer r(2);
     auto hits = hitCounts(r, windowState(size, size), size, size, pos, idx);
     for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) ASSERT_EQ(hits[y * size + x], 1) << "pixel " << x << "," << y;
+        for (int x = 0; x < size; ++x)
+            ASSERT_EQ(hits[y * size + x], 1) << "pixel " << x << "," << y;
 }
 
 TEST(Coverage, TopLeftRuleOnPixelCentres) {
@@ -86,7 +93,8 @@ TEST(Coverage, TopLeftRuleOnPixelCentres) {
     Renderer r(1);
     auto hits = hitCounts(r, windowState(8, 8), 8, 8, soup.positions, soup.indices);
     std::vector<int> want(64, 0);
-    for (auto [x, y] : {std::pair{0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {0, 3}}) want[y * 8 + x] = 1;
+    for (auto [x, y] : {std::pair{0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {0, 3}})
+        want[y * 8 + x] = 1;
     EXPECT_EQ(hits, want);
 
     // The same triangle flipped upside down: now the horizontal edge is a top edge and keeps its
@@ -138,12 +146,14 @@ TEST(Coverage, FloorCutByTheNearPlaneHasNoCracks) {
     PipelineState s;
     s.viewport = {0, 0, w, h};
     s.projection = glm::perspective(glm::radians(60.0f), float(w) / h, 0.5f, 100.0f);
-    s.modelview = glm::lookAt(glm::vec3(0.3f, 1.0f, 0.0f), glm::vec3(0.3f, 0.0f, -5.0f), glm::vec3(0, 1, 0));
+    s.modelview =
+        glm::lookAt(glm::vec3(0.3f, 1.0f, 0.0f), glm::vec3(0.3f, 0.0f, -5.0f), glm::vec3(0, 1, 0));
     std::vector<glm::vec3> pos;
     std::vector<std::uint32_t> idx;
     const int n = 12;
     for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) pos.push_back({-12.0f + 24.0f * i / n, 0.0f, 6.0f - 40.0f * j / n});
+        for (int i = 0; i <= n; ++i)
+            pos.push_back({-12.0f + 24.0f * i / n, 0.0f, 6.0f - 40.0f * j / n});
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
@@ -213,10 +223,18 @@ TEST(Coverage, RandomTrianglesMatchTheReferenceRule) {
         glm::dvec2 base(coordX(rng) / 256.0, coordY(rng) / 256.0);
         for (auto& q : p) {
             switch (kind(rng)) {
-            case 0: q = {coordX(rng) / 256.0, coordY(rng) / 256.0}; break;   // anything, up to large
-            case 1: q = base + glm::dvec2(small(rng), small(rng)) / 256.0; break; // small, micro
-            case 2: q = base + glm::dvec2(small(rng), small(rng) / 16) / 256.0; break; // slivers
-            default: q = base + glm::dvec2(small(rng) / 8, small(rng) / 8) / 256.0; break; // sub-pixel
+            case 0:
+                q = {coordX(rng) / 256.0, coordY(rng) / 256.0};
+                break; // anything, up to large
+            case 1:
+                q = base + glm::dvec2(small(rng), small(rng)) / 256.0;
+                break; // small, micro
+            case 2:
+                q = base + glm::dvec2(small(rng), small(rng) / 16) / 256.0;
+                break; // slivers
+            default:
+                q = base + glm::dvec2(small(rng) / 8, small(rng) / 8) / 256.0;
+                break; // sub-pixel
             }
         }
         std::vector<glm::vec3> pos = {{p[0], 0}, {p[1], 0}, {p[2], 0}};
@@ -227,8 +245,9 @@ TEST(Coverage, RandomTrianglesMatchTheReferenceRule) {
         std::vector<int> want = referenceCoverage(w, h, p[0], p[1], p[2]);
         for (int i = 0; i < w * h; ++i)
             ASSERT_EQ(fb.color[i] != 0, want[i] == 1)
-                << "triangle " << t << " (" << p[0].x << "," << p[0].y << ") (" << p[1].x << "," << p[1].y << ") ("
-                << p[2].x << "," << p[2].y << ") pixel " << i % w << "," << i / w;
+                << "triangle " << t << " (" << p[0].x << "," << p[0].y << ") (" << p[1].x << ","
+                << p[1].y << ") (" << p[2].x << "," << p[2].y << ") pixel " << i % w << ","
+                << i / w;
     }
 }
 

@@ -9,7 +9,7 @@ TEST(Framebuffer, QuantizeRoundsToNearestAndClamps) {
     EXPECT_EQ(quantizeUnorm8(1.0f), 255);
     EXPECT_EQ(quantizeUnorm8(-0.5f), 0);
     EXPECT_EQ(quantizeUnorm8(2.0f), 255);
-    EXPECT_EQ(quantizeUnorm8(0.5f), 128);            // 127.5 rounds up
+    EXPECT_EQ(quantizeUnorm8(0.5f), 128); // 127.5 rounds up
     EXPECT_EQ(quantizeUnorm8(127.49f / 255.0f), 127);
     EXPECT_EQ(quantizeUnorm8(std::nanf("")), 0);
 }

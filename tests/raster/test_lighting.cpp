@@ -21,10 +21,13 @@ glm::dvec4 referenceColor(const PipelineState& s, const Material& m, dvec3 V, dv
             dvec3 P = dvec3(l.position) / double(l.position.w);
             double d = glm::length(P - V);
             L = (P - V) / d;
-            att = 1.0 / (l.constantAttenuation + l.linearAttenuation * d + l.quadraticAttenuation * d * d);
+            att = 1.0 / (l.constantAttenuation + l.linearAttenuation * d +
+                         l.quadraticAttenuation * d * d);
             if (l.spotCutoff != 180) {
                 double cosA = glm::dot(-L, glm::normalize(dvec3(l.spotDirection)));
-                spot = cosA >= std::cos(glm::radians(double(l.spotCutoff))) ? std::pow(std::max(cosA, 0.0), l.spotExponent) : 0.0;
+                spot = cosA >= std::cos(glm::radians(double(l.spotCutoff)))
+                           ? std::pow(std::max(cosA, 0.0), l.spotExponent)
+                           : 0.0;
             }
         } else {
             L = glm::normalize(dvec3(l.position));
@@ -35,7 +38,8 @@ glm::dvec4 referenceColor(const PipelineState& s, const Material& m, dvec3 V, dv
         dvec3 term = dvec3(m.ambient) * dvec3(l.ambient);
         if (nl > 0) {
             term += nl * dvec3(m.diffuse) * dvec3(l.diffuse);
-            if (nh > 0) term += std::pow(nh, double(m.shininess)) * dvec3(m.specular) * dvec3(l.specular);
+            if (nh > 0)
+                term += std::pow(nh, double(m.shininess)) * dvec3(m.specular) * dvec3(l.specular);
         }
         c += att * spot * term;
     }
@@ -61,7 +65,8 @@ void expectMatchesReference(const PipelineState& s, int samples) {
         glm::vec3 V(u(rng) * 2, u(rng) * 2, -3 + u(rng));
         glm::vec4 got = litColor(setup, setup.front, V, n, glm::vec4(1));
         glm::dvec4 want = referenceColor(s, s.frontMaterial, V, n);
-        for (int k = 0; k < 4; ++k) ASSERT_NEAR(got[k], want[k], 1e-4) << "sample " << i << " channel " << k;
+        for (int k = 0; k < 4; ++k)
+            ASSERT_NEAR(got[k], want[k], 1e-4) << "sample " << i << " channel " << k;
         lit += got.r > s.frontMaterial.ambient.r * 0.2f + 0.01f;
     }
     EXPECT_GT(lit, samples / 10) << "the scene hardly lights anything: the test would prove little";

@@ -19,7 +19,8 @@ SphereMesh uvSphere(int rings, int segments, float radius) {
         float theta = float(M_PI) * j / rings;
         for (int i = 0; i <= segments; ++i) {
             float phi = 2 * float(M_PI) * i / segments;
-            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                        std::sin(theta) * std::sin(phi));
             m.positions.push_back(radius * n);
             m.normals.push_back(n);
         }
@@ -170,7 +171,8 @@ TEST(Renderer, FlatShadingUsesTheLastVertex) {
         } else {
             // Pixel (1,1): centre (1.5, 1.5): weights v1 = 1.5/16, v2 = 1.5/16, v0 = 13/16.
             glm::u8vec4 c = unpackRgba8(fb.colorAt(1, 1));
-            EXPECT_EQ(c, glm::u8vec4(quantizeUnorm8(13.0f / 16), quantizeUnorm8(1.5f / 16), quantizeUnorm8(1.5f / 16), 255));
+            EXPECT_EQ(c, glm::u8vec4(quantizeUnorm8(13.0f / 16), quantizeUnorm8(1.5f / 16),
+                                     quantizeUnorm8(1.5f / 16), 255));
         }
     }
 }
@@ -183,7 +185,8 @@ TEST(Renderer, ColoursArePerspectiveCorrect) {
     s.viewport = {0, 0, w, h};
     s.projection = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
     std::vector<glm::vec3> pos = {{-1, -1, -1}, {1, -1, -1}, {1, -1, -9}, {-1, -1, -9}};
-    std::vector<glm::u8vec4> col = {{0, 0, 0, 255}, {0, 0, 0, 255}, {255, 255, 255, 255}, {255, 255, 255, 255}};
+    std::vector<glm::u8vec4> col = {
+        {0, 0, 0, 255}, {0, 0, 0, 255}, {255, 255, 255, 255}, {255, 255, 255, 255}};
     std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
     Renderer r(1);
     Framebuffer fb;
@@ -193,7 +196,8 @@ TEST(Renderer, ColoursArePerspectiveCorrect) {
     r.finish();
     // The 3D midpoint (0, -1, -5) projects to y_ndc = -1/5 -> window y = 25.6: row 25 (centre
     // 25.5) sees depth just below... compute the exact expected colour at row 25's centre.
-    // Window y = 32 + 32 * (-1 / z) with z the eye depth: z(y) = 32 / (32 - y); colour = (z - 1) / 8.
+    // Window y = 32 + 32 * (-1 / z) with z the eye depth: z(y) = 32 / (32 - y); colour = (z - 1)
+    // / 8.
     for (int y : {5, 15, 25, 27}) {
         float yc = y + 0.5f;
         float z = 32.0f / (32.0f - yc);
@@ -249,7 +253,8 @@ TEST(Renderer, ViewportScissorsGuardBandTriangles) {
     r.finish();
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            ASSERT_EQ(fb.colorAt(x, y) != 0, x >= 10 && x < 30 && y >= 10 && y < 20) << x << "," << y;
+            ASSERT_EQ(fb.colorAt(x, y) != 0, x >= 10 && x < 30 && y >= 10 && y < 20)
+                << x << "," << y;
 }
 
 } // namespace
@@ -282,7 +287,8 @@ TEST(Renderer, ClearsTakeEffectInOrderWithDraws) {
     r.clear(fb, kClearDepth, {1, 1, 1, 1}); // depth only: the green stays, the far quad now passes
     r.drawTriangles(fb, red, {farQuad.positions, {}, {}}, farQuad.indices);
     r.finish();
-    EXPECT_EQ(fb.colorAt(5, 5), packRgba8({1, 0, 0, 1}));   // far quad drawn over after the depth clear
+    EXPECT_EQ(fb.colorAt(5, 5),
+              packRgba8({1, 0, 0, 1})); // far quad drawn over after the depth clear
     EXPECT_EQ(fb.colorAt(65, 65), packRgba8({0, 1, 0, 1})); // outside the far quad: still green
 }
 

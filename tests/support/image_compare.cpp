@@ -10,8 +10,8 @@ namespace facet::test {
 ImageDiff compareImages(const Image& actual, const Image& expected, int tolerance) {
     ImageDiff diff;
     if (actual.width != expected.width || actual.height != expected.height) {
-        diff.differingPixels = static_cast<std::size_t>(std::max(actual.width * actual.height,
-                                                                 expected.width * expected.height));
+        diff.differingPixels = static_cast<std::size_t>(
+            std::max(actual.width * actual.height, expected.width * expected.height));
         diff.maxChannelDifference = 255;
         diff.firstDifferences = "size differs";
         return diff;
@@ -22,7 +22,8 @@ ImageDiff compareImages(const Image& actual, const Image& expected, int toleranc
         for (int x = 0; x < actual.width; ++x) {
             std::size_t i = (static_cast<std::size_t>(y) * actual.width + x) * 4;
             int worst = 0;
-            for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
+            for (int c = 0; c < 4; ++c)
+                worst = std::max(worst, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
             diff.maxChannelDifference = std::max(diff.maxChannelDifference, worst);
             if (worst <= tolerance) continue;
             ++diff.differingPixels;
@@ -30,7 +31,8 @@ ImageDiff compareImages(const Image& actual, const Image& expected, int toleranc
                 lines << "  (" << x << "," << y << ") got ";
                 for (int c = 0; c < 4; ++c) lines << int(actual.rgba[i + c]) << (c < 3 ? "," : "");
                 lines << " want ";
-                for (int c = 0; c < 4; ++c) lines << int(expected.rgba[i + c]) << (c < 3 ? "," : "");
+                for (int c = 0; c < 4; ++c)
+                    lines << int(expected.rgba[i + c]) << (c < 3 ? "," : "");
                 lines << "\n";
             }
         }
@@ -60,8 +62,10 @@ static Image diffPicture(const Image& actual, const Image& expected, int toleran
     Image out = expected;
     for (std::size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
         bool differs = false;
-        for (int c = 0; c < 4; ++c) differs |= std::abs(actual.rgba[i + c] - expected.rgba[i + c]) > tolerance;
-        std::uint8_t grey = static_cast<std::uint8_t>((expected.rgba[i] + expected.rgba[i + 1] + expected.rgba[i + 2]) / 6);
+        for (int c = 0; c < 4; ++c)
+            differs |= std::abs(actual.rgba[i + c] - expected.rgba[i + c]) > tolerance;
+        std::uint8_t grey = static_cast<std::uint8_t>(
+            (expected.rgba[i] + expected.rgba[i + 1] + expected.rgba[i + 2]) / 6);
         out.rgba[i] = differs ? 255 : grey;
         out.rgba[i + 1] = differs ? 0 : grey;
         out.rgba[i + 2] = differs ? 0 : grey;
@@ -70,17 +74,19 @@ static Image diffPicture(const Image& actual, const Image& expected, int toleran
     return out;
 }
 
-::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name, int tolerance) {
+::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
+                                         int tolerance) {
     const std::string golden = goldenPath(name);
     const char* update = std::getenv("FACET_UPDATE_GOLDEN");
     if (update && std::string(update) == "1") {
         std::filesystem::create_directories(std::filesystem::path(golden).parent_path());
         writePng(golden, actual);
-        return ::testing::AssertionFailure() << "golden " << golden << " rewritten (FACET_UPDATE_GOLDEN=1)";
+        return ::testing::AssertionFailure()
+               << "golden " << golden << " rewritten (FACET_UPDATE_GOLDEN=1)";
     }
     if (!std::filesystem::exists(golden))
-        return ::testing::AssertionFailure() << "golden " << golden
-                                             << " missing; run with FACET_UPDATE_GOLDEN=1 to create it";
+        return ::testing::AssertionFailure()
+               << "golden " << golden << " missing; run with FACET_UPDATE_GOLDEN=1 to create it";
     Image expected = readImage(golden);
     ImageDiff diff = compareImages(actual, expected, tolerance);
     if (diff.differingPixels == 0) return ::testing::AssertionSuccess();
@@ -92,10 +98,11 @@ static Image diffPicture(const Image& actual, const Image& expected, int toleran
         writePng(diffPath, diffPicture(actual, expected, tolerance));
         diffNote = ", diff " + diffPath;
     }
-    return ::testing::AssertionFailure() << name << ": " << diff.differingPixels << " pixels differ by more than "
-                                         << tolerance << " (max " << diff.maxChannelDifference << "); actual "
-                                         << actualPath << diffNote << "\n"
-                                         << diff.firstDifferences;
+    return ::testing::AssertionFailure()
+           << name << ": " << diff.differingPixels << " pixels differ by more than " << tolerance
+           << " (max " << diff.maxChannelDifference << "); actual " << actualPath << diffNote
+           << "\n"
+           << diff.firstDifferences;
 }
 
 } // namespace facet::test

@@ -25,9 +25,10 @@ struct ImageDiff {
 ImageDiff compareImages(const Image& actual, const Image& expected, int tolerance);
 Image toImage(const Framebuffer& fb); // top-down RGBA
 
-std::string goldenPath(const std::string& name); // tests/golden/NAME.png in the source tree
+std::string goldenPath(const std::string& name);         // tests/golden/NAME.png in the source tree
 std::string testOutputPath(const std::string& fileName); // BUILD/test-output/FILE
 
-::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name, int tolerance = 0);
+::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
+                                         int tolerance = 0);
 
 } // namespace facet::test
