@@ -42,10 +42,13 @@ struct Plane {
     float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
 };
 
-inline bool depthPasses(CompareFunc f, float z, float stored) {
+// The depth test (4.1.5) for a scalar (bool) or for lanes (a mask): `no` and `yes` are the
+// all-false and all-true results of that type.
+template <typename M, typename T>
+inline M depthCompare(CompareFunc f, T z, T stored, M no, M yes) {
     switch (f) {
     case CompareFunc::Never:
-        return false;
+        return no;
     case CompareFunc::Less:
         return z < stored;
     case CompareFunc::Equal:
@@ -59,9 +62,12 @@ inline bool depthPasses(CompareFunc f, float z, float stored) {
     case CompareFunc::GreaterEqual:
         return z >= stored;
     case CompareFunc::Always:
-        return true;
+        return yes;
     }
-    return false;
+    return no;
+}
+inline bool depthPasses(CompareFunc f, float z, float stored) {
+    return depthCompare(f, z, stored, false, true);
 }
 
 const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
@@ -143,25 +149,7 @@ struct Stamp4x4 {
 
 template <typename F, typename I>
 inline I depthPassMask(CompareFunc f, F z, F stored) {
-    switch (f) {
-    case CompareFunc::Never:
-        return I{};
-    case CompareFunc::Less:
-        return z < stored;
-    case CompareFunc::Equal:
-        return z == stored;
-    case CompareFunc::LessEqual:
-        return z <= stored;
-    case CompareFunc::Greater:
-        return z > stored;
-    case CompareFunc::NotEqual:
-        return z != stored;
-    case CompareFunc::GreaterEqual:
-        return z >= stored;
-    case CompareFunc::Always:
-        return I{} - 1;
-    }
-    return I{};
+    return depthCompare(f, z, stored, I{}, I{} - 1);
 }
 
 // The colour planes carry c * 255 (2.14.9's scale folded into the set-up), so quantisation is

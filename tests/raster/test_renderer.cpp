@@ -294,3 +294,47 @@ TEST(Renderer, ClearsTakeEffectInOrderWithDraws) {
 
 } // namespace
 } // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+// Every depth function (4.1.5) against a stored depth below, equal to and above the fragment's,
+// on all three rasteriser paths (micro, small, large triangles).
+TEST(Renderer, DepthFunctionsCompareAsGlSays) {
+    struct Case {
+        CompareFunc f;
+        bool below, equal, above; // passes when stored < z, stored == z, stored > z
+    };
+    const Case cases[] = {
+        {CompareFunc::Never, false, false, false},      {CompareFunc::Less, false, false, true},
+        {CompareFunc::Equal, false, true, false},       {CompareFunc::LessEqual, false, true, true},
+        {CompareFunc::Greater, true, false, false},     {CompareFunc::NotEqual, true, false, true},
+        {CompareFunc::GreaterEqual, true, true, false}, {CompareFunc::Always, true, true, true}};
+    const int w = 200, h = 100;
+    TriangleSoup tris;
+    tris.add({10.2f, 10.2f}, {11.9f, 10.2f}, {10.2f, 11.9f}); // micro: pixel (10,10)
+    tris.add({20, 20}, {40, 20}, {20, 40});                   // small: pixel (22,22)
+    tris.add({-50, -50}, {300, -50}, {-50, 300});             // large: pixel (150,30)
+    const std::pair<int, int> probes[] = {{10, 10}, {22, 22}, {150, 30}};
+    for (const Case& c : cases)
+        for (auto [stored, expect] :
+             {std::pair{0.25f, c.below}, {0.5f, c.equal}, {0.75f, c.above}}) {
+            Renderer r(1);
+            Framebuffer fb;
+            fb.resize(w, h);
+            r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0}, stored);
+            PipelineState s = windowState(w, h); // z = 0 in the ortho volume: window depth 0.5
+            s.depthTest = true;
+            s.depthFunc = c.f;
+            r.drawTriangles(fb, s, {tris.positions, {}, {}}, tris.indices);
+            r.finish();
+            for (auto [x, y] : probes) {
+                EXPECT_EQ(fb.colorAt(x, y) != 0, expect)
+                    << int(c.f) << " stored " << stored << " at " << x << "," << y;
+                EXPECT_FLOAT_EQ(fb.depthAt(x, y), expect ? 0.5f : stored);
+            }
+        }
+}
+
+} // namespace
+} // namespace facet::test
