@@ -4,6 +4,8 @@
 //   drawTriangles: 1. shade every vertex once (parallel over vertex ranges);
 //                  2. assemble triangles, clip, cull, bin (parallel over triangle ranges; range
 //                     r appends to bins[r][tile], so each bin is in submission order);
+//   clear:         recorded, applied by each tile before its primitives (in cache; untouched
+//                  tiles with streaming stores);
 //   finish:        3. rasterise tiles (parallel over tiles; a tile merges the ranges' bins by
 //                     (draw, range), which restores the submission order exactly).
 #include "raster/renderer.h"

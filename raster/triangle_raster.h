@@ -6,10 +6,15 @@
 //   gives edge functions E >= 0 after the top-left bias (E - 1 on edges that are neither top nor
 //   left), all evaluated exactly in 64-bit integers on the 24.8 grid, so shared edges give
 //   neither cracks nor double hits whatever the order.
-// - Attributes are pure functions of (pixel, triangle): plane equations anchored at vertex 0 and
-//   evaluated from the exact pixel offset, never by increments, so results are independent of
-//   the tile size and of the thread count. Depth is linear in window space; colours are
-//   perspective-correct (plane of c/w divided by the plane of 1/w).
+// - Three paths, chosen from the triangle alone (never from the tile, so tiles and threads do not
+//   change a pixel): micro triangles (at most 4 candidate pixel centres) test their pixels one by
+//   one and interpolate with barycentrics from the exact edge values (b_i = E_i / 2A);
+//   small ones (vertex box <= 64 pixels) walk 4x2 stamps with exact 32-bit edge values; large ones
+//   classify 8x8 blocks by their corners and shade 4x4 stamps, with 64-bit edge values.
+// - Attributes are pure functions of (pixel, triangle): on the stamp paths plane equations
+//   anchored at vertex 0, evaluated as (a0 + ay * fy) + ax * fx from the exact pixel offset, never
+//   by increments. Depth is linear in window space; colours are perspective-correct (plane of c/w
+//   divided by the plane of 1/w; 3.5.1, eq. 3.9); flat and uniform colours are exact.
 // - Writes only pixels inside `clip` (the tile intersected with the scissor). Thread-safe as long
 //   as no two calls share a tile.
 #pragma once
