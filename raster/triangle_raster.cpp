@@ -166,9 +166,9 @@ inline std::uint32_t quantize255(float v) {
     return static_cast<std::uint32_t>(v + 0.5f);
 }
 
-// The plane equations of one triangle, built only when a chunk first needs them: most micro
-// triangles of a CAD mesh cover no pixel centre or fail the depth test everywhere, and then their
-// colour planes are never computed. Planes are anchored at v0 and measured in pixels.
+// The plane equations of one triangle, built only when a stamp or pixel first needs them: most
+// micro triangles of a CAD mesh cover no pixel centre or fail the depth test everywhere, and then
+// their colour planes are never computed. Planes are anchored at v0 and measured in pixels.
 struct TriangleShading {
     const ShadedVertex& v0;
     const ShadedVertex& v1;
@@ -240,15 +240,15 @@ struct TriangleShading {
     }
 };
 
-struct ChunkWalk {
+struct StampWalk {
     const TileTarget& target;
     const FragmentState& fragment;
     TriangleShading& shading;
     int px0, px1, py0, py1;
 };
 
-// One pixel, for the framebuffer's last partial chunk: the same arithmetic as a lane.
-void shadePixel(const ChunkWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
+// One pixel, for stamps hanging over the framebuffer's edge: the same arithmetic as a lane.
+void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
     TriangleShading& sh = t.shading;
     const float fx =
         float(std::int64_t(px) * kSubpixelOne + kSubpixelOne / 2 - sh.v0.x) * (1.0f / kSubpixelOne);
@@ -280,7 +280,7 @@ static_assert(kSubpixelOne == 256);
 
 // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
 template <typename S>
-__attribute__((noinline)) void shadeStampByPixel(const ChunkWalk& t, int sx, int sy,
+__attribute__((noinline)) void shadeStampByPixel(const StampWalk& t, int sx, int sy,
                                                  typename S::I mask) {
     const int stride = t.target.stride;
     for (int k = 0; k < S::N; ++k)
@@ -325,7 +325,7 @@ inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
 // Eager: the caller built every plane and `row` already. Otherwise planes are built on first need
 // and the row part is computed here.
 template <typename S, bool Eager>
-__attribute__((always_inline)) inline void shadeStamp(const ChunkWalk& t, int sx, int sy,
+__attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx, int sy,
                                                       typename S::I mask, const StampRow<S>* row) {
     using F = typename S::F;
     using I = typename S::I;
@@ -387,7 +387,7 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
-void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x2;
     const int half = kSubpixelOne / 2;
     TriangleShading& sh = t.shading;
@@ -446,7 +446,7 @@ void walkSmall(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // centres (an edge function is linear, so its extremes over a block are at corners). Blocks
 // outside an edge are skipped; blocks inside all three edges are shaded with no edge test; the
 // rest are tested stamp by stamp with 64-bit lanes.
-void walkLarge(const ChunkWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
+void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x4;
     using I = S::I;
     constexpr int kBlock = 8;
@@ -594,7 +594,7 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
     const Edge e1 = makeEdge(v2, v0); // weight of v1
     const Edge e2 = makeEdge(v0, v1); // weight of v2
     TriangleShading shading(v0, v1, v2, colors);
-    const ChunkWalk walk{target, fragment, shading, px0, px1, py0, py1};
+    const StampWalk walk{target, fragment, shading, px0, px1, py0, py1};
     // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
     // triangle's box (so the choice does not depend on the tile), tested one by one.
     const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits,
