@@ -43,6 +43,7 @@ constexpr int kProvokingShift = 29;
 constexpr std::uint32_t kDrawIndexMask = (1u << kProvokingShift) - 1;
 constexpr std::size_t kVerticesPerTask = 16384;
 constexpr std::size_t kMinTrianglesPerRange = 4096;
+constexpr int kMaxRanges = 64;
 
 struct BinEntry {
     std::uint32_t v[3];
@@ -127,7 +128,8 @@ std::int32_t snap(float windowCoordinate) {
 } // namespace
 
 struct Renderer::Impl {
-    explicit Impl(int threads) : pool(threads), rangeCount(threads) {}
+    // Binning ranges: one per thread, at most kMaxRanges (the tile merge keeps a cursor per range).
+    explicit Impl(int threads) : pool(threads), rangeCount(std::min(threads, kMaxRanges)) {}
 
     ThreadPool pool;
     int rangeCount;
@@ -170,7 +172,7 @@ Renderer::Renderer(int threads) {
 Renderer::~Renderer() = default;
 
 int Renderer::threadCount() const {
-    return impl_->rangeCount;
+    return impl_->pool.size();
 }
 
 RenderStats Renderer::lastFrameStats() const {
@@ -580,8 +582,8 @@ void Renderer::Impl::rasterizeTile(int tile) {
     }
 
     // Merge the ranges' bins of this tile by (draw index, range): submission order.
-    std::size_t cursor[64] = {};
-    const int ranges = std::min(rangeCount, 64);
+    std::size_t cursor[kMaxRanges] = {};
+    const int ranges = rangeCount;
     for (;;) {
         int best = -1;
         std::uint32_t bestDraw = 0;

@@ -338,3 +338,42 @@ TEST(Renderer, DepthFunctionsCompareAsGlSays) {
 
 } // namespace
 } // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+// More threads than binning ranges (64): every triangle must still reach the tiles, and the
+// picture must equal the one-thread picture. 300k triangles make more than 64 ranges' worth.
+TEST(Renderer, ManyThreadsDrawEveryTriangle) {
+    const int w = 96, h = 64;
+    std::vector<glm::vec3> pos;
+    std::vector<std::uint32_t> idx;
+    const int n = 390; // 390 x 390 quads = 304k triangles tiling the window
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) pos.push_back({w * float(i) / n, h * float(j) / n, 0});
+    std::vector<glm::u8vec4> col(pos.size());
+    for (std::size_t k = 0; k < col.size(); ++k)
+        col[k] = {std::uint8_t(k * 7), std::uint8_t(k * 13), 200, 255};
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            idx.insert(idx.end(), {a, b, d, a, d, c});
+        }
+    auto render = [&](int threads) {
+        Renderer r(threads);
+        EXPECT_EQ(r.threadCount(), threads);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor, {0, 0, 0, 0});
+        r.drawTriangles(fb, windowState(w, h), {pos, {}, col}, idx);
+        r.finish();
+        EXPECT_EQ(r.lastFrameStats().trianglesSubmitted, idx.size() / 3);
+        return fb.color;
+    };
+    const ColorBuffer one = render(1);
+    for (std::uint32_t p : one) ASSERT_NE(p, 0u); // the grid covers every pixel
+    EXPECT_TRUE(render(70) == one);
+}
+
+} // namespace
+} // namespace facet::test
