@@ -13,8 +13,8 @@
 // allocated before and not counted). result_MB is what the stage produced: the parsed number
 // arrays (8 bytes per number) for BM_VrmlParse, the Mesh (positions + normals + colours +
 // indices) for BM_VrmlLoad; peak_per_result is their ratio.
-#include "formats/vrml.h"
-#include "formats/vrml_parser.h"
+#include "formats/vrml/vrml.h"
+#include "formats/vrml/vrml_parser.h"
 
 #include <atomic>
 #include <benchmark/benchmark.h>

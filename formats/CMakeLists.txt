@@ -3,27 +3,27 @@ add_library(facet_formats
   load_error.cpp
   scene.cpp
   scene_view.cpp
-  file_io.cpp
+  io/file_io.cpp
   mesh_build.cpp
-  stl.cpp
-  image_io.cpp
-  gzip.cpp
-  vrml_tokenizer.cpp
-  vrml_parser.cpp
-  vrml_build.cpp
-  vrml_extrusion.cpp
-  vrml1.cpp
-  vrml2.cpp
-  vrml_url.cpp
-  vrml_texture.cpp
-  vrml_texture_transform.cpp
-  texture_coords.cpp
-  vrml.cpp
+  stl/stl.cpp
+  io/image_io.cpp
+  io/gzip.cpp
+  vrml/vrml_tokenizer.cpp
+  vrml/vrml_parser.cpp
+  vrml/vrml_build.cpp
+  vrml/vrml_extrusion.cpp
+  vrml/vrml1.cpp
+  vrml/vrml2.cpp
+  vrml/vrml_url.cpp
+  vrml/vrml_texture.cpp
+  vrml/vrml_texture_transform.cpp
+  vrml/texture_coords.cpp
+  vrml/vrml.cpp
   model_file.cpp
   model_usage.cpp
-  atomic_file.cpp
-  stl_writer.cpp
-  vrml_writer.cpp
+  io/atomic_file.cpp
+  stl/stl_writer.cpp
+  vrml/vrml_writer.cpp
 )
 target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
   PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})

@@ -1,6 +1,6 @@
 #include "formats/mesh_build.h"
 
-#include "formats/file_io.h"
+#include "formats/io/file_io.h"
 
 #include <algorithm>
 #include <cmath>

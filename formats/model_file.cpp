@@ -1,9 +1,9 @@
 #include "formats/model_file.h"
 
-#include "formats/file_io.h"
-#include "formats/gzip.h"
+#include "formats/io/file_io.h"
+#include "formats/io/gzip.h"
 #include "formats/load_error.h"
-#include "formats/vrml_tokenizer.h"
+#include "formats/vrml/vrml_tokenizer.h"
 
 #include <string_view>
 

@@ -1,7 +1,7 @@
 #include "formats/model_usage.h"
 
-#include "formats/gzip.h"
-#include "formats/vrml_parser.h"
+#include "formats/io/gzip.h"
+#include "formats/vrml/vrml_parser.h"
 
 #include <algorithm>
 #include <cctype>

@@ -4,12 +4,12 @@
 // - measureModelUsage() re-reads the file's bytes on its own (it does not build a Scene) and
 //   counts the bytes the display needs; everything else is "not needed". Precisely:
 //   * VRML 1.0 / VRML97 (gzip: the inflated text, after a UTF-8 BOM): needed are the header
-//     line and, for every node the readers draw from (formats/vrml1.cpp, vrml2.cpp: reached
+//     line and, for every node the readers draw from (formats/vrml/vrml1.cpp, vrml2.cpp: reached
 //     through the scene graph the way they traverse it - the chosen Switch child, every LOD
 //     level (the viewer chooses among them), Shapes with a drawable geometry, lights, Viewpoints,
 //     the first NavigationInfo / Background / Fog), the text of each field value the reader
 //     interprets, from its first to its last byte ([ ] included; the parser reports these ranges,
-//     Value::begin/end in formats/vrml_parser.h). A node-valued field counts only the needed
+//     Value::begin/end in formats/vrml/vrml_parser.h). A node-valued field counts only the needed
 //     values of the nodes in it. Overlaps (USE, PROTO copies) count once. Not needed: comments,
 //     white space and names between values, node type and field names, braces, DEF/USE
 //     names, ROUTE, PROTO interfaces, Scripts, sensors, interpolators, Text, WorldInfo, unknown

@@ -72,7 +72,7 @@ struct Shape {
     std::vector<std::uint32_t> scopedLights;
     std::optional<std::uint32_t> texture; // index into Scene::textures; none: untextured
     // Applied to (s, t, 0, 1) before sampling (VRML97 6.49 TextureTransform, VRML 1.0
-    // Texture2Transform; formats/vrml_texture.h).
+    // Texture2Transform; formats/vrml/vrml_texture.h).
     glm::mat4 textureTransform{1.0f};
 };
 
@@ -146,7 +146,7 @@ struct SceneFog {
     float visibilityRange = 0.0f;
 };
 
-// Lines and points the file draws (VRML IndexedLineSet, PointSet); frontends/scene_draw.h draws
+// Lines and points the file draws (VRML IndexedLineSet, PointSet); frontends/viewer/scene_draw.h draws
 // them unlit.
 struct SceneLines {
     std::vector<glm::vec3> positions;   // object coordinates

@@ -2,21 +2,20 @@
 
 # facet_viewer: camera, material presets, scene -> draw calls. Shared by `facet` and the window.
 add_library(facet_viewer
-  camera.cpp
-  materials.cpp
-  scene_draw.cpp
-  scene_textures.cpp
-  progress.cpp
+  viewer/camera.cpp
+  viewer/materials.cpp
+  viewer/scene_draw.cpp
+  viewer/scene_textures.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli render_command.cpp info_command.cpp convert_command.cpp cli.cpp)
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 
-add_executable(facet main.cpp)
+add_executable(facet cli/main.cpp)
 target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
 
 # The project's sample model, generated (tools/make_sample.cpp) and checked in:

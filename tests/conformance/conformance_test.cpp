@@ -4,7 +4,7 @@
 // BUILD/test-output/conformance_NAME.{facet,mesa}.png, and a failing scene adds .diff.png
 // (differing pixels red over a grey copy of the Mesa picture). The reference is llvmpipe;
 // GALLIUM_DRIVER=softpipe in the environment makes it softpipe (ctest runs both).
-#include "formats/image_io.h"
+#include "formats/io/image_io.h"
 #include "raster/renderer.h"
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/reference/test_scenes.h"

@@ -1,7 +1,7 @@
 // tests/formats/test_formats_corpus.cpp: every STL of shared/corpus reads with the facet count
 // MANIFEST.tsv gives; the ASCII/binary pair gives the same welded mesh; the colour files.
 #include "formats/load_error.h"
-#include "formats/stl.h"
+#include "formats/stl/stl.h"
 
 #include <algorithm>
 #include <fstream>

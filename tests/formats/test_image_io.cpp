@@ -1,5 +1,5 @@
 // tests/formats/test_image_io.cpp: PNG write/read round trip and the no-half-written-file rule.
-#include "formats/image_io.h"
+#include "formats/io/image_io.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,9 +1,9 @@
 // Tests of formats/model_usage.h (bytes the display needs) and the parser's value byte ranges
-// (formats/vrml_parser.h Value::begin/end) it is built on.
+// (formats/vrml/vrml_parser.h Value::begin/end) it is built on.
 #include "formats/model_file.h"
 #include "formats/model_usage.h"
-#include "formats/stl_writer.h"
-#include "formats/vrml_parser.h"
+#include "formats/stl/stl_writer.h"
+#include "formats/vrml/vrml_parser.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>

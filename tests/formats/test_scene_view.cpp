@@ -3,7 +3,7 @@
 // bounds; Collision and Anchor children; DirectionalLight scoping (VRML97) and VRML 1.0
 // lights as traversal state, through groups and Inline.
 #include "formats/scene_view.h"
-#include "formats/vrml.h"
+#include "formats/vrml/vrml.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // tests/formats/test_stl.cpp: the STL reader: detection, parsing, errors with places, colours,
 // welding and normals. Inputs are built in memory here or read from tests/data/stl/.
 #include "formats/load_error.h"
-#include "formats/stl.h"
+#include "formats/stl/stl.h"
 
 #include <cmath>
 #include <cstring>

@@ -1,11 +1,11 @@
 // tests/formats/test_vrml.cpp: the VRML tokenizer, parser (both versions), the readers'
 // node semantics, warnings and errors with their places, DEF/USE sharing, PROTO, Inline,
 // gzip and format detection (model_file).
-#include "formats/gzip.h"
+#include "formats/io/gzip.h"
 #include "formats/load_error.h"
 #include "formats/model_file.h"
-#include "formats/vrml.h"
-#include "formats/vrml_tokenizer.h"
+#include "formats/vrml/vrml.h"
+#include "formats/vrml/vrml_tokenizer.h"
 
 #include <cmath>
 #include <filesystem>

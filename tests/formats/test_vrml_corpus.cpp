@@ -10,7 +10,7 @@
 // Sphere, Cube, the face set; the last Sphere is outside the Separator); castle materials 6
 // (4 primitives, 2 face sets before Texture2 { }); freewrl 8 (pinned from the reader: the
 // ground grid, the Rasen box, Schiene boxes and their USEs).
-#include "formats/image_io.h"
+#include "formats/io/image_io.h"
 #include "formats/load_error.h"
 #include "formats/model_file.h"
 

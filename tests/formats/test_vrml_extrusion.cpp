@@ -1,10 +1,10 @@
-// tests/formats/test_vrml_extrusion.cpp: the VRML97 Extrusion (formats/vrml_extrusion.h):
+// tests/formats/test_vrml_extrusion.cpp: the VRML97 Extrusion (formats/vrml/vrml_extrusion.h):
 // spine-aligned cross-section planes for straight, bent, closed, collinear, coincident and
 // zig-zag spines; scale and orientation; caps (non-convex too); ccw; crease angle; texture
 // coordinates (sides by accumulated length, seams of closed crossSections and spines, caps by
 // the bounding box); the reader's fields, defaults, warnings and textured Extrusions.
-#include "formats/vrml.h"
-#include "formats/vrml_extrusion.h"
+#include "formats/vrml/vrml.h"
+#include "formats/vrml/vrml_extrusion.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

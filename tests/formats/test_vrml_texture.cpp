@@ -4,9 +4,9 @@
 // TextureTransform and Texture2Transform matrices, IndexedFaceSet texCoord / texCoordIndex,
 // seams, the default mappings (face sets, ElevationGrid), the primitives' texture coordinates,
 // VRML 1.0 Texture2 / TextureCoordinate2 / Texture2Transform and their inheritance.
-#include "formats/texture_coords.h"
-#include "formats/vrml.h"
-#include "formats/vrml_texture.h"
+#include "formats/vrml/texture_coords.h"
+#include "formats/vrml/vrml.h"
+#include "formats/vrml/vrml_texture.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,7 @@
-// Tests of formats/vrml_texture_transform.h: the TextureTransform fields fitted to the texture
+// Tests of formats/vrml/vrml_texture_transform.h: the TextureTransform fields fitted to the texture
 // matrices the readers make come back bit for bit; what 6.49 cannot express is refused.
-#include "formats/vrml_texture.h"
-#include "formats/vrml_texture_transform.h"
+#include "formats/vrml/vrml_texture.h"
+#include "formats/vrml/vrml_texture_transform.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
-// tests/formats/test_vrml_url.cpp: url -> local path (formats/vrml_url.h): relative and
+// tests/formats/test_vrml_url.cpp: url -> local path (formats/vrml/vrml_url.h): relative and
 // absolute paths, file: urls, other schemes refused, fragments, backslashes, DOS drives; the
 // regular-file rule of readUrlFile.
 #include "formats/load_error.h"
-#include "formats/vrml_url.h"
+#include "formats/vrml/vrml_url.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>

@@ -1,13 +1,13 @@
-// Tests of formats/atomic_file.h, formats/stl_writer.h and formats/vrml_writer.h: exact bytes
+// Tests of formats/io/atomic_file.h, formats/stl/stl_writer.h and formats/vrml/vrml_writer.h: exact bytes
 // for tiny scenes, baked transforms, round trips through the readers (textures included: urls,
 // embedded pixels, component counts, wraps, texture transforms kept or baked).
-#include "formats/atomic_file.h"
+#include "formats/io/atomic_file.h"
 #include "formats/model_file.h"
-#include "formats/stl.h"
-#include "formats/stl_writer.h"
-#include "formats/vrml.h"
-#include "formats/vrml_texture.h"
-#include "formats/vrml_writer.h"
+#include "formats/stl/stl.h"
+#include "formats/stl/stl_writer.h"
+#include "formats/vrml/vrml.h"
+#include "formats/vrml/vrml_texture.h"
+#include "formats/vrml/vrml_writer.h"
 #include "tests/support/test_files.h"
 
 #include <cstring>

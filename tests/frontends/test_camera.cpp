@@ -1,5 +1,5 @@
-// Tests of frontends/camera.h: view conventions, bounding-box fitting, GLU matrices.
-#include "frontends/camera.h"
+// Tests of frontends/viewer/camera.h: view conventions, bounding-box fitting, GLU matrices.
+#include "frontends/viewer/camera.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -10,11 +10,11 @@
 //   back); Mesa gets the draw calls rebuilt from the same RenderRequest the command line gave,
 //   the file's viewpoint, background and lights included. Both pictures of every VRML scene are
 //   written to BUILD/test-output/vrml_mesa_NAME.{facet,mesa}.png.
-#include "formats/image_io.h"
-#include "frontends/camera.h"
-#include "frontends/materials.h"
-#include "frontends/render_command.h"
-#include "frontends/scene_draw.h"
+#include "formats/io/image_io.h"
+#include "frontends/viewer/camera.h"
+#include "frontends/viewer/materials.h"
+#include "frontends/cli/render_command.h"
+#include "frontends/viewer/scene_draw.h"
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/support/image_compare.h"
 

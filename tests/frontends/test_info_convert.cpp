@@ -1,12 +1,12 @@
-// Tests of frontends/info_command.h, convert_command.h and cli.h: `facet info` text and JSON
+// Tests of frontends/cli/info_command.h, convert_command.h and cli.h: `facet info` text and JSON
 // (exact for a tiny file), `facet convert` round trips and exit codes, `facet render` on VRML
 // (--viewpoint, the file's background, --no-inline) and goldens of the project's own VRML files.
-#include "formats/image_io.h"
+#include "formats/io/image_io.h"
 #include "formats/model_file.h"
-#include "frontends/cli.h"
-#include "frontends/convert_command.h"
-#include "frontends/info_command.h"
-#include "frontends/render_command.h"
+#include "frontends/cli/cli.h"
+#include "frontends/cli/convert_command.h"
+#include "frontends/cli/info_command.h"
+#include "frontends/cli/render_command.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 

@@ -1,5 +1,5 @@
-// Tests of frontends/materials.h: the compiled-in presets.
-#include "frontends/materials.h"
+// Tests of frontends/viewer/materials.h: the compiled-in presets.
+#include "frontends/viewer/materials.h"
 
 #include <gtest/gtest.h>
 #include <set>

@@ -1,6 +1,6 @@
 // The compiled-in material table equals ../shared/docs/MATERIALS.tsv (label: corpus, because
 // it reads the shared folder).
-#include "frontends/materials.h"
+#include "frontends/viewer/materials.h"
 
 #include <cstdlib>
 #include <fstream>

@@ -1,7 +1,7 @@
-// Tests of frontends/render_command.h: `facet render` in-process (parsing, exit codes, messages,
+// Tests of frontends/cli/render_command.h: `facet render` in-process (parsing, exit codes, messages,
 // atomic output, goldens of the sample model).
-#include "formats/image_io.h"
-#include "frontends/render_command.h"
+#include "formats/io/image_io.h"
+#include "frontends/cli/render_command.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 

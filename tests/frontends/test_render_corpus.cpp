@@ -1,8 +1,8 @@
 // `facet render` on real STL files of ../shared/corpus (label: corpus): each renders, shows
 // something (not only background), and fills the frame without leaving it. VRML files of the
 // corpus: goldens with the file's own materials, lights, background and first viewpoint.
-#include "formats/image_io.h"
-#include "frontends/render_command.h"
+#include "formats/io/image_io.h"
+#include "frontends/cli/render_command.h"
 #include "tests/support/image_compare.h"
 
 #include <cctype>

@@ -1,7 +1,7 @@
-// Tests of frontends/scene_draw.h: the viewer's GL state and the per-shape draw calls, with
+// Tests of frontends/viewer/scene_draw.h: the viewer's GL state and the per-shape draw calls, with
 // lit pixel values worked out from the lighting equation (2.14.1).
-#include "frontends/materials.h"
-#include "frontends/scene_draw.h"
+#include "frontends/viewer/materials.h"
+#include "frontends/viewer/scene_draw.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,6 +1,6 @@
 // frontends/scene_textures: raster Textures from the scene's images, and the VRML lighting rules
 // for a textured shape (ISO/IEC 14772-1 4.14.5) as texture unit state.
-#include "frontends/scene_textures.h"
+#include "frontends/viewer/scene_textures.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // into a mesh that passes checkMesh() or throw LoadError; anything else (a crash, a sanitizer
 // report, another exception, a hang, unbounded memory) is a finding.
 #include "formats/load_error.h"
-#include "formats/stl.h"
+#include "formats/stl/stl.h"
 
 #include <cstddef>
 #include <cstdint>

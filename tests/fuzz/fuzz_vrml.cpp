@@ -7,7 +7,7 @@
 #include "formats/load_error.h"
 #include "formats/model_file.h"
 #include "formats/scene_view.h"
-#include "formats/vrml.h"
+#include "formats/vrml/vrml.h"
 
 #include <cstddef>
 #include <cstdint>

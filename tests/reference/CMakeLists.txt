@@ -5,7 +5,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Meshes, draw lists and the facet side of drawing them (no Mesa).
 add_library(facet_test_scenes STATIC test_scenes.cpp)
 target_include_directories(facet_test_scenes PUBLIC ${PROJECT_SOURCE_DIR})
-# facet_viewer: the material presets (frontends/materials.h), one table for the program and tests.
+# facet_viewer: the material presets (frontends/viewer/materials.h), one table for the program and tests.
 target_link_libraries(facet_test_scenes PUBLIC facet_raster PRIVATE facet_viewer)
 
 add_library(facet_osmesa_reference STATIC osmesa_renderer.cpp)

@@ -1,6 +1,6 @@
 #include "tests/reference/test_scenes.h"
 
-#include "frontends/materials.h"
+#include "frontends/viewer/materials.h"
 
 #include <algorithm>
 #include <cmath>

@@ -107,7 +107,7 @@ PipelineState makeLookAtState(int width, int height, glm::vec3 eye, glm::vec3 ta
                               float fovyDegrees, float zNear, float zFar);
 
 // A classic material preset from shared/docs/MATERIALS.tsv (ambient, diffuse, specular, GL
-// shininess = preset value * 128): frontends/materials.h's table, by name ("emerald",
+// shininess = preset value * 128): frontends/viewer/materials.h's table, by name ("emerald",
 // "red-plastic", ...; not "default"). Throws std::invalid_argument for other names.
 Material materialPreset(const std::string& name);
 

@@ -8,7 +8,7 @@
 // silent.
 #pragma once
 
-#include "formats/image_io.h"
+#include "formats/io/image_io.h"
 #include "raster/framebuffer.h"
 
 #include <gtest/gtest.h>

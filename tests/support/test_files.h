@@ -5,7 +5,7 @@
 //   writeText(): writes `text` as the whole file (binary mode).
 // - scratchPath(folder, name): testOutputPath(folder + "/" + name) (tests/support/
 //   image_compare.h), its directory created.
-// - runCapturing(entry, args): runs a command-line entry point (frontends/cli.h's signature)
+// - runCapturing(entry, args): runs a command-line entry point (frontends/cli/cli.h's signature)
 //   in-process and returns its exit code with what it printed on out and err.
 // - Header-only; thread-safety: as the files and entry points used.
 #pragma once

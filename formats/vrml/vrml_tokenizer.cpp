@@ -1,0 +1,315 @@
+#include "formats/vrml/vrml_tokenizer.h"
+
+#include <cstring>
+#include <fast_float/fast_float.h>
+
+namespace facet::vrml {
+
+namespace {
+
+bool isDigit(unsigned char c) {
+    return c >= '0' && c <= '9';
+}
+
+// ISO/IEC 14772-1 5.1.2: IdRestChars exclude 0x0-0x20, 0x22 " 0x23 # 0x27 ' 0x2c , 0x2e .
+// 0x5b [ 0x5c \ 0x5d ] 0x7b { 0x7d } 0x7f.
+bool isIdRest(unsigned char c, Version v) {
+    if (c <= 0x20 || c == 0x7f) return false;
+    switch (c) {
+    case '"':
+    case '#':
+    case '\'':
+    case ',':
+    case '.':
+    case '[':
+    case '\\':
+    case ']':
+    case '{':
+    case '}':
+        return false;
+    case '(':
+    case ')':
+    case '|':
+        return v == Version::V2;
+    default:
+        return true;
+    }
+}
+
+// IdFirstChar additionally excludes digits, + and -.
+bool isIdFirst(unsigned char c, Version v) {
+    return isIdRest(c, v) && !isDigit(c) && c != '+' && c != '-';
+}
+
+// Bytes that end a number token (and any token scanned to the next separator).
+bool endsNumber(unsigned char ch) {
+    return ch <= 0x20 || ch == ',' || ch == '#' || ch == '[' || ch == ']' || ch == '{' ||
+           ch == '}' || ch == '"' || ch == ')' || ch == '|' || ch == '(';
+}
+
+// Powers of ten exactly representable in a double (10^22 is the last one).
+constexpr double kExactPowersOf10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The magnitude of the plain decimal number at [p, end) (digits, optionally '.' and digits, at
+// least one digit; no sign, no exponent) when it is exact: all digits form an integer below
+// 2^53 and at most 22 follow the point. Then integer / 10^fraction is one correctly rounded
+// IEEE division of two exact doubles (Clinger's fast path), the same double fast_float returns.
+// Returns the end of the number, or nullptr when the number is not of that form (then the
+// caller uses fast_float).
+const char* parseExactDecimal(const char* p, const char* end, double& value) {
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    while (p < end && isDigit(static_cast<unsigned char>(*p)) && digits < 19) {
+        mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+        ++p;
+        ++digits;
+    }
+    int fraction = 0;
+    if (p < end && *p == '.') {
+        ++p;
+        while (p < end && isDigit(static_cast<unsigned char>(*p)) && digits < 19) {
+            mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+            ++p;
+            ++digits;
+            ++fraction;
+        }
+    }
+    if (digits == 0 || digits >= 19 || mantissa > (std::uint64_t(1) << 53) || fraction > 22)
+        return nullptr;
+    if (p < end && (*p == 'e' || *p == 'E' || *p == '.' || isDigit(static_cast<unsigned char>(*p))))
+        return nullptr;
+    value = double(mantissa) / kExactPowersOf10[fraction];
+    return p;
+}
+
+} // namespace
+
+std::string describe(const Token& token) {
+    switch (token.kind) {
+    case TokenKind::End:
+        return "end of file";
+    case TokenKind::String: {
+        std::string s(token.text.substr(0, 24));
+        return "string \"" + s + (token.text.size() > 24 ? "...\"" : "\"");
+    }
+    default: {
+        std::string s;
+        for (char ch : token.text.substr(0, 24)) {
+            auto c = static_cast<unsigned char>(ch);
+            s += (c >= 0x20 && c < 0x7f) ? ch : '?';
+        }
+        return "'" + s + "'";
+    }
+    }
+}
+
+bool parseHeader(std::string_view data, Header& header) {
+    std::string_view line = data.substr(0, data.find_first_of("\r\n"));
+    if (line.starts_with("#VRML V1.0 ascii"))
+        header = {Version::V1, line};
+    else if (line.starts_with("#VRML V2.0 utf8"))
+        header = {Version::V2, line};
+    else if (line.starts_with("#Inventor V2.1 ascii"))
+        header = {Version::V1, line};
+    else
+        return false;
+    return true;
+}
+
+Tokenizer::Tokenizer(std::string_view data, Version version) : data_(data), version_(version) {}
+
+void Tokenizer::skipSpace() {
+    const char* const data = data_.data();
+    const std::size_t size = data_.size();
+    std::size_t pos = pos_;
+    while (pos < size) {
+        char c = data[pos];
+        if (c == ' ' || c == ',' || c == '\t' || c == '\f' || c == '\v') {
+            ++pos;
+        } else if (c == '\n' || c == '\r') {
+            ++pos;
+            if (c == '\r' && pos < size && data[pos] == '\n') ++pos;
+            ++line_;
+            lineStart_ = pos;
+        } else if (c == '#') {
+            while (pos < size && data[pos] != '\n' && data[pos] != '\r') ++pos;
+        } else {
+            break;
+        }
+    }
+    pos_ = pos;
+}
+
+std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
+    const char* const data = data_.data();
+    const char* const dataEnd = data + data_.size();
+    std::size_t lastEnd = 0;
+    for (;;) {
+        skipSpace();
+        const char* first = data + pos_;
+        if (first >= dataEnd) break;
+        // The same test as scan(): a digit, or + - . followed by a digit (+ - also by '.' digit).
+        const auto c = static_cast<unsigned char>(*first);
+        bool number = isDigit(c);
+        if (c == '+' || c == '-' || c == '.') {
+            const char* i = first + 1;
+            if (c != '.' && i < dataEnd && *i == '.') ++i;
+            number = i < dataEnd && isDigit(static_cast<unsigned char>(*i));
+        }
+        if (!number) break;
+        const bool negative = c == '-';
+        const char* p = c == '+' || c == '-' ? first + 1 : first;
+        // Hexadecimal integers take the general path.
+        if (p + 1 < dataEnd && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) break;
+        double v = 0;
+        const char* last = parseExactDecimal(p, dataEnd, v);
+        if (!last) {
+            auto result = fast_float::from_chars(p, dataEnd, v);
+            if (result.ec != std::errc()) break;
+            last = result.ptr;
+        }
+        if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) break;
+        out.push_back(negative ? -v : v);
+        pos_ = std::size_t(last - data);
+        lastEnd = pos_;
+    }
+    return lastEnd;
+}
+
+Token Tokenizer::next() {
+    Token t = scan();
+    t.end = pos_;
+    return t;
+}
+
+Token Tokenizer::scan() {
+    skipSpace();
+    Token t;
+    t.line = line_;
+    t.column = column();
+    t.begin = pos_;
+    if (pos_ >= data_.size()) return t;
+    const std::size_t start = pos_;
+    const auto c = static_cast<unsigned char>(data_[pos_]);
+    auto single = [&](TokenKind kind) {
+        t.kind = kind;
+        t.text = data_.substr(pos_, 1);
+        ++pos_;
+        return t;
+    };
+    switch (c) {
+    case '{':
+        return single(TokenKind::LBrace);
+    case '}':
+        return single(TokenKind::RBrace);
+    case '[':
+        return single(TokenKind::LBracket);
+    case ']':
+        return single(TokenKind::RBracket);
+    default:
+        break;
+    }
+    if (version_ == Version::V1) {
+        if (c == '(') return single(TokenKind::LParen);
+        if (c == ')') return single(TokenKind::RParen);
+        if (c == '|') return single(TokenKind::Pipe);
+    }
+    if (c == '"') {
+        ++pos_;
+        scratch_.clear();
+        bool closed = false;
+        while (pos_ < data_.size()) {
+            char ch = data_[pos_++];
+            if (ch == '"') {
+                closed = true;
+                break;
+            }
+            if (ch == '\\' && pos_ < data_.size() && (data_[pos_] == '"' || data_[pos_] == '\\')) {
+                scratch_ += data_[pos_++];
+                continue;
+            }
+            if (ch == '\n' || (ch == '\r' && !(pos_ < data_.size() && data_[pos_] == '\n'))) {
+                ++line_;
+                lineStart_ = pos_;
+            }
+            scratch_ += ch;
+        }
+        if (!closed) {
+            t.kind = TokenKind::Invalid;
+            t.text = "unterminated string";
+            return t;
+        }
+        t.kind = TokenKind::String;
+        t.text = scratch_;
+        return t;
+    }
+    const bool signOrDot = c == '+' || c == '-' || c == '.';
+    auto at = [&](std::size_t i) -> unsigned char {
+        return i < data_.size() ? static_cast<unsigned char>(data_[i]) : 0;
+    };
+    bool number = isDigit(c);
+    if (signOrDot) {
+        std::size_t i = pos_ + 1;
+        if (c != '.' && at(i) == '.') ++i;
+        number = isDigit(at(i));
+    }
+    if (number) {
+        // The token runs to the next separator; then it must be exactly one number.
+        std::size_t end = pos_;
+        while (end < data_.size()) {
+            if (endsNumber(static_cast<unsigned char>(data_[end]))) break;
+            ++end;
+        }
+        t.kind = TokenKind::Number;
+        t.text = data_.substr(start, end - start);
+        pos_ = end;
+        const char* first = data_.data() + start;
+        const char* last = data_.data() + end;
+        bool negative = false;
+        if (*first == '+' || *first == '-') {
+            negative = *first == '-';
+            ++first;
+        }
+        if (last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X')) {
+            std::uint64_t v = 0;
+            const char* p = first + 2;
+            for (; p < last; ++p) {
+                unsigned char h = static_cast<unsigned char>(*p);
+                unsigned d = isDigit(h)               ? h - '0'
+                             : (h >= 'a' && h <= 'f') ? h - 'a' + 10
+                             : (h >= 'A' && h <= 'F') ? h - 'A' + 10
+                                                      : 16;
+                if (d == 16 || v > 0xFFFFFFFFull) break;
+                v = v * 16 + d;
+            }
+            t.valid = p == last && v <= 0xFFFFFFFFull;
+            t.isInteger = true;
+            t.number = negative ? -double(v) : double(v);
+            return t;
+        }
+        double v = 0;
+        auto result = fast_float::from_chars(first, last, v);
+        t.valid = result.ptr == last &&
+                  (result.ec == std::errc() || result.ec == std::errc::result_out_of_range);
+        t.isInteger = std::memchr(first, '.', std::size_t(last - first)) == nullptr &&
+                      std::memchr(first, 'e', std::size_t(last - first)) == nullptr &&
+                      std::memchr(first, 'E', std::size_t(last - first)) == nullptr;
+        t.number = negative ? -v : v;
+        return t;
+    }
+    if (c == '.') return single(TokenKind::Period);
+    if (isIdFirst(c, version_)) {
+        std::size_t end = pos_ + 1;
+        while (end < data_.size() && isIdRest(static_cast<unsigned char>(data_[end]), version_))
+            ++end;
+        t.kind = TokenKind::Identifier;
+        t.text = data_.substr(start, end - start);
+        pos_ = end;
+        return t;
+    }
+    return single(TokenKind::Invalid);
+}
+
+} // namespace facet::vrml

@@ -1,0 +1,464 @@
+#include "frontends/cli/render_command.h"
+
+#include "formats/io/image_io.h"
+#include "formats/load_error.h"
+#include "frontends/viewer/materials.h"
+#include "frontends/cli/progress.h"
+#include "raster/framebuffer.h"
+#include "raster/renderer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <span>
+#include <sstream>
+
+namespace facet {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names, const char* separator) {
+    std::string s;
+    for (std::size_t i = 0; i < names.size(); ++i) s += (i ? separator : "") + names[i];
+    return s;
+}
+
+// A CLI11 validator from a predicate; `what` completes "must be ...".
+CLI::Validator validatorFrom(std::function<bool(const std::string&)> ok, std::string what,
+                             std::string name) {
+    return CLI::Validator(
+        [ok, what](std::string& value) -> std::string {
+            if (ok(value)) return {};
+            return "'" + value + "' is not " + what;
+        },
+        "", name);
+}
+
+CLI::Validator oneOf(std::vector<std::string> names) {
+    std::string list = joined(names, ", ");
+    return validatorFrom(
+        [names](const std::string& v) {
+            return std::find(names.begin(), names.end(), v) != names.end();
+        },
+        "one of: " + list, "");
+}
+
+bool parsesAsFloat(const std::string& s, float& v) {
+    std::istringstream in(s);
+    in >> v;
+    return in && in.peek() == std::char_traits<char>::eof() && std::isfinite(v);
+}
+
+CLI::Validator floatIn(float lo, float hi, bool openLow, bool openHigh) {
+    std::ostringstream what;
+    what << "a number in " << (openLow ? "(" : "[") << lo << ", " << hi << (openHigh ? ")" : "]");
+    return validatorFrom(
+        [=](const std::string& s) {
+            float v = 0;
+            if (!parsesAsFloat(s, v)) return false;
+            return (openLow ? v > lo : v >= lo) && (openHigh ? v < hi : v <= hi);
+        },
+        what.str(), "");
+}
+
+CLI::Validator finiteFloat() {
+    return validatorFrom(
+        [](const std::string& s) {
+            float v = 0;
+            return parsesAsFloat(s, v);
+        },
+        "a finite number", "");
+}
+
+std::string lowercase(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+glm::vec3 vec(const std::array<float, 3>& a) {
+    return {a[0], a[1], a[2]};
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+} // namespace
+
+CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
+    CLI::App* cmd = app.add_subcommand("render", "Render a model to a PNG file, without a GPU");
+    cmd->add_option("model", line.model,
+                    "The model file: STL, VRML 1.0 or VRML97 (.wrl), gzip-compressed or not")
+        ->required();
+    cmd->add_option("-o,--output", line.output,
+                    "The PNG file to write (required unless --benchmark)");
+    cmd->add_option("--resolution", line.resolution, "Image size W,H in pixels")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16384));
+    line.backgroundColorOption =
+        cmd->add_option("--background-color", line.backgroundColor,
+                        "Background colour R,G,B, each 0..1 (default: the file's Background "
+                        "skyColor, else this)")
+            ->delimiter(',')
+            ->capture_default_str()
+            ->check(floatIn(0, 1, false, false));
+
+    const char* fitted = " (default: fitted to the model's bounding box)";
+    line.cameraPositionOption =
+        cmd->add_option("--camera-position", line.cameraPosition,
+                        std::string("Camera position X,Y,Z in model coordinates") + fitted)
+            ->delimiter(',')
+            ->check(finiteFloat());
+    line.cameraFocalPointOption =
+        cmd->add_option("--camera-focal-point", line.cameraFocalPoint,
+                        std::string("The point X,Y,Z the camera looks at") +
+                            " (default: the bounding-box centre)")
+            ->delimiter(',')
+            ->check(finiteFloat());
+    line.cameraViewUpOption =
+        cmd->add_option("--camera-view-up", line.cameraViewUp,
+                        "The direction X,Y,Z that points up on the screen (default: from --up "
+                        "and --view)")
+            ->delimiter(',')
+            ->check(finiteFloat());
+    line.cameraViewAngleOption =
+        cmd->add_option("--camera-view-angle", line.cameraViewAngle,
+                        "Vertical field of view in degrees, as gluPerspective")
+            ->capture_default_str()
+            ->check(floatIn(0, 180, true, true));
+    line.cameraClippingRangeOption =
+        cmd->add_option("--camera-clipping-range", line.cameraClippingRange,
+                        "Near and far clipping distances NEAR,FAR, 0 < NEAR < FAR (default: "
+                        "around the bounding sphere)")
+            ->delimiter(',')
+            ->check(floatIn(0, 3.0e38f, true, false));
+
+    cmd->add_option("--up", line.up,
+                    "The model axis pointing up on the screen: +X, -X, +Y, -Y, +Z, -Z")
+        ->capture_default_str()
+        ->check(validatorFrom([](const std::string& s) { return parseUpAxis(s).has_value(); },
+                              "one of +X, -X, +Y, -Y, +Z, -Z", ""));
+    line.viewOption =
+        cmd->add_option("--view", line.view,
+                        "Camera direction: front, back, top, bottom, left, right, iso (see "
+                        "frontends/viewer/camera.h for the axes); given, it replaces the file's viewpoint")
+            ->capture_default_str()
+            ->check(validatorFrom([](const std::string& s) { return parseViewName(s).has_value(); },
+                                  "one of front, back, top, bottom, left, right, iso", ""));
+    line.materialOption =
+        cmd->add_option("--material", line.material,
+                        "Material: " + joined(materialNames(), ", ") +
+                            " ('default' is GL's grey; a material replaces the file's)")
+            ->capture_default_str()
+            ->check(oneOf(materialNames()));
+    line.colorOption =
+        cmd->add_option("--color", line.color,
+                        "Ambient and diffuse colour R,G,B, each 0..1 (default: the material's)")
+            ->delimiter(',')
+            ->check(floatIn(0, 1, false, false));
+    cmd->add_option("--shading", line.shading, "smooth (Gouraud) or flat (one colour per facet)")
+        ->capture_default_str()
+        ->check(oneOf({"smooth", "flat"}));
+    cmd->add_option("--lighting", line.lighting,
+                    "one-sided or two-sided (back faces lit with the reversed normal)")
+        ->capture_default_str()
+        ->check(oneOf({"one-sided", "two-sided"}));
+    cmd->add_option("--cull", line.cull, "Face culling: none, back or front")
+        ->capture_default_str()
+        ->check(oneOf({"none", "back", "front"}));
+    cmd->add_option("--crease-angle", line.creaseAngle,
+                    "STL: edges whose facets differ by less than DEG degrees are smoothed "
+                    "(0: flat facets)")
+        ->capture_default_str()
+        ->check(floatIn(0, 180, false, false));
+    cmd->add_option("--stl-color", line.stlColor, "STL facet colours: auto, viscam, magics or off")
+        ->capture_default_str()
+        ->check(oneOf({"auto", "viscam", "magics", "off"}));
+    line.viewpointOption =
+        cmd->add_option("--viewpoint", line.viewpoint,
+                        "The file's viewpoint to start from: N (1-based, in file order) or its "
+                        "description (default: the first; see 'facet info')");
+    cmd->add_flag("--no-inline", line.noInline,
+                  "Do not read Inline / WWWInline files (for untrusted models)");
+    cmd->add_option("--threads", line.threads, "Render threads (0: one per hardware thread)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024));
+    cmd->add_option("--benchmark", line.benchmark,
+                    "Render the frame N times and print 'frame ms: min A median B max C' on "
+                    "stderr")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1000000));
+    return cmd;
+}
+
+RenderRequest makeRenderRequest(const RenderCommandLine& line) {
+    RenderRequest r;
+    r.model = line.model;
+    r.output = line.output;
+    if (r.output.empty() && line.benchmark == 0)
+        throw CLI::ValidationError("--output", "an output file is required (-o OUT.png)");
+    r.width = line.resolution[0];
+    r.height = line.resolution[1];
+    r.up = *parseUpAxis(line.up);
+    r.view = *parseViewName(line.view);
+
+    auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
+    if (given(line.cameraPositionOption)) r.camera.position = vec(line.cameraPosition);
+    if (given(line.cameraFocalPointOption)) r.camera.focalPoint = vec(line.cameraFocalPoint);
+    if (given(line.cameraViewUpOption)) {
+        glm::vec3 u = vec(line.cameraViewUp);
+        if (glm::dot(u, u) == 0)
+            throw CLI::ValidationError("--camera-view-up", "the view-up vector must not be zero");
+        r.camera.viewUp = u;
+    }
+    if (r.camera.position && r.camera.focalPoint && *r.camera.position == *r.camera.focalPoint)
+        throw CLI::ValidationError("--camera-position",
+                                   "the camera position equals the focal point");
+    r.camera.viewAngle = line.cameraViewAngle;
+    if (given(line.cameraClippingRangeOption)) {
+        float n = line.cameraClippingRange[0], f = line.cameraClippingRange[1];
+        if (!(n > 0 && f > n))
+            throw CLI::ValidationError("--camera-clipping-range", "needs 0 < NEAR < FAR, got " +
+                                                                      std::to_string(n) + "," +
+                                                                      std::to_string(f));
+        r.camera.clippingRange = glm::vec2(n, f);
+    }
+
+    std::optional<Material> material = findMaterial(line.material);
+    if (!material) // the validator has caught this already; keep the invariant visible
+        throw CLI::ValidationError("--material", "unknown material '" + line.material + "'");
+    r.draw.material = *material;
+    if (given(line.colorOption)) {
+        glm::vec4 c(vec(line.color), 1.0f);
+        r.draw.material.ambient = c;
+        r.draw.material.diffuse = c;
+    }
+    r.draw.overrideFileMaterials = given(line.materialOption) || given(line.colorOption);
+    r.draw.shading = line.shading == "flat" ? ShadeModel::Flat : ShadeModel::Smooth;
+    r.draw.twoSidedLighting = line.lighting == "two-sided";
+    r.draw.cull = line.cull == "back"    ? CullMode::Back
+                  : line.cull == "front" ? CullMode::Front
+                                         : CullMode::None;
+    r.draw.background = glm::vec4(vec(line.backgroundColor), 1.0f);
+    r.backgroundGiven = given(line.backgroundColorOption);
+    r.viewGiven = given(line.viewOption);
+    r.viewAngleGiven = given(line.cameraViewAngleOption);
+    if (given(line.viewpointOption)) r.viewpoint = line.viewpoint;
+    r.allowInline = !line.noInline;
+
+    r.stl.creaseAngleDegrees = line.creaseAngle;
+    r.stl.colorMode = line.stlColor == "viscam"   ? StlColorMode::VisCam
+                      : line.stlColor == "magics" ? StlColorMode::Magics
+                      : line.stlColor == "off"    ? StlColorMode::Off
+                                                  : StlColorMode::Auto;
+    r.threads = line.threads;
+    r.benchmark = line.benchmark;
+    return r;
+}
+
+Scene loadModel(const std::string& path, const ModelOptions& options) {
+    try {
+        return readModelFile(path, options);
+    } catch (const LoadError& e) {
+        std::string ext = lowercase(std::filesystem::path(path).extension().string());
+        std::error_code ec;
+        if (ext == ".stl" || !std::filesystem::is_regular_file(path, ec)) throw;
+        // Not VRML, not gzip, not STL: say what the file is not rather than an STL parse error.
+        char head[64] = {};
+        std::FILE* f = std::fopen(path.c_str(), "rb");
+        std::size_t n = f ? std::fread(head, 1, sizeof head, f) : 0;
+        if (f) std::fclose(f);
+        if (detectModelFormat(std::as_bytes(std::span(head, n))) != ModelFormat::Stl) throw;
+        throw std::runtime_error(
+            path + ": error: unknown model format" +
+            (ext.empty() ? std::string(" (no file extension)") : " '" + ext + "'") +
+            "; facet reads STL and VRML (1.0, 97) files (as STL: " + e.message() + ")");
+    }
+}
+
+Scene loadModel(const std::string& path, const StlOptions& stl) {
+    ModelOptions options;
+    options.stl = stl;
+    return loadModel(path, options);
+}
+
+std::optional<std::size_t> findViewpoint(const Scene& scene, const std::string& which) {
+    bool digits = !which.empty() && std::all_of(which.begin(), which.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+    });
+    if (digits && which.size() < 10) {
+        std::size_t n = std::stoul(which);
+        if (n >= 1 && n <= scene.viewpoints.size()) return n - 1;
+    }
+    for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
+        if (scene.viewpoints[i].description == which) return i;
+    return std::nullopt;
+}
+
+Camera renderCamera(const Scene& scene, const RenderRequest& request,
+                    std::optional<std::size_t> viewpoint, float aspect) {
+    Bounds bounds = sceneBounds(scene);
+    CameraOverrides overrides = request.camera;
+    if (!request.viewAngleGiven && (viewpoint || request.viewpoint)) overrides.viewAngle.reset();
+    if (viewpoint && *viewpoint < scene.viewpoints.size()) {
+        Camera start =
+            viewpointCamera(scene.viewpoints[*viewpoint], scene.format == "vrml1", bounds, aspect);
+        return overrideCamera(start, bounds, overrides);
+    }
+    return resolveCamera(bounds, request.view, request.up, request.camera, aspect);
+}
+
+int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err) {
+    ProgressLine progress;
+    Scene scene;
+    try {
+        progress.show("loading " + request.model + " ...", true);
+        ModelOptions options;
+        options.stl = request.stl;
+        options.vrml.allowInline = request.allowInline;
+        scene = loadModel(request.model, options);
+        progress.clear();
+    } catch (const LoadError& e) {
+        progress.clear();
+        err << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        progress.clear();
+        err << errorNamingFile(request.model, e) << "\n";
+        return 1;
+    }
+    for (const std::string& w : scene.warnings) err << w << "\n";
+    if (scene.triangleCount() == 0)
+        err << request.model << ": warning: the model has no triangles; the picture is empty\n";
+
+    std::optional<std::size_t> viewpoint;
+    if (request.viewpoint) {
+        viewpoint = findViewpoint(scene, *request.viewpoint);
+        if (!viewpoint) {
+            err << request.model << ": error: --viewpoint " << *request.viewpoint
+                << ": no such viewpoint; the file has " << scene.viewpoints.size();
+            for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
+                err << (i ? ", " : ": ") << i + 1 << " \"" << scene.viewpoints[i].description
+                    << "\"";
+            err << "\n";
+            return 2;
+        }
+    } else if (!request.viewGiven && !scene.viewpoints.empty()) {
+        viewpoint = 0;
+    }
+
+    DrawSettings draw = request.draw;
+    if (!request.backgroundGiven && scene.background)
+        draw.background = glm::vec4(*scene.background, 1.0f);
+    {
+        SceneLighting lighting = lightingSummary(scene);
+        if (lighting.dropped > 0)
+            err << request.model << ": warning: " << lighting.dropped << " lights dropped: GL has "
+                << kMaxLights << " lights (for " << lighting.shapesDropping
+                << " shape(s); kept: the headlight, then the file's lights in file order)\n";
+        if (lighting.dark && scene.triangleCount() > 0)
+            err << request.model
+                << ": note: headlight FALSE and no lights: lit shapes show only their emissive "
+                   "colour (VRML97 4.14.4)\n";
+    }
+
+    float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
+    Camera camera = renderCamera(scene, request, viewpoint, aspect);
+
+    const SceneTextures textures = prepareSceneTextures(scene);
+    draw.textures = &textures;
+    Renderer renderer(request.threads);
+    Framebuffer fb;
+    fb.resize(request.width, request.height);
+    try {
+        if (request.benchmark > 0) {
+            std::vector<double> ms;
+            ms.reserve(static_cast<std::size_t>(request.benchmark));
+            for (int i = 0; i < request.benchmark; ++i) {
+                progress.show("frame " + std::to_string(i + 1) + "/" +
+                              std::to_string(request.benchmark));
+                auto t0 = std::chrono::steady_clock::now();
+                renderScene(renderer, fb, scene, camera, draw);
+                auto t1 = std::chrono::steady_clock::now();
+                ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            }
+            progress.clear();
+            char line[160];
+            std::snprintf(line, sizeof line, "frame ms: min %.3f median %.3f max %.3f",
+                          *std::min_element(ms.begin(), ms.end()), median(ms),
+                          *std::max_element(ms.begin(), ms.end()));
+            err << line << "\n";
+        } else {
+            if (scene.triangleCount() > 1000000) progress.show("rendering ...", true);
+            renderScene(renderer, fb, scene, camera, draw);
+            progress.clear();
+        }
+    } catch (const std::exception& e) {
+        progress.clear();
+        err << request.model << ": error: rendering failed: " << e.what() << "\n";
+        return 1;
+    }
+
+    if (request.output.empty()) return 0;
+    try {
+        Image image;
+        image.width = fb.width;
+        image.height = fb.height;
+        image.rgba = topDownRgba(fb);
+        writePng(request.output, image);
+    } catch (const std::exception& e) {
+        err << e.what() << "\n";
+        return 1;
+    }
+    out << "wrote " << request.output << " (" << fb.width << "x" << fb.height << ")\n";
+    return 0;
+}
+
+std::string errorNamingFile(const std::string& path, const std::exception& e) {
+    std::string message = e.what();
+    if (message.find(path) == std::string::npos) message = path + ": error: " + message;
+    return message;
+}
+
+int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
+                       std::ostream& err) {
+    int code = app.exit(error, out, err);
+    return code == 0 ? 0 : 2;
+}
+
+std::optional<int> parseFacetCommandLine(CLI::App& app, const std::vector<std::string>& args,
+                                         std::ostream& out, std::ostream& err,
+                                         const std::function<void()>& makeRequests) {
+    app.require_subcommand(1);
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
+        app.parse(reversed);
+        makeRequests();
+    } catch (const CLI::ParseError& e) {
+        return parseErrorExitCode(app, e, out, err);
+    }
+    return std::nullopt;
+}
+
+int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
+                         std::ostream& err) {
+    CLI::App app{kFacetDescription, "facet"};
+    RenderCommandLine line;
+    CLI::App* render = addRenderCommand(app, line);
+    RenderRequest request;
+    std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
+        if (render->parsed()) request = makeRenderRequest(line);
+    });
+    if (parseError) return *parseError;
+    if (!render->parsed()) return 2;
+    return runRender(request, out, err);
+}
+
+} // namespace facet

@@ -1,0 +1,276 @@
+#include "frontends/viewer/scene_draw.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace facet {
+
+Material toMaterial(const SceneMaterial& m) {
+    Material out;
+    out.ambient = m.ambient;
+    out.diffuse = m.diffuse;
+    out.specular = m.specular;
+    out.emission = m.emission;
+    out.shininess = m.shininess;
+    return out;
+}
+
+Light toGlLight(const SceneLight& l, const glm::mat4& view) {
+    Light out;
+    out.enabled = l.on;
+    glm::vec3 c = l.color * l.intensity;
+    out.ambient = glm::vec4(l.color * l.ambientIntensity, 1.0f);
+    out.diffuse = glm::vec4(c, 1.0f);
+    out.specular = glm::vec4(c, 1.0f);
+    if (l.kind == SceneLight::Kind::Directional) {
+        out.position = eyeLightPosition(view, glm::vec4(-l.direction, 0.0f));
+        return out;
+    }
+    out.position = eyeLightPosition(view, glm::vec4(l.position, 1.0f));
+    out.constantAttenuation = l.attenuation.x;
+    out.linearAttenuation = l.attenuation.y;
+    out.quadraticAttenuation = l.attenuation.z;
+    if (out.constantAttenuation == 0 && out.linearAttenuation == 0 && out.quadraticAttenuation == 0)
+        out.constantAttenuation = 1; // VRML97 6.37: 0 0 0 means no attenuation
+    if (l.kind == SceneLight::Kind::Spot) {
+        out.spotDirection = eyeSpotDirection(view, l.direction);
+        float cutoff = std::min(l.cutOffAngle, 1.5707963f);
+        out.spotCutoff = std::max(0.0f, glm::degrees(cutoff));
+        if (l.beamWidth < cutoff && l.beamWidth > 0) {
+            float e = std::log(0.5f) / std::log(std::cos(l.beamWidth));
+            out.spotExponent = std::clamp(e, 0.0f, 128.0f);
+        }
+    }
+    return out;
+}
+
+SceneLighting applySceneLights(PipelineState& state, const Scene& scene, const glm::mat4& view,
+                               const Shape* shape) {
+    SceneLighting result;
+    result.headlight = scene.headlight.value_or(true);
+    int next = 0;
+    if (result.headlight) {
+        state.lights[0] = defaultLight(0);
+        state.lights[0].enabled = true;
+        state.lights[0].position = glm::vec4(0, 0, 1, 0); // eye space: set with modelview I
+        next = 1;
+    }
+    // The shape's scoped lights are ascending, like the scan: one pass merges them.
+    std::size_t scoped = 0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const SceneLight& l = scene.lights[i];
+        bool applies = l.global;
+        if (shape) {
+            while (scoped < shape->scopedLights.size() && shape->scopedLights[scoped] < i) ++scoped;
+            if (scoped < shape->scopedLights.size() && shape->scopedLights[scoped] == i)
+                applies = true;
+        }
+        if (!applies || !l.on) continue;
+        if (next >= kMaxLights) {
+            ++result.dropped;
+            continue;
+        }
+        state.lights[std::size_t(next++)] = toGlLight(l, view);
+        ++result.fileLights;
+    }
+    for (int i = next; i < kMaxLights; ++i) state.lights[std::size_t(i)].enabled = false;
+    if (scene.format == "vrml2") state.lightModel.ambient = glm::vec4(0, 0, 0, 1);
+    result.dark = !result.headlight && result.fileLights == 0;
+    return result;
+}
+
+PipelineState viewerPipelineState(const Camera& camera, int width, int height,
+                                  const DrawSettings& settings) {
+    PipelineState state;
+    float aspect = static_cast<float>(width) / static_cast<float>(height);
+    state.modelview = viewMatrix(camera);
+    state.projection = projectionMatrix(camera, aspect);
+    state.viewport = Viewport{0, 0, width, height, 0.0f, 1.0f};
+
+    state.depthTest = true;
+    state.depthFunc = CompareFunc::Less;
+    state.depthMask = true;
+    state.cull = settings.cull;
+    state.frontFace = FrontFace::CCW;
+    state.shadeModel = settings.shading;
+
+    state.lighting = true;
+    state.normalize = true;
+    // Light 0 as GL defines it, set while the modelview is the identity: a headlight.
+    state.lights[0] = defaultLight(0);
+    state.lights[0].enabled = true;
+    state.lights[0].position = glm::vec4(0, 0, 1, 0);
+    state.lightModel.ambient = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
+    state.lightModel.twoSide = settings.twoSidedLighting;
+    state.lightModel.localViewer = false;
+    state.frontMaterial = settings.material;
+    state.backMaterial = settings.material;
+    return state;
+}
+
+PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, const Shape& shape,
+                                 const DrawSettings& settings) {
+    if (shape.mesh >= scene.meshes.size())
+        throw std::out_of_range("drawScene: shape refers to mesh " + std::to_string(shape.mesh) +
+                                " of " + std::to_string(scene.meshes.size()));
+    PipelineState state = base;
+    Material material = settings.material;
+    if (!settings.overrideFileMaterials && shape.material &&
+        *shape.material < scene.materials.size()) {
+        const SceneMaterial& fileMaterial = scene.materials[*shape.material];
+        material = toMaterial(fileMaterial);
+        if (!fileMaterial.lit) { // unlit: the colour array, or the diffuse colour as it is
+            state.lighting = false;
+            state.currentColor = fileMaterial.diffuse;
+        }
+    }
+    state.frontMaterial = material;
+    state.backMaterial = material;
+    state.colorMaterial = !scene.meshes[shape.mesh].colors.empty();
+    state.modelview = base.modelview * shape.transform;
+    if (!shape.scopedLights.empty()) applySceneLights(state, scene, base.modelview, &shape);
+    return state;
+}
+
+PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
+                                 const SceneLines& lines, const DrawSettings& settings) {
+    PipelineState state = base;
+    state.modelview = base.modelview * lines.transform;
+    state.lighting = false;
+    state.colorMaterial = false;
+    state.currentColor = settings.material.diffuse; // the viewer's colour when the file has none
+    if (!settings.overrideFileMaterials && lines.material &&
+        *lines.material < scene.materials.size()) {
+        const SceneMaterial& m = scene.materials[*lines.material];
+        // VRML97 6.24 / 6.36, 4.14.2: emissiveColor; an Appearance without Material: white.
+        // VRML 1.0 says less: its files colour lines by emissiveColor (as VRML97), and where
+        // that is black, by the diffuse colour (Inventor's BASE_COLOR for lines without normals).
+        const bool vrml1Diffuse =
+            scene.format == "vrml1" && glm::vec3(m.emission) == glm::vec3(0.0f);
+        state.currentColor = !m.lit || vrml1Diffuse ? m.diffuse : m.emission;
+    }
+    return state;
+}
+
+namespace {
+
+void drawSceneLines(Renderer& renderer, Framebuffer& fb, const Scene& scene,
+                    const PipelineState& base, const DrawSettings& settings) {
+    thread_local std::vector<std::uint32_t> allPoints; // PointSet: every vertex, reused per frame
+    for (const SceneLines& lines : scene.lines) {
+        if (lines.positions.empty()) continue;
+        const PipelineState state = linesPipelineState(base, scene, lines, settings);
+        VertexArrays arrays;
+        arrays.positions = lines.positions;
+        if (!settings.overrideFileMaterials) arrays.colors = lines.colors;
+        if (lines.points) {
+            if (allPoints.size() < lines.positions.size()) {
+                const std::size_t from = allPoints.size();
+                allPoints.resize(lines.positions.size());
+                for (std::size_t i = from; i < allPoints.size(); ++i)
+                    allPoints[i] = static_cast<std::uint32_t>(i);
+            }
+            renderer.drawPoints(fb, state, arrays,
+                                std::span(allPoints).first(lines.positions.size()));
+        } else if (!lines.indices.empty()) {
+            renderer.drawLines(fb, state, arrays, lines.indices);
+        }
+    }
+}
+
+} // namespace
+
+SceneLighting lightingSummary(const Scene& scene) {
+    PipelineState probe;
+    SceneLighting all = applySceneLights(probe, scene, glm::mat4(1.0f));
+    bool anyLit = all.fileLights > 0;
+    for (const Shape& shape : scene.shapes) {
+        if (shape.scopedLights.empty()) continue;
+        SceneLighting l = applySceneLights(probe, scene, glm::mat4(1.0f), &shape);
+        anyLit |= l.fileLights > 0;
+        if (l.dropped > 0) ++all.shapesDropping;
+        if (l.dropped > all.dropped) {
+            all.dropped = l.dropped;
+            all.fileLights = l.fileLights;
+        }
+    }
+    if (all.dropped > 0 && all.shapesDropping == 0) all.shapesDropping = int(scene.shapes.size());
+    all.dark = !all.headlight && !anyLit;
+    return all;
+}
+
+void applySceneFog(PipelineState& state, const Scene& scene) {
+    if (!scene.fog || !(scene.fog->visibilityRange > 0.0f)) return;
+    const SceneFog& f = *scene.fog;
+    state.fog.enabled = true;
+    state.fog.color = glm::vec4(f.color, 1.0f);
+    if (f.exponential) {
+        state.fog.mode = FogMode::Exp;
+        state.fog.density = 2.0f / f.visibilityRange;
+    } else {
+        state.fog.mode = FogMode::Linear;
+        state.fog.start = 0.0f;
+        state.fog.end = f.visibilityRange;
+    }
+}
+
+SceneViewer sceneViewer(const Camera& camera) {
+    SceneViewer v;
+    v.position = camera.position;
+    glm::vec3 forward = camera.focalPoint - camera.position;
+    if (glm::length(forward) > 0) v.viewDirection = glm::normalize(forward);
+    glm::vec3 up = camera.viewUp - v.viewDirection * glm::dot(camera.viewUp, v.viewDirection);
+    if (glm::length(up) > 0) v.up = glm::normalize(up);
+    return v;
+}
+
+bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
+               const DrawSettings& settings, std::span<const ShapeView> views, PipelineState& state,
+               VertexArrays& arrays) {
+    const Shape& shape = scene.shapes[i];
+    if (!views.empty() && (i >= views.size() || !views[i].drawn)) return false;
+    if (views.empty() && !drawnWithoutViewer(scene, shape)) return false;
+    state = shapePipelineState(base, scene, shape, settings);
+    if (!views.empty()) state.modelview = base.modelview * views[i].transform;
+    const Mesh& mesh = scene.meshes[shape.mesh];
+    if (mesh.indices.empty()) return false;
+    arrays = VertexArrays{};
+    arrays.positions = mesh.positions;
+    arrays.normals = mesh.normals;
+    arrays.colors = mesh.colors;
+    bool colorsReplaced = false;
+    if (settings.textures && applyShapeTexture(state, scene, shape, *settings.textures,
+                                               settings.overrideFileMaterials, colorsReplaced)) {
+        arrays.texCoords = mesh.texcoords;
+        if (colorsReplaced) arrays.colors = {};
+    }
+    return true;
+}
+
+void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
+               const DrawSettings& settings, std::span<const ShapeView> views) {
+    PipelineState state;
+    VertexArrays arrays;
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i)
+        if (shapeDraw(scene, i, base, settings, views, state, arrays))
+            renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
+    drawSceneLines(renderer, fb, scene, base, settings);
+}
+
+void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
+                 const DrawSettings& settings) {
+    PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
+    applySceneLights(base, scene, base.modelview);
+    applySceneFog(base, scene);
+    renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
+    if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
+        drawScene(renderer, fb, scene, base, settings);
+    } else {
+        const std::vector<ShapeView> views = resolveView(scene, sceneViewer(camera));
+        drawScene(renderer, fb, scene, base, settings, views);
+    }
+    renderer.finish();
+}
+
+} // namespace facet
