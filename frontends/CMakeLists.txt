@@ -1,11 +1,16 @@
 # frontends/: the CLI, the SDL window and the viewer logic both share.
 
-# facet_viewer: camera, material presets, scene -> draw calls. Shared by `facet` and the window.
+# facet_viewer: loading, view settings, camera, materials, scene -> draw calls, one frame,
+# warning summaries. No CLI11, no SDL: shared by `facet` and the window.
 add_library(facet_viewer
   viewer/camera.cpp
+  viewer/frame.cpp
+  viewer/load_model.cpp
   viewer/materials.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
+  viewer/view_settings.cpp
+  viewer/warning_summary.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)

@@ -3,8 +3,9 @@
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/viewer/warning_summary.h"
 
-#include <CLI/CLI.hpp>
+#include <ostream>
 
 namespace facet {
 
@@ -29,6 +30,42 @@ int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
     if (info->parsed()) return runInfo(infoLine, out, err);
     if (convert->parsed()) return runConvert(convertRequest, out, err);
     return 2;
+}
+
+std::optional<int> parseFacetCommandLine(CLI::App& app, const std::vector<std::string>& args,
+                                         std::ostream& out, std::ostream& err,
+                                         const std::function<void()>& makeRequests) {
+    app.require_subcommand(1);
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
+        app.parse(reversed);
+        makeRequests();
+    } catch (const CLI::ParseError& e) {
+        return parseErrorExitCode(app, e, out, err);
+    }
+    return std::nullopt;
+}
+
+int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
+                       std::ostream& err) {
+    int code = app.exit(error, out, err);
+    return code == 0 ? 0 : 2;
+}
+
+std::string errorNamingFile(const std::string& path, const std::exception& e) {
+    std::string message = e.what();
+    if (message.find(path) == std::string::npos) message = path + ": error: " + message;
+    return message;
+}
+
+CLI::Option* addVerboseFlag(CLI::App& command, bool& verbose) {
+    return command.add_flag("--verbose", verbose,
+                            "Print every warning (default: each distinct one once, with its "
+                            "count and first place)");
+}
+
+void printWarnings(const std::vector<std::string>& warnings, bool verbose, std::ostream& err) {
+    for (const std::string& line : summarizeWarnings(warnings, verbose)) err << line << "\n";
 }
 
 } // namespace facet

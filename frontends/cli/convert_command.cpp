@@ -3,7 +3,8 @@
 #include "formats/load_error.h"
 #include "formats/stl/stl_writer.h"
 #include "formats/vrml/vrml_writer.h"
-#include "frontends/cli/render_command.h"
+#include "frontends/cli/cli.h"
+#include "frontends/viewer/load_model.h"
 
 #include <algorithm>
 #include <cctype>
@@ -68,6 +69,7 @@ CLI::App* addConvertCommand(CLI::App& app, ConvertCommandLine& line) {
                   "VRML97: write every texture's pixels into the file (PixelTexture), so that it "
                   "stands alone (default: ImageTexture urls to the original image files, "
                   "relative to the output's directory)");
+    addVerboseFlag(*cmd, line.verbose);
     return cmd;
 }
 
@@ -79,6 +81,7 @@ ConvertRequest makeConvertRequest(const ConvertCommandLine& line) {
     r.creaseAngle = line.creaseAngle;
     r.facetColors = !line.noColor;
     r.embedTextures = line.embedTextures;
+    r.verbose = line.verbose;
     if (!line.format.empty()) {
         r.format = *parseOutputFormat(line.format);
         return r;
@@ -105,7 +108,7 @@ int runConvert(const ConvertRequest& request, std::ostream& out, std::ostream& e
         err << errorNamingFile(request.input, e) << "\n";
         return 1;
     }
-    for (const std::string& w : scene.warnings) err << w << "\n";
+    printWarnings(scene.warnings, request.verbose, err);
     try {
         if (request.format == OutputFormat::Vrml2) {
             writeVrmlFile(request.output, scene, request.embedTextures);

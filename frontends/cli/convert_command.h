@@ -12,7 +12,8 @@
 //   textures: a note says how many textured shapes lost theirs. The file is written to a
 //   temporary name and renamed (formats/io/atomic_file.h), so a failed run leaves an existing OUT
 //   untouched.
-// - stdout: "wrote OUT (FORMAT, N triangles)"; the reader's warnings and the notes go to stderr.
+// - stdout: "wrote OUT (FORMAT, N triangles)"; the reader's warnings (grouped, every one with
+//   --verbose: frontends/viewer/warning_summary.h) and the notes go to stderr.
 // - Exit codes: 0 written, 1 IN unreadable or OUT not writable (the message names the file),
 //   2 bad command line.
 #pragma once
@@ -32,6 +33,7 @@ struct ConvertCommandLine {
     float creaseAngle = 60.0f;
     bool noColor = false;
     bool embedTextures = false;
+    bool verbose = false;
 };
 
 enum class OutputFormat { StlBinary, StlAscii, Vrml2 };
@@ -43,6 +45,7 @@ struct ConvertRequest {
     float creaseAngle = 60.0f;
     bool facetColors = true;    // binary STL: VisCAM facet colours (formats/stl/stl_writer.h)
     bool embedTextures = false; // VRML97: PixelTextures only (formats/vrml/vrml_writer.h)
+    bool verbose = false;       // every warning, not grouped
 };
 
 CLI::App* addConvertCommand(CLI::App& app, ConvertCommandLine& line);

@@ -1,7 +1,8 @@
 #include "frontends/cli/info_command.h"
 
 #include "formats/io/file_io.h"
-#include "frontends/cli/render_command.h"
+#include "frontends/cli/cli.h"
+#include "frontends/viewer/warning_summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,6 +90,7 @@ CLI::App* addInfoCommand(CLI::App& app, InfoCommandLine& line) {
     cmd->add_flag("--json", line.json,
                   "One JSON object per file (an array for several files) instead of text");
     cmd->add_flag("--no-inline", line.noInline, "Do not read Inline / WWWInline files");
+    addVerboseFlag(*cmd, line.verbose);
     return cmd;
 }
 
@@ -123,7 +125,7 @@ ModelInfo modelInfo(const std::string& path, const ModelOptions& options) {
     return info;
 }
 
-std::string infoText(const ModelInfo& i) {
+std::string infoText(const ModelInfo& i, bool verbose) {
     std::string s = i.file + "\n";
     auto row = [&](const char* key, const std::string& value) {
         char label[16];
@@ -167,7 +169,7 @@ std::string infoText(const ModelInfo& i) {
                   i.usage.gzip ? " inflated" : "", percent);
     row("not needed:", bytes);
     row("warnings:", std::to_string(i.warnings.size()));
-    for (const std::string& w : i.warnings) s += "    " + w + "\n";
+    for (const std::string& w : summarizeWarnings(i.warnings, verbose)) s += "    " + w + "\n";
     return s;
 }
 
@@ -228,6 +230,11 @@ std::string infoJson(const ModelInfo& i) {
     s += "[";
     for (std::size_t k = 0; k < i.warnings.size(); ++k)
         s += (k ? ", " : "") + jsonString(i.warnings[k]);
+    s += "]";
+    key("warningSummary");
+    s += "[";
+    const std::vector<std::string> summary = summarizeWarnings(i.warnings, false);
+    for (std::size_t k = 0; k < summary.size(); ++k) s += (k ? ", " : "") + jsonString(summary[k]);
     return s + "]}";
 }
 
@@ -242,7 +249,7 @@ int runInfo(const InfoCommandLine& line, std::ostream& out, std::ostream& err) {
         std::string text;
         try {
             ModelInfo info = modelInfo(path, options);
-            text = line.json ? infoJson(info) : infoText(info);
+            text = line.json ? infoJson(info) : infoText(info, line.verbose);
         } catch (const std::exception& e) {
             std::string message = errorNamingFile(path, e);
             err << message << "\n";

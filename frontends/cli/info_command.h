@@ -11,6 +11,10 @@
 //   source), lights, viewpoints (with their descriptions); the bytes not needed for display
 //   (formats/model_usage.h defines them exactly: "measured" is the file, or its inflated text for
 //   gzip); the reader's warnings, counted and listed.
+// - Warnings: the text lists each distinct one once with its count and first place
+//   (frontends/viewer/warning_summary.h), every one with --verbose. JSON always has them all
+//   ("warnings", "warningCount": for programs, --verbose or not) and the grouped lines the
+//   text prints without --verbose ("warningSummary").
 // - Text: one block per file (format below, see runInfo). --json: one JSON object per file,
 //   or an array of them for several files, with the same fields (keys in infoJson()).
 // - Exit codes: 0 all read, 1 any file failed to read (its error on stderr; the others are
@@ -33,6 +37,7 @@ struct InfoCommandLine {
     std::vector<std::string> models;
     bool json = false;
     bool noInline = false;
+    bool verbose = false;
 };
 
 struct ModelInfo {
@@ -59,7 +64,8 @@ CLI::App* addInfoCommand(CLI::App& app, InfoCommandLine& line);
 // Reads and measures one file; throws what the readers throw.
 ModelInfo modelInfo(const std::string& path, const ModelOptions& options);
 
-std::string infoText(const ModelInfo& info);
+// verbose: every warning, else grouped.
+std::string infoText(const ModelInfo& info, bool verbose = false);
 std::string infoJson(const ModelInfo& info);
 
 int runInfo(const InfoCommandLine& line, std::ostream& out, std::ostream& err);

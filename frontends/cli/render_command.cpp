@@ -2,20 +2,23 @@
 
 #include "formats/io/image_io.h"
 #include "formats/load_error.h"
-#include "frontends/viewer/materials.h"
+#include "frontends/cli/cli.h"
 #include "frontends/cli/progress.h"
+#include "frontends/viewer/frame.h"
+#include "frontends/viewer/load_model.h"
+#include "frontends/viewer/materials.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
+#include <functional>
+#include <optional>
 #include <ostream>
-#include <span>
 #include <sstream>
+#include <vector>
 
 namespace facet {
 
@@ -72,11 +75,6 @@ CLI::Validator finiteFloat() {
             return parsesAsFloat(s, v);
         },
         "a finite number", "");
-}
-
-std::string lowercase(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
 }
 
 glm::vec3 vec(const std::array<float, 3>& a) {
@@ -136,7 +134,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     line.cameraClippingRangeOption =
         cmd->add_option("--camera-clipping-range", line.cameraClippingRange,
                         "Near and far clipping distances NEAR,FAR, 0 < NEAR < FAR (default: "
-                        "around the bounding sphere)")
+                        "fitted to the model's bounding box)")
             ->delimiter(',')
             ->check(floatIn(0, 3.0e38f, true, false));
 
@@ -146,9 +144,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->check(validatorFrom([](const std::string& s) { return parseUpAxis(s).has_value(); },
                               "one of +X, -X, +Y, -Y, +Z, -Z", ""));
     line.viewOption =
-        cmd->add_option("--view", line.view,
-                        "Camera direction: front, back, top, bottom, left, right, iso (see "
-                        "frontends/viewer/camera.h for the axes); given, it replaces the file's viewpoint")
+        cmd->add_option(
+               "--view", line.view,
+               "Camera direction: front, back, top, bottom, left, right, iso (see "
+               "frontends/viewer/camera.h for the axes); given, it replaces the file's viewpoint")
             ->capture_default_str()
             ->check(validatorFrom([](const std::string& s) { return parseViewName(s).has_value(); },
                                   "one of front, back, top, bottom, left, right, iso", ""));
@@ -195,6 +194,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
                     "stderr")
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
+    addVerboseFlag(*cmd, line.verbose);
     return cmd;
 }
 
@@ -206,53 +206,52 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
         throw CLI::ValidationError("--output", "an output file is required (-o OUT.png)");
     r.width = line.resolution[0];
     r.height = line.resolution[1];
-    r.up = *parseUpAxis(line.up);
-    r.view = *parseViewName(line.view);
 
     auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
-    if (given(line.cameraPositionOption)) r.camera.position = vec(line.cameraPosition);
-    if (given(line.cameraFocalPointOption)) r.camera.focalPoint = vec(line.cameraFocalPoint);
+    ViewSettings& v = r.view;
+    v.up = *parseUpAxis(line.up);
+    if (given(line.viewOption)) v.standardView = *parseViewName(line.view);
+    if (given(line.viewpointOption)) v.viewpoint = line.viewpoint;
+    if (given(line.cameraPositionOption)) v.camera.position = vec(line.cameraPosition);
+    if (given(line.cameraFocalPointOption)) v.camera.focalPoint = vec(line.cameraFocalPoint);
     if (given(line.cameraViewUpOption)) {
         glm::vec3 u = vec(line.cameraViewUp);
         if (glm::dot(u, u) == 0)
             throw CLI::ValidationError("--camera-view-up", "the view-up vector must not be zero");
-        r.camera.viewUp = u;
+        v.camera.viewUp = u;
     }
-    if (r.camera.position && r.camera.focalPoint && *r.camera.position == *r.camera.focalPoint)
+    if (v.camera.position && v.camera.focalPoint && *v.camera.position == *v.camera.focalPoint)
         throw CLI::ValidationError("--camera-position",
                                    "the camera position equals the focal point");
-    r.camera.viewAngle = line.cameraViewAngle;
+    // Unset, a file viewpoint keeps its own field of view; the fitted camera uses the default.
+    if (given(line.cameraViewAngleOption)) v.camera.viewAngle = line.cameraViewAngle;
     if (given(line.cameraClippingRangeOption)) {
         float n = line.cameraClippingRange[0], f = line.cameraClippingRange[1];
         if (!(n > 0 && f > n))
             throw CLI::ValidationError("--camera-clipping-range", "needs 0 < NEAR < FAR, got " +
                                                                       std::to_string(n) + "," +
                                                                       std::to_string(f));
-        r.camera.clippingRange = glm::vec2(n, f);
+        v.camera.clippingRange = glm::vec2(n, f);
     }
 
     std::optional<Material> material = findMaterial(line.material);
     if (!material) // the validator has caught this already; keep the invariant visible
         throw CLI::ValidationError("--material", "unknown material '" + line.material + "'");
-    r.draw.material = *material;
+    v.material = *material;
     if (given(line.colorOption)) {
         glm::vec4 c(vec(line.color), 1.0f);
-        r.draw.material.ambient = c;
-        r.draw.material.diffuse = c;
+        v.material.ambient = c;
+        v.material.diffuse = c;
     }
-    r.draw.overrideFileMaterials = given(line.materialOption) || given(line.colorOption);
-    r.draw.shading = line.shading == "flat" ? ShadeModel::Flat : ShadeModel::Smooth;
-    r.draw.twoSidedLighting = line.lighting == "two-sided";
-    r.draw.cull = line.cull == "back"    ? CullMode::Back
-                  : line.cull == "front" ? CullMode::Front
-                                         : CullMode::None;
-    r.draw.background = glm::vec4(vec(line.backgroundColor), 1.0f);
-    r.backgroundGiven = given(line.backgroundColorOption);
-    r.viewGiven = given(line.viewOption);
-    r.viewAngleGiven = given(line.cameraViewAngleOption);
-    if (given(line.viewpointOption)) r.viewpoint = line.viewpoint;
-    r.allowInline = !line.noInline;
+    v.overrideFileMaterials = given(line.materialOption) || given(line.colorOption);
+    v.shading = line.shading == "flat" ? ShadeModel::Flat : ShadeModel::Smooth;
+    v.twoSidedLighting = line.lighting == "two-sided";
+    v.cull = line.cull == "back"    ? CullMode::Back
+             : line.cull == "front" ? CullMode::Front
+                                    : CullMode::None;
+    if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
 
+    r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;
     r.stl.colorMode = line.stlColor == "viscam"   ? StlColorMode::VisCam
                       : line.stlColor == "magics" ? StlColorMode::Magics
@@ -260,59 +259,8 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
                                                   : StlColorMode::Auto;
     r.threads = line.threads;
     r.benchmark = line.benchmark;
+    r.verbose = line.verbose;
     return r;
-}
-
-Scene loadModel(const std::string& path, const ModelOptions& options) {
-    try {
-        return readModelFile(path, options);
-    } catch (const LoadError& e) {
-        std::string ext = lowercase(std::filesystem::path(path).extension().string());
-        std::error_code ec;
-        if (ext == ".stl" || !std::filesystem::is_regular_file(path, ec)) throw;
-        // Not VRML, not gzip, not STL: say what the file is not rather than an STL parse error.
-        char head[64] = {};
-        std::FILE* f = std::fopen(path.c_str(), "rb");
-        std::size_t n = f ? std::fread(head, 1, sizeof head, f) : 0;
-        if (f) std::fclose(f);
-        if (detectModelFormat(std::as_bytes(std::span(head, n))) != ModelFormat::Stl) throw;
-        throw std::runtime_error(
-            path + ": error: unknown model format" +
-            (ext.empty() ? std::string(" (no file extension)") : " '" + ext + "'") +
-            "; facet reads STL and VRML (1.0, 97) files (as STL: " + e.message() + ")");
-    }
-}
-
-Scene loadModel(const std::string& path, const StlOptions& stl) {
-    ModelOptions options;
-    options.stl = stl;
-    return loadModel(path, options);
-}
-
-std::optional<std::size_t> findViewpoint(const Scene& scene, const std::string& which) {
-    bool digits = !which.empty() && std::all_of(which.begin(), which.end(), [](char c) {
-        return std::isdigit(static_cast<unsigned char>(c));
-    });
-    if (digits && which.size() < 10) {
-        std::size_t n = std::stoul(which);
-        if (n >= 1 && n <= scene.viewpoints.size()) return n - 1;
-    }
-    for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
-        if (scene.viewpoints[i].description == which) return i;
-    return std::nullopt;
-}
-
-Camera renderCamera(const Scene& scene, const RenderRequest& request,
-                    std::optional<std::size_t> viewpoint, float aspect) {
-    Bounds bounds = sceneBounds(scene);
-    CameraOverrides overrides = request.camera;
-    if (!request.viewAngleGiven && (viewpoint || request.viewpoint)) overrides.viewAngle.reset();
-    if (viewpoint && *viewpoint < scene.viewpoints.size()) {
-        Camera start =
-            viewpointCamera(scene.viewpoints[*viewpoint], scene.format == "vrml1", bounds, aspect);
-        return overrideCamera(start, bounds, overrides);
-    }
-    return resolveCamera(bounds, request.view, request.up, request.camera, aspect);
 }
 
 int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err) {
@@ -334,29 +282,19 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
         err << errorNamingFile(request.model, e) << "\n";
         return 1;
     }
-    for (const std::string& w : scene.warnings) err << w << "\n";
+    printWarnings(scene.warnings, request.verbose, err);
     if (scene.triangleCount() == 0)
         err << request.model << ": warning: the model has no triangles; the picture is empty\n";
 
-    std::optional<std::size_t> viewpoint;
-    if (request.viewpoint) {
-        viewpoint = findViewpoint(scene, *request.viewpoint);
-        if (!viewpoint) {
-            err << request.model << ": error: --viewpoint " << *request.viewpoint
-                << ": no such viewpoint; the file has " << scene.viewpoints.size();
-            for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
-                err << (i ? ", " : ": ") << i + 1 << " \"" << scene.viewpoints[i].description
-                    << "\"";
-            err << "\n";
-            return 2;
-        }
-    } else if (!request.viewGiven && !scene.viewpoints.empty()) {
-        viewpoint = 0;
+    const ViewSettings& view = request.view;
+    if (view.viewpoint && !findViewpoint(scene, *view.viewpoint)) {
+        err << request.model << ": error: --viewpoint " << *view.viewpoint
+            << ": no such viewpoint; the file has " << scene.viewpoints.size();
+        for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
+            err << (i ? ", " : ": ") << i + 1 << " \"" << scene.viewpoints[i].description << "\"";
+        err << "\n";
+        return 2;
     }
-
-    DrawSettings draw = request.draw;
-    if (!request.backgroundGiven && scene.background)
-        draw.background = glm::vec4(*scene.background, 1.0f);
     {
         SceneLighting lighting = lightingSummary(scene);
         if (lighting.dropped > 0)
@@ -369,14 +307,13 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
                    "colour (VRML97 4.14.4)\n";
     }
 
-    float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
-    Camera camera = renderCamera(scene, request, viewpoint, aspect);
-
-    const SceneTextures textures = prepareSceneTextures(scene);
-    draw.textures = &textures;
+    FrameResources resources = prepareFrameResources(scene);
     Renderer renderer(request.threads);
     Framebuffer fb;
     fb.resize(request.width, request.height);
+    auto frame = [&] {
+        renderFrame(renderer, scene, view, request.width, request.height, resources, fb);
+    };
     try {
         if (request.benchmark > 0) {
             std::vector<double> ms;
@@ -385,7 +322,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
                 progress.show("frame " + std::to_string(i + 1) + "/" +
                               std::to_string(request.benchmark));
                 auto t0 = std::chrono::steady_clock::now();
-                renderScene(renderer, fb, scene, camera, draw);
+                frame();
                 auto t1 = std::chrono::steady_clock::now();
                 ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
             }
@@ -397,7 +334,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
             err << line << "\n";
         } else {
             if (scene.triangleCount() > 1000000) progress.show("rendering ...", true);
-            renderScene(renderer, fb, scene, camera, draw);
+            frame();
             progress.clear();
         }
     } catch (const std::exception& e) {
@@ -419,46 +356,6 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     }
     out << "wrote " << request.output << " (" << fb.width << "x" << fb.height << ")\n";
     return 0;
-}
-
-std::string errorNamingFile(const std::string& path, const std::exception& e) {
-    std::string message = e.what();
-    if (message.find(path) == std::string::npos) message = path + ": error: " + message;
-    return message;
-}
-
-int parseErrorExitCode(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
-                       std::ostream& err) {
-    int code = app.exit(error, out, err);
-    return code == 0 ? 0 : 2;
-}
-
-std::optional<int> parseFacetCommandLine(CLI::App& app, const std::vector<std::string>& args,
-                                         std::ostream& out, std::ostream& err,
-                                         const std::function<void()>& makeRequests) {
-    app.require_subcommand(1);
-    try {
-        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 wants them so
-        app.parse(reversed);
-        makeRequests();
-    } catch (const CLI::ParseError& e) {
-        return parseErrorExitCode(app, e, out, err);
-    }
-    return std::nullopt;
-}
-
-int runRenderCommandLine(const std::vector<std::string>& args, std::ostream& out,
-                         std::ostream& err) {
-    CLI::App app{kFacetDescription, "facet"};
-    RenderCommandLine line;
-    CLI::App* render = addRenderCommand(app, line);
-    RenderRequest request;
-    std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
-        if (render->parsed()) request = makeRenderRequest(line);
-    });
-    if (parseError) return *parseError;
-    if (!render->parsed()) return 2;
-    return runRender(request, out, err);
 }
 
 } // namespace facet

@@ -1,5 +1,5 @@
-// frontends/viewer/camera.h: the viewer's camera: standard views, the up axis, fitting a bounding box,
-// and the gluLookAt / gluPerspective matrices (f3d's --camera-* options mean the same things).
+// frontends/viewer/camera.h: the viewer's camera: standard views, the up axis, fitting a bounding
+// box, and the gluLookAt / gluPerspective matrices (f3d's --camera-* options mean the same things).
 //
 // Contract
 // - A Camera is gluLookAt(position, focalPoint, viewUp) * gluPerspective(viewAngle, aspect,

@@ -156,8 +156,8 @@ PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
 namespace {
 
 void drawSceneLines(Renderer& renderer, Framebuffer& fb, const Scene& scene,
-                    const PipelineState& base, const DrawSettings& settings) {
-    thread_local std::vector<std::uint32_t> allPoints; // PointSet: every vertex, reused per frame
+                    const PipelineState& base, const DrawSettings& settings, DrawScratch& scratch) {
+    std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
     for (const SceneLines& lines : scene.lines) {
         if (lines.positions.empty()) continue;
         const PipelineState state = linesPipelineState(base, scene, lines, settings);
@@ -249,26 +249,27 @@ bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
 }
 
 void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
-               const DrawSettings& settings, std::span<const ShapeView> views) {
+               const DrawSettings& settings, DrawScratch& scratch,
+               std::span<const ShapeView> views) {
     PipelineState state;
     VertexArrays arrays;
     for (std::size_t i = 0; i < scene.shapes.size(); ++i)
         if (shapeDraw(scene, i, base, settings, views, state, arrays))
             renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
-    drawSceneLines(renderer, fb, scene, base, settings);
+    drawSceneLines(renderer, fb, scene, base, settings, scratch);
 }
 
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings) {
+                 const DrawSettings& settings, DrawScratch& scratch) {
     PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
     renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
-        drawScene(renderer, fb, scene, base, settings);
+        drawScene(renderer, fb, scene, base, settings, scratch);
     } else {
         const std::vector<ShapeView> views = resolveView(scene, sceneViewer(camera));
-        drawScene(renderer, fb, scene, base, settings, views);
+        drawScene(renderer, fb, scene, base, settings, scratch, views);
     }
     renderer.finish();
 }

@@ -46,9 +46,14 @@
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): drawScene() draws the shapes
 //   `views` (resolveView() for the camera) says are drawn, each with modelview = view *
 //   views[i].transform; with no views, those drawnWithoutViewer() and Shape::transform.
-// - renderScene() = clear + applySceneLights + resolveView(sceneViewer(camera)) (only when the
-//   scene has view nodes) + drawScene + finish.
-// - Not thread-safe (a Renderer is used from one thread); the Scene is only read.
+// - renderScene() = clear + applySceneLights + applySceneFog + resolveView(sceneViewer(camera))
+//   (only when the scene has view nodes) + drawScene + finish. frontends/viewer/frame.h builds
+//   the camera and the DrawSettings from a front end's view settings.
+// - Memory: drawScene() keeps what it reuses between frames (PointSet indices) in a DrawScratch
+//   the caller owns, so a steady loop does not allocate; a scene with view nodes allocates its
+//   ShapeView list per frame.
+// - Not thread-safe (a Renderer and a DrawScratch are used from one thread); the Scene is only
+//   read.
 #pragma once
 
 #include "formats/scene.h"
@@ -59,7 +64,9 @@
 #include "raster/renderer.h"
 #include "raster/state.h"
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 namespace facet {
 
@@ -70,9 +77,14 @@ struct DrawSettings {
     bool twoSidedLighting = true;
     CullMode cull = CullMode::None;
     glm::vec4 background{0.2f, 0.2f, 0.2f, 1.0f};
-    // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw untextured.
-    // Must outlive the frames drawn with it.
+    // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
+    // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+};
+
+// What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
+struct DrawScratch {
+    std::vector<std::uint32_t> pointIndices; // PointSet: 0, 1, 2, ... as many as the largest
 };
 
 Material toMaterial(const SceneMaterial& m);
@@ -136,10 +148,11 @@ bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
                VertexArrays& arrays);
 
 void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
-               const DrawSettings& settings, std::span<const ShapeView> views = {});
+               const DrawSettings& settings, DrawScratch& scratch,
+               std::span<const ShapeView> views = {});
 
 // fb must already have the wanted size.
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings);
+                 const DrawSettings& settings, DrawScratch& scratch);
 
 } // namespace facet

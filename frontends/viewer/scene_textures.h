@@ -1,5 +1,5 @@
-// frontends/viewer/scene_textures.h: a scene's texture images as raster Textures, and the texture state
-// of one shape as the VRML lighting rules ask for it.
+// frontends/viewer/scene_textures.h: a scene's texture images as raster Textures, and the texture
+// state of one shape as the VRML lighting rules ask for it.
 //
 // Contract
 // - prepareSceneTextures() builds one raster Texture (raster/texture.h) per Scene::textureImages

@@ -3,7 +3,7 @@
 facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
     test_info_convert.cpp
-    test_scene_textures.cpp
+    test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
   LIBS facet_cli)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
@@ -50,6 +50,12 @@ facet_exit_test(convert_unwritable 1 "${FACET_CLI_SCRATCH}/no_dir/x.stl" convert
 facet_exit_test(convert_to_stl_no_color 0 "wrote ${FACET_CLI_SCRATCH}/tiny_nc.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny_nc.stl --no-color)
 facet_exit_test(convert_to_stl 0 "wrote ${FACET_CLI_SCRATCH}/tiny.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny.stl)
 facet_exit_test(render_vrml_bad_viewpoint 2 "no such viewpoint" render ${tiny_vrml} -o ${FACET_CLI_SCRATCH}/v.png --resolution 8,6 --viewpoint 7)
+set(repeated_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml/warnings_repeated_v1.wrl")
+facet_exit_test(render_warnings_grouped 0 "reflSpecular' of Material ignored \\(3 times, first at line 5\\)" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6)
+facet_exit_test(render_verbose 0 "warnings_repeated_v1.wrl:11:33: warning: unknown field 'reflSpecular'" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6 --verbose)
+facet_exit_test(info_verbose_help 0 "--verbose" info --help)
+facet_exit_test(info_verbose_with_value 2 "verbose" info --verbose=often ${repeated_vrml})
+facet_exit_test(convert_verbose_help 0 "--verbose" convert --help)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
 
 # The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).

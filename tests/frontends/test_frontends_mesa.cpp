@@ -11,9 +11,12 @@
 //   the file's viewpoint, background and lights included. Both pictures of every VRML scene are
 //   written to BUILD/test-output/vrml_mesa_NAME.{facet,mesa}.png.
 #include "formats/io/image_io.h"
-#include "frontends/viewer/camera.h"
-#include "frontends/viewer/materials.h"
+#include "frontends/cli/cli.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/viewer/camera.h"
+#include "frontends/viewer/frame.h"
+#include "frontends/viewer/load_model.h"
+#include "frontends/viewer/materials.h"
 #include "frontends/viewer/scene_draw.h"
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/support/image_compare.h"
@@ -123,7 +126,8 @@ TEST_P(ViewerVersusMesa, SampleMatches) {
     Renderer renderer(2);
     Framebuffer ours;
     ours.resize(width, height);
-    renderScene(renderer, ours, scene, camera, settings);
+    DrawScratch scratch;
+    renderScene(renderer, ours, scene, camera, settings, scratch);
     Framebuffer mesa =
         test::renderWithMesa(viewerDrawCalls(c.name, scene, camera, settings, width, height));
 
@@ -171,13 +175,14 @@ RenderRequest parseRenderRequest(const std::vector<std::string>& args) {
     return request;
 }
 
-// What runRender() draws for `request`, rebuilt for Mesa: the model loaded the same way, the
-// file's first viewpoint unless a view was given, the file's background unless one was given.
+// What runRender() draws for `request` (frontends/viewer/frame.h renderFrame), as the camera
+// and settings its draw calls are rebuilt from for Mesa: the model loaded the same way, the
+// same frameCamera() and drawSettings().
 struct ViewerFrame {
     Scene scene;
     Camera camera;
     DrawSettings settings;
-    std::unique_ptr<SceneTextures> textures; // settings.textures points here, as in facet render
+    std::unique_ptr<FrameResources> resources; // settings.textures points here, as in renderFrame
 };
 
 ViewerFrame viewerFrame(const RenderRequest& request) {
@@ -186,18 +191,10 @@ ViewerFrame viewerFrame(const RenderRequest& request) {
     options.stl = request.stl;
     options.vrml.allowInline = request.allowInline;
     frame.scene = loadModel(request.model, options);
-    std::optional<std::size_t> viewpoint;
-    if (request.viewpoint)
-        viewpoint = findViewpoint(frame.scene, *request.viewpoint);
-    else if (!request.viewGiven && !frame.scene.viewpoints.empty())
-        viewpoint = 0;
-    frame.settings = request.draw;
-    frame.textures = std::make_unique<SceneTextures>(prepareSceneTextures(frame.scene));
-    frame.settings.textures = frame.textures.get();
-    if (!request.backgroundGiven && frame.scene.background)
-        frame.settings.background = glm::vec4(*frame.scene.background, 1.0f);
-    frame.camera = renderCamera(frame.scene, request, viewpoint,
-                                static_cast<float>(request.width) / request.height);
+    frame.resources = std::make_unique<FrameResources>(prepareFrameResources(frame.scene));
+    frame.settings = drawSettings(frame.scene, request.view, &frame.resources->textures);
+    frame.camera =
+        frameCamera(frame.scene, *frame.resources, request.view, request.width, request.height);
     return frame;
 }
 

@@ -7,6 +7,8 @@
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/viewer/load_model.h"
+#include "frontends/viewer/view_settings.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 
@@ -73,7 +75,7 @@ TEST(InfoCommand, JsonOfATinyFileIsExact) {
                          "\"textureImages\": [], "
                          "\"lights\": 1, \"viewpoints\": [\"front\"], \"fileBytes\": 500, "
                          "\"measuredBytes\": 500, \"neededBytes\": 104, \"unneededBytes\": 396, "
-                         "\"warningCount\": 0, \"warnings\": []}\n");
+                         "\"warningCount\": 0, \"warnings\": [], \"warningSummary\": []}\n");
 }
 
 TEST(InfoCommand, DecodedTexturesAreListedInTextAndJson) {
@@ -120,6 +122,73 @@ TEST(InfoCommand, WarningsAreCountedAndListedAndEscapedInJson) {
                             ":2:1: warning: unknown node type 'Frobnicator' skipped\"]"),
               std::string::npos)
         << json.out;
+}
+
+// A VRML 1.0 file with renderer-specific Material fields: three 'reflSpecular' warnings and one
+// 'transmission' warning. Without --verbose each distinct warning is printed once (its count
+// and first line), with --verbose every one; in render, info and convert alike.
+const std::string kRepeated = kVrml + "warnings_repeated_v1.wrl";
+const std::string kReflSpecular = "unknown field 'reflSpecular' of Material ignored";
+const std::string kTransmission =
+    kRepeated + ":11:50: warning: unknown field 'transmission' of Material ignored\n";
+const std::string kGrouped =
+    kRepeated + ": warning: " + kReflSpecular + " (3 times, first at line 5)\n" + kTransmission;
+const std::string kEvery = kRepeated + ":5:33: warning: " + kReflSpecular + "\n" + kRepeated +
+                           ":8:33: warning: " + kReflSpecular + "\n" + kRepeated +
+                           ":11:33: warning: " + kReflSpecular + "\n" + kTransmission;
+
+TEST(Warnings, RenderAndConvertGroupThemUnlessVerbose) {
+    const std::string png = scratch("repeated.png"), wrl = scratch("repeated.wrl");
+    RunResult render = facet({"render", kRepeated, "-o", png, "--resolution", "8,6"});
+    ASSERT_EQ(render.code, 0) << render.err;
+    EXPECT_EQ(render.err, kGrouped);
+    RunResult verbose = facet({"render", kRepeated, "-o", png, "--resolution", "8,6", "--verbose"});
+    ASSERT_EQ(verbose.code, 0) << verbose.err;
+    EXPECT_EQ(verbose.err, kEvery);
+
+    RunResult convert = facet({"convert", kRepeated, wrl});
+    ASSERT_EQ(convert.code, 0) << convert.err;
+    EXPECT_EQ(convert.err, kGrouped);
+    RunResult convertVerbose = facet({"convert", "--verbose", kRepeated, wrl});
+    ASSERT_EQ(convertVerbose.code, 0) << convertVerbose.err;
+    EXPECT_EQ(convertVerbose.err, kEvery);
+}
+
+TEST(Warnings, InfoGroupsTheTextUnlessVerboseAndJsonHasBoth) {
+    auto indented = [](const std::string& lines) {
+        std::string out;
+        std::istringstream in(lines);
+        for (std::string line; std::getline(in, line);) out += "    " + line + "\n";
+        return out;
+    };
+    RunResult text = facet({"info", kRepeated});
+    ASSERT_EQ(text.code, 0) << text.err;
+    EXPECT_NE(text.out.find("  warnings:    4\n" + indented(kGrouped)), std::string::npos)
+        << text.out;
+    RunResult verbose = facet({"info", "--verbose", kRepeated});
+    EXPECT_NE(verbose.out.find("  warnings:    4\n" + indented(kEvery)), std::string::npos)
+        << verbose.out;
+    // JSON: every warning whatever --verbose says, and the grouped lines beside them.
+    for (bool withVerbose : {false, true}) {
+        std::vector<std::string> args = {"info", "--json", kRepeated};
+        if (withVerbose) args.push_back("--verbose");
+        RunResult json = facet(args);
+        ASSERT_EQ(json.code, 0) << json.err;
+        EXPECT_NE(json.out.find("\"warningCount\": 4, \"warnings\": [\"" + kRepeated + ":5:33: "),
+                  std::string::npos)
+            << json.out;
+        EXPECT_NE(json.out.find("\"warningSummary\": [\"" + kRepeated + ": warning: " +
+                                kReflSpecular + " (3 times, first at line 5)\", \"" +
+                                kTransmission.substr(0, kTransmission.size() - 1) + "\"]}"),
+                  std::string::npos)
+            << json.out;
+    }
+}
+
+TEST(Warnings, VerboseTakesNoValue) {
+    RunResult r = facet({"info", "--verbose=often", kRepeated});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("verbose"), std::string::npos) << r.err;
 }
 
 TEST(InfoCommand, SeveralFilesGiveAnArrayAndAFailureExits1WithTheOthersPrinted) {
@@ -378,17 +447,25 @@ TEST(RenderVrml, ViewpointByNumberOrDescriptionAndUnknownExits2) {
 
 TEST(RenderVrml, FirstViewpointIsTheCameraUnlessViewIsGiven) {
     Scene scene = read(kLights);
-    RenderRequest request;
-    Camera c = renderCamera(scene, request, 0, 4.0f / 3.0f);
+    ViewSettings view;
+    Camera c = renderCamera(scene, view, 0, 4.0f / 3.0f);
     EXPECT_EQ(c.position, glm::vec3(0, 4.5f, 13));
     EXPECT_FLOAT_EQ(c.viewAngle, glm::degrees(0.6f)); // wider than tall: fov is vertical
-    Camera tall = renderCamera(scene, request, 0, 0.75f);
+    Camera tall = renderCamera(scene, view, 0, 0.75f);
     EXPECT_FLOAT_EQ(tall.viewAngle, glm::degrees(2.0f * std::atan(std::tan(0.3f) / 0.75f)));
-    request.camera.viewAngle = 50.0f;
-    request.viewAngleGiven = true;
-    EXPECT_EQ(renderCamera(scene, request, 0, 1.0f).viewAngle, 50.0f);
-    request.camera.position = glm::vec3(1, 2, 30);
-    EXPECT_EQ(renderCamera(scene, request, 0, 1.0f).position, glm::vec3(1, 2, 30));
+    EXPECT_EQ(startViewpoint(scene, view), 0u);
+    view.camera.viewAngle = 50.0f;
+    EXPECT_EQ(renderCamera(scene, view, 0, 1.0f).viewAngle, 50.0f);
+    view.camera.position = glm::vec3(1, 2, 30);
+    EXPECT_EQ(renderCamera(scene, view, 0, 1.0f).position, glm::vec3(1, 2, 30));
+    view.standardView = ViewName::Top; // --view: no viewpoint, the fitted top view
+    EXPECT_EQ(startViewpoint(scene, view), std::nullopt);
+    view.viewpoint = "top"; // --viewpoint wins over --view, by description or number
+    EXPECT_EQ(startViewpoint(scene, view), 1u);
+    view.viewpoint = "1";
+    EXPECT_EQ(startViewpoint(scene, view), 0u);
+    view.viewpoint = "3"; // not in the file: fitted (runRender reports it before)
+    EXPECT_EQ(startViewpoint(scene, view), std::nullopt);
 }
 
 TEST(RenderVrml, BackgroundComesFromTheFileUnlessGiven) {

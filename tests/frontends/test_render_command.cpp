@@ -1,7 +1,9 @@
-// Tests of frontends/cli/render_command.h: `facet render` in-process (parsing, exit codes, messages,
-// atomic output, goldens of the sample model).
+// Tests of frontends/cli/render_command.h: `facet render` in-process (parsing, exit codes,
+// messages, atomic output, goldens of the sample model).
 #include "formats/io/image_io.h"
+#include "frontends/cli/cli.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/viewer/load_model.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 
@@ -23,7 +25,7 @@ using test::RunResult;
 using test::writeText;
 
 RunResult run(const std::vector<std::string>& args) {
-    return test::runCapturing(runRenderCommandLine, args);
+    return test::runCapturing(runFacetCommandLine, args);
 }
 
 std::string scratch(const std::string& name) {
@@ -47,17 +49,19 @@ TEST(RenderCommand, DefaultsFollowGlAndF3d) {
     EXPECT_EQ(r.output, "x.png");
     EXPECT_EQ(r.width, 1000);
     EXPECT_EQ(r.height, 600);
-    EXPECT_EQ(r.up, UpAxis::PosY);
-    EXPECT_EQ(r.view, ViewName::Front);
-    EXPECT_FALSE(r.camera.position || r.camera.focalPoint || r.camera.viewUp ||
-                 r.camera.clippingRange);
-    EXPECT_EQ(r.camera.viewAngle, 30.0f);
-    EXPECT_EQ(r.draw.background, glm::vec4(0.2f, 0.2f, 0.2f, 1));
-    EXPECT_EQ(r.draw.material.diffuse, glm::vec4(0.8f, 0.8f, 0.8f, 1));
-    EXPECT_FALSE(r.draw.overrideFileMaterials);
-    EXPECT_EQ(r.draw.shading, ShadeModel::Smooth);
-    EXPECT_TRUE(r.draw.twoSidedLighting);
-    EXPECT_EQ(r.draw.cull, CullMode::None);
+    EXPECT_EQ(r.view.up, UpAxis::PosY);
+    EXPECT_FALSE(r.view.standardView); // the file's viewpoint, else front
+    EXPECT_FALSE(r.view.viewpoint);
+    EXPECT_FALSE(r.view.camera.position || r.view.camera.focalPoint || r.view.camera.viewUp ||
+                 r.view.camera.clippingRange);
+    EXPECT_FALSE(r.view.camera.viewAngle); // the viewpoint's, else 30
+    EXPECT_FALSE(r.view.background);       // the file's, else 0.2 grey
+    EXPECT_FALSE(r.verbose);
+    EXPECT_EQ(r.view.material.diffuse, glm::vec4(0.8f, 0.8f, 0.8f, 1));
+    EXPECT_FALSE(r.view.overrideFileMaterials);
+    EXPECT_EQ(r.view.shading, ShadeModel::Smooth);
+    EXPECT_TRUE(r.view.twoSidedLighting);
+    EXPECT_EQ(r.view.cull, CullMode::None);
     EXPECT_EQ(r.stl.creaseAngleDegrees, 60.0f);
     EXPECT_EQ(r.stl.colorMode, StlColorMode::Auto);
     EXPECT_EQ(r.threads, 0);
@@ -65,77 +69,61 @@ TEST(RenderCommand, DefaultsFollowGlAndF3d) {
 }
 
 TEST(RenderCommand, EveryOptionReachesTheRequest) {
-    RenderRequest r = parse({"m.stl",
-                             "--output",
-                             "x.png",
-                             "--resolution",
-                             "320,200",
-                             "--background-color",
-                             "1,0.5,0",
-                             "--camera-position",
-                             "1,2,3",
-                             "--camera-focal-point",
-                             "0,0,0.5",
-                             "--camera-view-up",
-                             "0,0,1",
-                             "--camera-view-angle",
-                             "45",
-                             "--camera-clipping-range",
-                             "0.5,50",
-                             "--up",
-                             "-Z",
-                             "--view",
-                             "iso",
-                             "--material",
-                             "chrome",
-                             "--color",
-                             "0.1,0.2,0.3",
-                             "--shading",
-                             "flat",
-                             "--lighting",
-                             "one-sided",
-                             "--cull",
-                             "back",
-                             "--crease-angle",
-                             "30",
-                             "--stl-color",
-                             "magics",
-                             "--threads",
-                             "3",
-                             "--benchmark",
-                             "2"});
+    RenderRequest r = parse({"m.stl",       "--output",
+                             "x.png",       "--resolution",
+                             "320,200",     "--background-color",
+                             "1,0.5,0",     "--camera-position",
+                             "1,2,3",       "--camera-focal-point",
+                             "0,0,0.5",     "--camera-view-up",
+                             "0,0,1",       "--camera-view-angle",
+                             "45",          "--camera-clipping-range",
+                             "0.5,50",      "--up",
+                             "-Z",          "--view",
+                             "iso",         "--material",
+                             "chrome",      "--color",
+                             "0.1,0.2,0.3", "--shading",
+                             "flat",        "--lighting",
+                             "one-sided",   "--cull",
+                             "back",        "--crease-angle",
+                             "30",          "--stl-color",
+                             "magics",      "--threads",
+                             "3",           "--benchmark",
+                             "2",           "--viewpoint",
+                             "Entry",       "--verbose"});
     EXPECT_EQ(r.width, 320);
     EXPECT_EQ(r.height, 200);
-    EXPECT_EQ(r.draw.background, glm::vec4(1, 0.5f, 0, 1));
-    EXPECT_EQ(r.camera.position, glm::vec3(1, 2, 3));
-    EXPECT_EQ(r.camera.focalPoint, glm::vec3(0, 0, 0.5f));
-    EXPECT_EQ(r.camera.viewUp, glm::vec3(0, 0, 1));
-    EXPECT_EQ(r.camera.viewAngle, 45.0f);
-    EXPECT_EQ(r.camera.clippingRange, glm::vec2(0.5f, 50));
-    EXPECT_EQ(r.up, UpAxis::NegZ);
-    EXPECT_EQ(r.view, ViewName::Iso);
+    EXPECT_EQ(r.view.background, glm::vec3(1, 0.5f, 0));
+    EXPECT_EQ(r.view.camera.position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(r.view.camera.focalPoint, glm::vec3(0, 0, 0.5f));
+    EXPECT_EQ(r.view.camera.viewUp, glm::vec3(0, 0, 1));
+    EXPECT_EQ(r.view.camera.viewAngle, 45.0f);
+    EXPECT_EQ(r.view.camera.clippingRange, glm::vec2(0.5f, 50));
+    EXPECT_EQ(r.view.up, UpAxis::NegZ);
+    EXPECT_EQ(r.view.standardView, ViewName::Iso);
     // chrome with --color: the colour replaces ambient and diffuse, the rest stays chrome.
-    EXPECT_EQ(r.draw.material.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 1));
-    EXPECT_EQ(r.draw.material.diffuse, glm::vec4(0.1f, 0.2f, 0.3f, 1));
-    EXPECT_EQ(r.draw.material.specular, glm::vec4(0.774597f, 0.774597f, 0.774597f, 1));
-    EXPECT_EQ(r.draw.material.shininess, 0.6f * 128);
-    EXPECT_TRUE(r.draw.overrideFileMaterials);
-    EXPECT_EQ(r.draw.shading, ShadeModel::Flat);
-    EXPECT_FALSE(r.draw.twoSidedLighting);
-    EXPECT_EQ(r.draw.cull, CullMode::Back);
+    EXPECT_EQ(r.view.material.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+    EXPECT_EQ(r.view.material.diffuse, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+    EXPECT_EQ(r.view.material.specular, glm::vec4(0.774597f, 0.774597f, 0.774597f, 1));
+    EXPECT_EQ(r.view.material.shininess, 0.6f * 128);
+    EXPECT_TRUE(r.view.overrideFileMaterials);
+    EXPECT_EQ(r.view.shading, ShadeModel::Flat);
+    EXPECT_FALSE(r.view.twoSidedLighting);
+    EXPECT_EQ(r.view.cull, CullMode::Back);
     EXPECT_EQ(r.stl.creaseAngleDegrees, 30.0f);
     EXPECT_EQ(r.stl.colorMode, StlColorMode::Magics);
     EXPECT_EQ(r.threads, 3);
     EXPECT_EQ(r.benchmark, 2);
-    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--cull", "front"}).draw.cull, CullMode::Front);
+    EXPECT_EQ(r.view.viewpoint, "Entry");
+    EXPECT_TRUE(r.verbose);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--cull", "front"}).view.cull, CullMode::Front);
     EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--stl-color", "viscam"}).stl.colorMode,
               StlColorMode::VisCam);
     EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--stl-color", "off"}).stl.colorMode,
               StlColorMode::Off);
-    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up", "+Z"}).up, UpAxis::PosZ);
-    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up=-X"}).up, UpAxis::NegX);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up", "+Z"}).view.up, UpAxis::PosZ);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "--up=-X"}).view.up, UpAxis::NegX);
     EXPECT_TRUE(
-        parse({"m.stl", "-o", "x.png", "--material", "default"}).draw.overrideFileMaterials);
+        parse({"m.stl", "-o", "x.png", "--material", "default"}).view.overrideFileMaterials);
     // --benchmark alone needs no output file.
     EXPECT_EQ(parse({"m.stl", "--benchmark", "1"}).output, "");
 }

@@ -2,7 +2,7 @@
 // something (not only background), and fills the frame without leaving it. VRML files of the
 // corpus: goldens with the file's own materials, lights, background and first viewpoint.
 #include "formats/io/image_io.h"
-#include "frontends/cli/render_command.h"
+#include "frontends/cli/cli.h"
 #include "tests/support/image_compare.h"
 
 #include <cctype>
@@ -41,9 +41,9 @@ TEST_P(CorpusRender, RendersFramedAndVisible) {
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
     std::ostringstream o, e;
     // Background pure black so that no lit pixel can equal it by chance.
-    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "160,120",
-                                     "--view", "iso", "--background-color", "0,0,0"},
-                                    o, e);
+    int code = runFacetCommandLine({"render", model, "-o", out, "--resolution", "160,120", "--view",
+                                    "iso", "--background-color", "0,0,0"},
+                                   o, e);
     ASSERT_EQ(code, 0) << e.str();
     Image image = readImage(out);
     Coverage c = coverage(image, {0, 0, 0});
@@ -71,7 +71,7 @@ TEST(CorpusRender, EmptyStlRendersBackgroundWithAWarning) {
     std::string model = std::string(FACET_CORPUS_DIR) + "/trimesh_empty_blender_binary.stl";
     std::string out = test::testOutputPath("frontends_corpus_empty.png");
     std::ostringstream o, e;
-    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "32,24"}, o, e);
+    int code = runFacetCommandLine({"render", model, "-o", out, "--resolution", "32,24"}, o, e);
     ASSERT_EQ(code, 0) << e.str();
     EXPECT_NE(e.str().find("no triangles"), std::string::npos) << e.str();
     Image image = readImage(out);
@@ -94,7 +94,7 @@ TEST_P(CorpusVrmlGolden, MatchesGolden) {
     std::string out = test::testOutputPath(name + ".png");
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
     std::ostringstream o, e;
-    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "160,120"}, o, e);
+    int code = runFacetCommandLine({"render", model, "-o", out, "--resolution", "160,120"}, o, e);
     ASSERT_EQ(code, 0) << e.str();
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
@@ -130,7 +130,7 @@ TEST_P(CorpusStlGolden, MatchesGolden) {
     std::string name = goldenName(c.file);
     std::string out = test::testOutputPath(name + ".png");
     std::ostringstream o, e;
-    int code = runRenderCommandLine(
+    int code = runFacetCommandLine(
         {"render", model, "-o", out, "--resolution", "160,120", "--view", "iso", "--up", c.up}, o,
         e);
     ASSERT_EQ(code, 0) << e.str();

@@ -62,7 +62,8 @@ Framebuffer render(const Scene& scene, const DrawSettings& settings) {
     Renderer renderer(1);
     Framebuffer fb;
     fb.resize(40, 20);
-    renderScene(renderer, fb, scene, testCamera(), settings);
+    DrawScratch scratch;
+    renderScene(renderer, fb, scene, testCamera(), settings, scratch);
     return fb;
 }
 
@@ -387,7 +388,8 @@ TEST(SceneDraw, ViewsChooseTheDrawnShapesAndTheirTransforms) {
     Renderer renderer(1);
     PipelineState base = viewerPipelineState(testCamera(), 40, 20, DrawSettings{});
     renderer.clear(fb, kClearColor | kClearDepth, glm::vec4(0, 0, 0, 1), 1.0f);
-    drawScene(renderer, fb, s, base, DrawSettings{});
+    DrawScratch scratch;
+    drawScene(renderer, fb, s, base, DrawSettings{}, scratch);
     renderer.finish();
     EXPECT_NE(pixel(fb, 13, 10), glm::u8vec4(0, 0, 0, 255));
     EXPECT_EQ(pixel(fb, 26, 10), glm::u8vec4(0, 0, 0, 255));
@@ -403,7 +405,9 @@ TEST(SceneDraw, BadShapeMeshIndexThrows) {
     Renderer renderer(1);
     Framebuffer fb;
     fb.resize(8, 8);
-    EXPECT_THROW(renderScene(renderer, fb, s, testCamera(), DrawSettings{}), std::out_of_range);
+    DrawScratch scratch;
+    EXPECT_THROW(renderScene(renderer, fb, s, testCamera(), DrawSettings{}, scratch),
+                 std::out_of_range);
 }
 
 } // namespace
