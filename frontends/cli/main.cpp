@@ -1,7 +1,8 @@
-// frontends/cli/main.cpp: the `facet` executable. One CLI11 subcommand per job (render, info,
-// convert); each registers its options with addXCommand(), is validated with makeXRequest()
-// and runs with runX(), which returns the exit code (0 ok, 1 bad input, 2 bad command line).
-// frontends/cli/cli.h puts them together.
+// frontends/cli/main.cpp: the `facet` executable, nothing but frontends/cli/cli.h's
+// runFacetCommandLine() on the process's arguments and streams (tests call the same function
+// in-process). One CLI11 subcommand per job: render (frontends/cli/render_command.h), info
+// (info_command.h), convert (convert_command.h); the exit code is theirs (0 ok, 1 bad input,
+// 2 bad command line).
 #include "frontends/cli/cli.h"
 
 #include <iostream>

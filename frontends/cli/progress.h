@@ -2,8 +2,14 @@
 // big model, --benchmark frames), shown only when stderr is a terminal (isatty(2)), so logs
 // and pipes stay clean.
 //
-// Contract: show() replaces the line (at most ~10 updates a second unless `force`), clear()
-// erases it; the destructor clears. Not thread-safe: use it from the thread doing the work.
+// Contract
+// - show() replaces the line with `text` (carriage return, text, erase to the end of the line);
+//   at most ~10 updates a second unless `force`, so a tight loop costs nothing measurable.
+// - clear() erases it; the destructor clears, so an early return or an exception leaves no
+//   half line before the error message. Every message a command prints on stderr is printed
+//   after clear().
+// - Disabled (not a terminal, or enabled = false for tests), show() and clear() print nothing.
+// - Not thread-safe: use it from the thread doing the work.
 #pragma once
 
 #include <chrono>

@@ -22,12 +22,8 @@
 //       right  R, up U       left   -R, up U
 //       top    U, up -F      bottom -U, up F   (top: the front edge at the bottom of the screen)
 //       iso    normalize(R + U + F), up U      (front-right-top corner towards the viewer)
-// - fitCamera(): the focal point is the bounding-box centre, the eye on the view direction at the
-//   nearest distance where all 8 box corners, seen in perspective from the eye, lie inside both
-//   the vertical and the horizontal field of view with a 4 % margin (the picture is filled as
-//   the view shows the box, not as a rotating viewer would need: fitSphereCamera() gives that
-//   distance, where the bounding sphere fits whatever the orientation). Near/far enclose the
-//   box (fitClippingRange) either way, so nothing is cut by them.
+// - Fitting (fitCamera, below) frames the bounding BOX as the view shows it, with a 4 % margin;
+//   near/far always enclose the box, so nothing of the model is cut by them.
 // - Free functions, no state: thread-safe.
 #pragma once
 
@@ -79,7 +75,12 @@ struct BoundingSphere {
 // (or a small multiple of the coordinates' magnitude), so that a camera can still be placed.
 BoundingSphere boundingSphere(const Bounds& bounds);
 
-// aspect = width / height.
+// fitCamera(): the focal point is the bounding-box centre, the eye on the view direction at the
+// nearest distance where all 8 box corners, seen in perspective from the eye, lie inside both
+// the vertical and the horizontal field of view with a 4 % margin (the picture is filled as
+// the view shows the box, not as a rotating viewer would need: fitSphereCamera() gives that
+// distance, where the bounding sphere fits whatever the orientation). Near/far enclose the
+// box (fitClippingRange) either way. aspect = width / height.
 Camera fitCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
                  float aspect);
 Camera fitSphereCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
@@ -91,7 +92,8 @@ Camera fitSphereCamera(const Bounds& bounds, ViewName view, UpAxis up, float vie
 // of it is clipped; that is unavoidable).
 void fitClippingRange(Camera& camera, const Bounds& bounds);
 
-// What the user gave on the command line; unset fields come from the fitted camera.
+// What the user chose (ViewSettings::camera, frontends/viewer/view_settings.h); unset fields
+// come from the fitted or viewpoint camera.
 struct CameraOverrides {
     std::optional<glm::vec3> position;
     std::optional<glm::vec3> focalPoint;
@@ -122,7 +124,8 @@ Camera viewpointCamera(const SceneViewpoint& viewpoint, bool fovIsVertical, cons
 // it: position and focal point together replace both; a focal point alone moves the eye with
 // it; a position alone looks at the box centre (at the centre: along start's direction);
 // view-up replaced as in resolveCamera() when parallel to the view direction; viewAngle when
-// given; near/far from clippingRange or fitted to the sphere from the final camera.
+// given; near/far from clippingRange or fitted to the box from the final camera
+// (fitClippingRange).
 Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOverrides& o);
 
 glm::mat4 viewMatrix(const Camera& camera);                     // gluLookAt

@@ -2,58 +2,24 @@
 // viewer drew it with OpenGL 1.x.
 //
 // Contract
-// - viewerPipelineState() is the GL state of the viewer: depth test (GL_LESS), lighting with
-//   GL_NORMALIZE (CAD models come in any unit and scale), light 0 enabled as GL leaves it -
-//   a white headlight at eye-space (0, 0, 1, 0) (2.14.1, table 2.10) - scene ambient 0.2,
-//   two-sided lighting unless asked otherwise, the chosen shade model and face culling.
-// - drawScene() issues one drawTriangles per Shape with modelview = view * shape.transform.
-//   Material: DrawSettings::material when overrideFileMaterials is set or the shape has none,
-//   else the file's; front and back the same. A file material with lit == false (VRML
-//   Appearance without Material) draws with lighting off in its diffuse colour. A mesh with
-//   per-vertex colours draws with GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE), so the colours replace
-//   the material's ambient and diffuse (use --stl-color off to ignore STL facet colours).
-// - Scene lights (VRML files): applySceneLights() turns the file's lights into GL lights, in
-//   eye space through the view matrix (the reader already put them in world coordinates, i.e.
-//   in the coordinate system of the node that defines them). VRML97 4.14.4 / 6.29:
-//   * The headlight (GL light 0 as above: white, intensity 1, ambient 0, along the view) is on
-//     unless the file's first NavigationInfo says headlight FALSE.
-//   * The file's lights that are on take the next GL lights (light 1.., or 0.. without a
-//     headlight); more than fit are dropped (counted in SceneLighting::dropped).
-//     ambient = colour * ambientIntensity, diffuse = specular = colour * intensity.
-//     DirectionalLight: position (-direction, 0). PointLight/SpotLight: position (location, 1),
-//     attenuation constant/linear/quadratic as GL's (VRML's max(..., 1) and radius are not
-//     modelled). SpotLight: cutoff = cutOffAngle in degrees, exponent = ln 0.5 / ln cos(
-//     beamWidth) when beamWidth < cutOffAngle (half intensity at the beam edge), else 0.
-//     Scoping: a global light (PointLight, SpotLight) lights every shape; a scoped one
-//     (SceneLight::global false: VRML97 DirectionalLight, 6.16, its group only; VRML 1.0 lights,
-//     what follows them in their separator) only the shapes listing it in
-//     Shape::scopedLights. Per shape the GL lights are the headlight, then the lights that
-//     apply to it in file order; past kMaxLights the later ones are dropped for that shape
-//     (deterministic; lightingSummary() says for how many shapes, so the CLI can warn).
-//   * VRML has no global ambient: for VRML scenes the light-model ambient is 0, so light comes
-//     only from the lights (and emissiveColor). A file with no lights and headlight FALSE shows
-//     lit shapes in their emissive colour only (black by default), as VRML97 says;
-//     SceneLighting::dark reports it so the CLI can say so. STL scenes keep GL's 0.2 ambient.
-// - Scene::lines (VRML IndexedLineSet / PointSet) are drawn after the shapes, in file order, with
-//   drawLines / drawPoints (width and size 1, depth test as the shapes), unlit (VRML97 6.24,
-//   6.36, 4.14.2): in their per-vertex colours, else the material's emissiveColor (VRML 1.0:
-//   the diffuse colour where the emissive one is black; no Material: white). With
-//   overrideFileMaterials, or without a file material, they take DrawSettings::material's diffuse
-//   colour.
-// - Textured shapes (Shape::texture, with DrawSettings::textures set) draw their texture
-//   coordinates through the shape's texture matrix with the VRML lighting rules of
-//   frontends/viewer/scene_textures.h.
-// - View-dependent nodes (Billboard, LOD: formats/scene_view.h): drawScene() draws the shapes
-//   `views` (resolveView() for the camera) says are drawn, each with modelview = view *
-//   views[i].transform; with no views, those drawnWithoutViewer() and Shape::transform.
-// - renderScene() = clear + applySceneLights + applySceneFog + resolveView(sceneViewer(camera))
-//   (only when the scene has view nodes) + drawScene + finish. frontends/viewer/frame.h builds
-//   the camera and the DrawSettings from a front end's view settings.
-// - Memory: drawScene() keeps what it reuses between frames (PointSet indices) in a DrawScratch
-//   the caller owns, so a steady loop does not allocate; a scene with view nodes allocates its
-//   ShapeView list per frame.
-// - Not thread-safe (a Renderer and a DrawScratch are used from one thread); the Scene is only
-//   read.
+// - viewerPipelineState() is the viewer's GL state: depth test GL_LESS, lighting with
+//   GL_NORMALIZE (CAD models come in any unit), light 0 a white headlight at eye-space
+//   (0, 0, 1, 0) (2.14.1, table 2.10), scene ambient 0.2, the chosen shading, sides and culling.
+// - drawScene() issues one drawTriangles per drawn Shape, modelview = view * its transform, in
+//   DrawSettings::material when overrideFileMaterials is set or the shape has none, else the
+//   file's (lit == false: lighting off, its diffuse colour); per-vertex colours through
+//   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE). Then Scene::lines, unlit (linesPipelineState).
+// - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
+//   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); VRML scenes have no global
+//   ambient, STL scenes keep GL's 0.2. Textures: the VRML rules of scene_textures.h.
+// - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
+//   camera) says which shapes are drawn and with which transform; without views, those
+//   drawnWithoutViewer() with Shape::transform.
+// - renderScene() = clear + lights + fog + views (only for scenes with view nodes) + drawScene
+//   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end.
+// - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
+//   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
+// - Not thread-safe (one Renderer and DrawScratch per thread); the Scene is only read.
 #pragma once
 
 #include "formats/scene.h"
@@ -100,6 +66,29 @@ struct SceneLighting {
 // One VRML light as a GL light; `view` is the world -> eye matrix (the light's modelview).
 Light toGlLight(const SceneLight& light, const glm::mat4& view);
 
+// applySceneLights() turns the file's lights into GL lights, in eye space through the view
+// matrix (the reader already put them in world coordinates, i.e. in the coordinate system of
+// the node that defines them). VRML97 4.14.4 / 6.29:
+// * The headlight (GL light 0 as above: white, intensity 1, ambient 0, along the view) is on
+//   unless the file's first NavigationInfo says headlight FALSE.
+// * The file's lights that are on take the next GL lights (light 1.., or 0.. without a
+//   headlight); more than fit are dropped (counted in SceneLighting::dropped).
+//   ambient = colour * ambientIntensity, diffuse = specular = colour * intensity.
+//   DirectionalLight: position (-direction, 0). PointLight/SpotLight: position (location, 1),
+//   attenuation constant/linear/quadratic as GL's (VRML's max(..., 1) and radius are not
+//   modelled). SpotLight: cutoff = cutOffAngle in degrees, exponent = ln 0.5 / ln cos(
+//   beamWidth) when beamWidth < cutOffAngle (half intensity at the beam edge), else 0.
+//   Scoping: a global light (PointLight, SpotLight) lights every shape; a scoped one
+//   (SceneLight::global false: VRML97 DirectionalLight, 6.16, its group only; VRML 1.0 lights,
+//   what follows them in their separator) only the shapes listing it in
+//   Shape::scopedLights. Per shape the GL lights are the headlight, then the lights that
+//   apply to it in file order; past kMaxLights the later ones are dropped for that shape
+//   (deterministic; lightingSummary() says for how many shapes, so the CLI can warn).
+// * VRML has no global ambient: for VRML scenes the light-model ambient is 0, so light comes
+//   only from the lights (and emissiveColor). A file with no lights and headlight FALSE shows
+//   lit shapes in their emissive colour only (black by default), as VRML97 says;
+//   SceneLighting::dark reports it so the CLI can say so. STL scenes keep GL's 0.2 ambient.
+//
 // Sets state.lights (all kMaxLights of them) and state.lightModel.ambient from the scene (see
 // above): the headlight and the global lights, plus `shape`'s scoped lights when given;
 // state.modelview is not read, `view` is.
@@ -134,15 +123,22 @@ PipelineState viewerPipelineState(const Camera& camera, int width, int height,
 PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, const Shape& shape,
                                  const DrawSettings& settings);
 
-// The state of one SceneLines draw (see above): lighting off, modelview = base.modelview *
+// Scene::lines (VRML IndexedLineSet / PointSet) are drawn after the shapes, in file order, with
+// drawLines / drawPoints (width and size 1, depth test as the shapes), unlit (VRML97 6.24,
+// 6.36, 4.14.2): in their per-vertex colours, else the material's emissiveColor (VRML 1.0:
+// the diffuse colour where the emissive one is black; no Material: white). With
+// overrideFileMaterials, or without a file material, they take DrawSettings::material's diffuse
+// colour.
+//
+// The state of one SceneLines draw: lighting off, modelview = base.modelview *
 // lines.transform, currentColor from the material.
 PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
                                  const SceneLines& lines, const DrawSettings& settings);
 
-// `base` supplies everything but modelview (base.modelview is the view matrix), material and
-// colour material, which are set per shape.
 // The state and arrays drawScene() draws shape `i` (of scene.shapes) with, its indices being the
 // mesh's; false when drawScene() draws nothing for it (not drawn for these views, no triangles).
+// `base` supplies everything but modelview (base.modelview is the view matrix), material and
+// colour material, which are set per shape.
 bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
                const DrawSettings& settings, std::span<const ShapeView> views, PipelineState& state,
                VertexArrays& arrays);
