@@ -1,16 +1,9 @@
 // frontends/cli/info_command.h: `facet info MODEL...`, what a model file holds, as text or JSON.
 //
 // Contract
-// - Per file, in the order given: the detected format (Scene::format: stl-ascii, stl-binary,
-//   vrml1, vrml2) with the VRML header line and whether it was gzip-compressed; shapes (drawn
-//   instances) and meshes; triangles drawn (per shape instance) and unique (in memory, per
-//   mesh); line segments and points (IndexedLineSet / PointSet, per instance); vertices welded
-//   (distinct positions per mesh, summed over meshes) and display vertices (Mesh::positions,
-//   split where normals, colours or texture coordinates differ); the world bounding box of the
-//   shapes; materials, textures (texture nodes drawn, and each image decoded: size, components,
-//   source), lights, viewpoints (with their descriptions); the bytes not needed for display
-//   (formats/model_usage.h defines them exactly: "measured" is the file, or its inflated text for
-//   gzip); the reader's warnings, counted and listed.
+// - Per file, in the order given: its format, counts (shapes, meshes, triangles, lines,
+//   vertices), bounds, materials, textures, lights, viewpoints, the bytes not needed for
+//   display, and the reader's warnings (ModelInfo below says what each count counts).
 // - Warnings: the text lists each distinct one once with its count and first place
 //   (frontends/viewer/warning_summary.h), every one with --verbose. JSON always has them all
 //   ("warnings", "warningCount": for programs, --verbose or not) and the grouped lines the
@@ -40,6 +33,16 @@ struct InfoCommandLine {
     bool verbose = false;
 };
 
+// What `facet info` reports for one file: the detected format (Scene::format: stl-ascii,
+// stl-binary, vrml1, vrml2) with the VRML header line and whether it was gzip-compressed; shapes
+// (drawn instances) and meshes; triangles drawn (per shape instance) and unique (in memory, per
+// mesh); line segments and points (IndexedLineSet / PointSet, per instance); vertices welded
+// (distinct positions per mesh, summed over meshes) and display vertices (Mesh::positions,
+// split where normals, colours or texture coordinates differ); the world bounding box of the
+// shapes; materials, textures (texture nodes drawn, and each image decoded: size, components,
+// source), lights, viewpoints (with their descriptions); the bytes not needed for display
+// (formats/model_usage.h defines them exactly: "measured" is the file, or its inflated text for
+// gzip); the reader's warnings, counted and listed.
 struct ModelInfo {
     std::string file;
     std::string format; // Scene::format
