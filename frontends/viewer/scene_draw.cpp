@@ -1,5 +1,7 @@
 #include "frontends/viewer/scene_draw.h"
 
+#include "formats/scene_lighting.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -75,7 +77,7 @@ SceneLighting applySceneLights(PipelineState& state, const Scene& scene, const g
         ++result.fileLights;
     }
     for (int i = next; i < kMaxLights; ++i) state.lights[std::size_t(i)].enabled = false;
-    if (scene.format == "vrml2") state.lightModel.ambient = glm::vec4(0, 0, 0, 1);
+    state.lightModel.ambient = glm::vec4(glm::vec3(sceneGlobalAmbient(scene)), 1.0f);
     result.dark = !result.headlight && result.fileLights == 0;
     return result;
 }
@@ -142,13 +144,8 @@ PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
     state.currentColor = settings.material.diffuse; // the viewer's colour when the file has none
     if (!settings.overrideFileMaterials && lines.material &&
         *lines.material < scene.materials.size()) {
-        const SceneMaterial& m = scene.materials[*lines.material];
-        // VRML97 6.24 / 6.36, 4.14.2: emissiveColor; an Appearance without Material: white.
-        // VRML 1.0 says less: its files colour lines by emissiveColor (as VRML97), and where
-        // that is black, by the diffuse colour (Inventor's BASE_COLOR for lines without normals).
-        const bool vrml1Diffuse =
-            scene.format == "vrml1" && glm::vec3(m.emission) == glm::vec3(0.0f);
-        state.currentColor = !m.lit || vrml1Diffuse ? m.diffuse : m.emission;
+        // formats/scene_lighting.h: VRML97's emissiveColor, VRML 1.0's diffuse where that is black.
+        state.currentColor = unlitLineColor(scene, scene.materials[*lines.material]);
     }
     return state;
 }

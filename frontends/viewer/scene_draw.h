@@ -30,14 +30,16 @@
 //     Shape::scopedLights. Per shape the GL lights are the headlight, then the lights that
 //     apply to it in file order; past kMaxLights the later ones are dropped for that shape
 //     (deterministic; lightingSummary() says for how many shapes, so the CLI can warn).
-//   * VRML has no global ambient: for VRML scenes the light-model ambient is 0, so light comes
-//     only from the lights (and emissiveColor). A file with no lights and headlight FALSE shows
-//     lit shapes in their emissive colour only (black by default), as VRML97 says;
-//     SceneLighting::dark reports it so the CLI can say so. STL scenes keep GL's 0.2 ambient.
+//   * The light-model ambient is formats/scene_lighting.h's sceneGlobalAmbient(): VRML97 has
+//     none (0), so light comes only from the lights (and emissiveColor). A VRML97 file with no
+//     lights and headlight FALSE shows lit shapes in their emissive colour only (black by
+//     default), as VRML97 says; SceneLighting::dark reports it so the CLI can say so. STL and
+//     VRML 1.0 scenes keep GL's 0.2 ambient.
 // - Scene::lines (VRML IndexedLineSet / PointSet) are drawn after the shapes, in file order, with
 //   drawLines / drawPoints (width and size 1, depth test as the shapes), unlit (VRML97 6.24,
-//   6.36, 4.14.2): in their per-vertex colours, else the material's emissiveColor (VRML 1.0:
-//   the diffuse colour where the emissive one is black; no Material: white). With
+//   6.36, 4.14.2): in their per-vertex colours, else formats/scene_lighting.h's
+//   unlitLineColor() (emissiveColor; VRML 1.0: the diffuse colour where the emissive one is
+//   black; no Material: white). With
 //   overrideFileMaterials, or without a file material, they take DrawSettings::material's diffuse
 //   colour.
 // - Textured shapes (Shape::texture, with DrawSettings::textures set) draw their texture
@@ -70,8 +72,8 @@ struct DrawSettings {
     bool twoSidedLighting = true;
     CullMode cull = CullMode::None;
     glm::vec4 background{0.2f, 0.2f, 0.2f, 1.0f};
-    // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw untextured.
-    // Must outlive the frames drawn with it.
+    // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
+    // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
 };
 
