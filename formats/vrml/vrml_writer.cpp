@@ -1,6 +1,7 @@
 #include "formats/vrml/vrml_writer.h"
 
 #include "formats/io/atomic_file.h"
+#include "formats/scene_lighting.h"
 #include "formats/scene_view.h"
 #include "formats/vrml/vrml_texture_transform.h"
 
@@ -213,38 +214,101 @@ std::string nodeName(const char* prefix, std::size_t index) {
     return name;
 }
 
+// How a shape uses its material, which decides the emissiveColor that makes the VRML97 file
+// look as the source (the other fields are the same for every use).
+enum class MaterialUse {
+    Surface, // lit, the material's own ambient and diffuse colours
+    Colored, // lit with per-vertex colours: GL_COLOR_MATERIAL replaces ambient and diffuse
+    Lines,   // unlit lines and points: drawn in their emissiveColor (VRML97 6.24, 6.36)
+};
+
+// A material in VRML97 terms (6.27): ambientIntensity and the emissiveColor that carries what
+// ambientIntensity cannot.
+struct Vrml97Material {
+    float ambientIntensity = 0;
+    glm::vec3 emissive{0};
+};
+
+// The source lights a lit surface with sceneGlobalAmbient() g (formats/scene_lighting.h)
+// times the material's ambient colour a; the VRML97 file has no global ambient, and gets an
+// ambient-only DirectionalLight of g instead (encodeVrml2), which gives g * ambientIntensity *
+// diffuse (6.27: the ambient colour is ambientIntensity * diffuseColor). ambientIntensity is
+// the largest that leaves no channel above a, so the rest, g * (a - ambientIntensity *
+// diffuse), is >= 0 and goes into the (constant) emissive colour: GL sums e + g * a (2.14.1),
+// the same sum. With per-vertex colours both sides take the colour as ambient: no rest.
+// Lines are unlit: their emissiveColor is the colour the source draws them in.
+Vrml97Material vrml97Material(const Scene& scene, const SceneMaterial& m, MaterialUse use) {
+    const glm::vec3 d(m.diffuse), a(m.ambient);
+    const float g = sceneGlobalAmbient(scene);
+    Vrml97Material out;
+    out.emissive = glm::vec3(m.emission);
+    if (m.ambientIntensity) { // the file's own (VRML97): the texture rules use it (4.14.5)
+        out.ambientIntensity = std::clamp(*m.ambientIntensity, 0.0f, 1.0f);
+    } else if (g > 0) {
+        float ratio = 1.0f;
+        for (int k = 0; k < 3; ++k)
+            if (d[k] > 0) ratio = std::min(ratio, a[k] / d[k]);
+        out.ambientIntensity = std::clamp(ratio, 0.0f, 1.0f);
+    } else {
+        float maxDiffuse = std::max({d.r, d.g, d.b});
+        int k = d.r == maxDiffuse ? 0 : d.g == maxDiffuse ? 1 : 2;
+        out.ambientIntensity = maxDiffuse > 0 ? std::clamp(a[k] / maxDiffuse, 0.0f, 1.0f) : 0.0f;
+    }
+    if (use == MaterialUse::Lines) {
+        out.emissive = glm::vec3(unlitLineColor(scene, m));
+    } else if (use == MaterialUse::Surface && g > 0) {
+        const glm::vec3 rest = glm::max(a - out.ambientIntensity * d, glm::vec3(0.0f));
+        out.emissive = glm::min(out.emissive + g * rest, glm::vec3(1.0f));
+    }
+    return out;
+}
+
 struct AppearanceState {
     const VrmlWriteOptions* options = nullptr;
-    std::vector<bool> materialsWritten; // DEF Mat<index> written
-    std::vector<bool> texturesWritten;  // DEF T<index> written
-    // (material or -1, texture or -1, TextureTransform fields) -> the DEF'd Appearance's name.
-    std::map<std::tuple<long long, long long, std::string>, std::string> appearances;
+    // (material, emissive colour) -> the DEF'd Material's name: Mat<index>, or Mat<index>_<n>
+    // for a further use with another emissive colour.
+    std::map<std::pair<std::uint32_t, std::array<float, 3>>, std::string> materials;
+    std::vector<std::size_t> materialVariants; // per material: names made so far
+    std::vector<bool> texturesWritten;         // DEF T<index> written
+    // (material or -1, material name, texture or -1, TextureTransform fields) -> the DEF'd
+    // Appearance's name.
+    std::map<std::tuple<long long, std::string, long long, std::string>, std::string> appearances;
     std::size_t texturedAppearances = 0;
 };
 
-void writeMaterialNode(Writer& w, const Scene& scene, std::uint32_t i, AppearanceState& state) {
-    const std::string name = nodeName("Mat", i);
-    if (state.materialsWritten[i]) {
+// The Material's name for this use, made (but not written) when new; `fresh` says so.
+std::string materialName(const Scene& scene, std::uint32_t i, MaterialUse use,
+                         AppearanceState& state, bool& fresh) {
+    const glm::vec3 e = vrml97Material(scene, scene.materials[i], use).emissive;
+    const auto key = std::make_pair(i, std::array<float, 3>{e.x, e.y, e.z});
+    fresh = false;
+    if (auto it = state.materials.find(key); it != state.materials.end()) return it->second;
+    fresh = true;
+    std::string name = nodeName("Mat", i);
+    if (const std::size_t n = state.materialVariants[i]++; n > 0) {
+        name += '_';
+        name += std::to_string(n);
+    }
+    state.materials.emplace(key, name);
+    return name;
+}
+
+void writeMaterialNode(Writer& w, const Scene& scene, std::uint32_t i, MaterialUse use,
+                       const std::string& name, bool fresh) {
+    if (!fresh) {
         w.text("    material USE " + name + "\n");
         return;
     }
-    state.materialsWritten[i] = true;
     const SceneMaterial& m = scene.materials[i];
-    glm::vec3 d(m.diffuse);
-    float maxDiffuse = std::max({d.r, d.g, d.b});
-    int k = d.r == maxDiffuse ? 0 : d.g == maxDiffuse ? 1 : 2;
-    // The file's own ambientIntensity when it had one: the texture rules use it (4.14.5).
-    float ambientIntensity = m.ambientIntensity ? std::clamp(*m.ambientIntensity, 0.0f, 1.0f)
-                             : maxDiffuse > 0   ? std::clamp(m.ambient[k] / maxDiffuse, 0.0f, 1.0f)
-                                                : 0.0f;
+    const Vrml97Material v = vrml97Material(scene, m, use);
     w.text("    material DEF " + name + " Material {\n      diffuseColor ");
-    w.color(d);
+    w.color(glm::vec3(m.diffuse));
     w.text("\n      ambientIntensity ");
-    w.num(ambientIntensity, "%.6g");
+    w.num(v.ambientIntensity, "%.6g");
     w.text("\n      specularColor ");
     w.color(glm::vec3(m.specular));
     w.text("\n      emissiveColor ");
-    w.color(glm::vec3(m.emission));
+    w.color(v.emissive);
     w.text("\n      shininess ");
     w.num(std::clamp(m.shininess / 128.0f, 0.0f, 1.0f), "%.6g");
     w.text("\n      transparency ");
@@ -282,9 +346,13 @@ constexpr const char* kDefaultMaterial =
     "material Material { diffuseColor 0.8 0.8 0.8 ambientIntensity 0.25 specularColor 0 0 0 "
     "shininess 0 }";
 
+MaterialUse surfaceUse(const Mesh& mesh) {
+    return mesh.colors.empty() ? MaterialUse::Surface : MaterialUse::Colored;
+}
+
 // `texture`: the shape's drawn texture; `transformNode`: its TextureTransform fields (empty:
 // none written).
-void writeAppearance(Writer& w, const Scene& scene, const Shape& shape,
+void writeAppearance(Writer& w, const Scene& scene, const Shape& shape, MaterialUse use,
                      std::optional<std::uint32_t> texture, const std::string& transformNode,
                      AppearanceState& state) {
     std::optional<std::uint32_t> material;
@@ -293,18 +361,27 @@ void writeAppearance(Writer& w, const Scene& scene, const Shape& shape,
         w.text(std::string("  appearance Appearance { ") + kDefaultMaterial + " }\n");
         return;
     }
-    auto key = std::make_tuple(material ? (long long)*material : -1LL,
+    const bool lit = !material || scene.materials[*material].lit;
+    bool freshMaterial = false;
+    const std::string materialDef =
+        material && lit ? materialName(scene, *material, use, state, freshMaterial) : "";
+    auto key = std::make_tuple(material ? (long long)*material : -1LL, materialDef,
                                texture ? (long long)*texture : -1LL,
                                texture ? transformNode : std::string());
     if (auto it = state.appearances.find(key); it != state.appearances.end()) {
         w.text("  appearance USE " + it->second + "\n");
         return;
     }
-    const std::string name =
-        texture ? nodeName("AT", state.texturedAppearances++) : nodeName("A", *material);
+    std::string name;
+    if (texture) {
+        name = nodeName("AT", state.texturedAppearances++);
+    } else {
+        name = nodeName("A", *material);
+        if (materialDef.size() > nodeName("Mat", *material).size()) // Mat<i>_<n>: A<i>_<n>
+            name += materialDef.substr(nodeName("Mat", *material).size());
+    }
     state.appearances.emplace(key, name);
     w.text("  appearance DEF " + name + " Appearance {");
-    const bool lit = !material || scene.materials[*material].lit;
     if (!lit && !texture) {
         w.text(" }\n"); // VRML97 4.14.2: no Material, no lighting
         return;
@@ -313,7 +390,7 @@ void writeAppearance(Writer& w, const Scene& scene, const Shape& shape,
     if (!material)
         w.text(std::string("    ") + kDefaultMaterial + "\n");
     else if (lit)
-        writeMaterialNode(w, scene, *material, state);
+        writeMaterialNode(w, scene, *material, use, materialDef, freshMaterial);
     if (texture) {
         writeTextureNode(w, scene, *texture, state);
         if (!transformNode.empty())
@@ -488,6 +565,15 @@ std::string encodeVrml2(const Scene& scene, const VrmlWriteOptions& options) {
     };
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (!scopedDirectional(i)) writeLight(w, scene.lights[i]);
+    // The source's GL global ambient (formats/scene_lighting.h), which VRML97 does not have:
+    // an ambient-only light at the top level, lighting the whole file (see vrml97Material).
+    if (const float g = sceneGlobalAmbient(scene); g > 0 && !scene.shapes.empty()) {
+        SceneLight ambient;
+        ambient.intensity = 0;
+        ambient.ambientIntensity = g;
+        w.text("# GL's global ambient of the source, which VRML97 has not\n");
+        writeLight(w, ambient);
+    }
     std::vector<std::uint32_t> openGroup; // the scoped lights of the Group being written
     auto enterGroup = [&](const Shape& shape) {
         std::vector<std::uint32_t> lights;
@@ -541,7 +627,7 @@ std::string encodeVrml2(const Scene& scene, const VrmlWriteOptions& options) {
     std::vector<bool> defined(scene.meshes.size(), false);
     AppearanceState appearances;
     appearances.options = &options;
-    appearances.materialsWritten.assign(scene.materials.size(), false);
+    appearances.materialVariants.assign(scene.materials.size(), 0);
     appearances.texturesWritten.assign(scene.textures.size(), false);
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
         const Shape& shape = scene.shapes[i];
@@ -560,7 +646,8 @@ std::string encodeVrml2(const Scene& scene, const VrmlWriteOptions& options) {
                 texcoords = &mesh.texcoords;
             }
             w.text("Shape {\n");
-            writeAppearance(w, scene, shape, plan.texture, transformNode, appearances);
+            writeAppearance(w, scene, shape, surfaceUse(mesh), plan.texture, transformNode,
+                            appearances);
             writeFaceSet(w, mesh, shape.transform, shape.solid, "", texcoords);
             w.text("}\n");
             continue;
@@ -572,7 +659,8 @@ std::string encodeVrml2(const Scene& scene, const VrmlWriteOptions& options) {
         w.text("\n  scale ");
         w.vec(glm::vec3(plan.scale));
         w.text("\n  children Shape {\n");
-        writeAppearance(w, scene, shape, plan.texture, transformNode, appearances);
+        writeAppearance(w, scene, shape, surfaceUse(mesh), plan.texture, transformNode,
+                        appearances);
         const std::string name = nodeName("M", shape.mesh);
         if (defined[shape.mesh]) {
             w.text("  geometry USE " + name + "\n");
@@ -588,7 +676,7 @@ std::string encodeVrml2(const Scene& scene, const VrmlWriteOptions& options) {
         w.text("Shape {\n");
         Shape asShape;
         asShape.material = l.material;
-        writeAppearance(w, scene, asShape, std::nullopt, "", appearances);
+        writeAppearance(w, scene, asShape, MaterialUse::Lines, std::nullopt, "", appearances);
         writeLines(w, l);
         w.text("}\n");
     }

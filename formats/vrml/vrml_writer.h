@@ -22,9 +22,20 @@
 // - Materials: Appearance { Material } with diffuseColor, ambientIntensity (the file's
 //   SceneMaterial::ambientIntensity when it had one, which the texture rules use, else
 //   ambient/diffuse), specularColor, emissiveColor, shininess (GL exponent / 128),
-//   transparency (1 - alpha); each Material DEF'd once (Mat<index>), then USE'd. A material
-//   with lit false becomes an Appearance without Material (VRML97 4.14.2: unlit); a shape
-//   without material gets GL's default material.
+//   transparency (1 - alpha); each Material DEF'd once per emissive colour (Mat<index>, then
+//   Mat<index>_<n>), then USE'd. A material with lit false becomes an Appearance without
+//   Material (VRML97 4.14.2: unlit); a shape without material gets GL's default material.
+// - The look is kept (a VRML97 reader draws what the source's reader draws): a source drawn
+//   with a GL global ambient (formats/scene_lighting.h sceneGlobalAmbient() g > 0: STL, VRML
+//   1.0), which VRML97 has not (4.14.4), gets an ambient-only top-level DirectionalLight
+//   (white, intensity 0, ambientIntensity g) after its global lights, when it has shapes. Its
+//   materials' ambientIntensity is then the largest (<= 1) with ambientIntensity * diffuse <=
+//   ambient in every channel, and the rest g * (ambient - ambientIntensity * diffuse) is added
+//   to emissiveColor (clamped to 1; GL sums emission and ambient, 2.14.1), except for meshes
+//   with per-vertex colours (colour material: the colour is the ambient colour on both sides).
+//   Lines and points get emissiveColor = unlitLineColor() (VRML 1.0: the diffuse colour where
+//   the emissive one is black). Exact but for a VRML 1.0 RGB(A) texture on a non-white
+//   diffuse colour (below).
 // - Textures (a shape whose Shape::texture names a texture with a non-empty image, drawing a
 //   mesh with texcoords): the IndexedFaceSet gets texCoord TextureCoordinate (6.48), one point
 //   per vertex; texCoordIndex is left out (it defaults to coordIndex, 6.23). The Appearance

@@ -1,6 +1,6 @@
-// Tests of formats/io/atomic_file.h, formats/stl/stl_writer.h and formats/vrml/vrml_writer.h: exact bytes
-// for tiny scenes, baked transforms, round trips through the readers (textures included: urls,
-// embedded pixels, component counts, wraps, texture transforms kept or baked).
+// Tests of formats/io/atomic_file.h, formats/stl/stl_writer.h and formats/vrml/vrml_writer.h: exact
+// bytes for tiny scenes, baked transforms, round trips through the readers (textures included:
+// urls, embedded pixels, component counts, wraps, texture transforms kept or baked).
 #include "formats/io/atomic_file.h"
 #include "formats/model_file.h"
 #include "formats/stl/stl.h"
@@ -253,6 +253,7 @@ TEST(VrmlWriter, NonRigidInstanceIsBakedAndMirroredWindingFixed) {
 
 TEST(VrmlWriter, SceneExtrasRoundTrip) {
     Scene s = triangleScene({glm::mat4(1.0f)});
+    s.format = "vrml2"; // no global ambient, so no ambient light written (see below)
     s.meshes[0].colors = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}};
     s.headlight = false;
     s.background = glm::vec3(0.25f, 0.5f, 0.75f);
@@ -304,6 +305,7 @@ TEST(VrmlWriter, SceneExtrasRoundTrip) {
 
 TEST(VrmlWriter, ScopedDirectionalLightsStayScoped) {
     Scene s = triangleScene({glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f)});
+    s.format = "vrml2"; // no global ambient, so no ambient light written (see below)
     SceneLight scoped;
     scoped.direction = {1, 0, 0};
     scoped.global = false;
@@ -325,6 +327,71 @@ TEST(VrmlWriter, ScopedDirectionalLightsStayScoped) {
     EXPECT_EQ(back.shapes[0].scopedLights, (std::vector<std::uint32_t>{1}));
     EXPECT_EQ(back.shapes[1].scopedLights, (std::vector<std::uint32_t>{1})); // one Group
     EXPECT_TRUE(back.shapes[2].scopedLights.empty());
+}
+
+// STL and VRML 1.0 are drawn with GL's global ambient of 0.2 (formats/scene_lighting.h),
+// VRML97 has none: the writer adds an ambient-only DirectionalLight at the top level, chooses
+// ambientIntensity so that 0.2 * ambientIntensity * diffuse stays within the ambient colour in
+// every channel, and puts the rest into the emissive colour. (tests/frontends/
+// test_convert_look.cpp renders both.)
+TEST(VrmlWriter, GlobalAmbientOfTheSourceBecomesAnAmbientLight) {
+    Scene s = triangleScene({glm::mat4(1.0f), glm::mat4(1.0f)});
+    s.format = "vrml1";
+    s.meshes.push_back(s.meshes[0]);
+    s.meshes[1].colors.assign(3, glm::u8vec4(255, 0, 0, 255));
+    s.shapes[1].mesh = 1;
+    SceneMaterial m;
+    m.ambient = {1, 0.5f, 0, 1}; // not a multiple of the diffuse colour
+    m.diffuse = {0.2f, 0.3f, 0.9f, 1};
+    m.emission = {0.1f, 0, 0, 1};
+    s.materials.push_back(m);
+    s.shapes[0].material = 0;
+    s.shapes[1].material = 0;
+    SceneLines lines;
+    lines.positions = {{0, 0, 0}, {1, 1, 1}};
+    lines.indices = {0, 1};
+    lines.material = 0;
+    s.lines.push_back(lines);
+    const std::string text = encodeVrml2(s);
+    EXPECT_NE(text.find("DirectionalLight {\n  on TRUE\n  color 1 1 1\n  intensity 0\n"
+                        "  ambientIntensity 0.2\n"),
+              std::string::npos)
+        << text;
+    // ambientIntensity min(1 / 0.2, 0.5 / 0.3, 0 / 0.9) = 0: emissive 0.1 + 0.2 * (1, 0.5, 0).
+    EXPECT_NE(text.find("material DEF Mat0 Material {\n      diffuseColor 0.2 0.3 0.9\n"
+                        "      ambientIntensity 0\n      specularColor 0 0 0\n"
+                        "      emissiveColor 0.3 0.1 0\n"),
+              std::string::npos)
+        << text;
+    // Per-vertex colours replace the ambient colour on both sides: the plain emissive colour.
+    EXPECT_NE(text.find("material DEF Mat0_1 Material {\n      diffuseColor 0.2 0.3 0.9\n"
+                        "      ambientIntensity 0\n      specularColor 0 0 0\n"
+                        "      emissiveColor 0.1 0 0\n"),
+              std::string::npos)
+        << text;
+    Scene back = readVrmlText(text);
+    ASSERT_EQ(back.lights.size(), 1u);
+    EXPECT_EQ(back.lights[0].intensity, 0.0f);
+    EXPECT_EQ(back.lights[0].ambientIntensity, 0.2f);
+    ASSERT_EQ(back.shapes.size(), 2u);
+    for (const Shape& shape : back.shapes)
+        EXPECT_EQ(shape.scopedLights, (std::vector<std::uint32_t>{0}));
+    // Lines are drawn in the colour the source draws them in: VRML 1.0's emissive colour.
+    ASSERT_EQ(back.lines.size(), 1u);
+    ASSERT_TRUE(back.lines[0].material);
+    EXPECT_EQ(back.materials[*back.lines[0].material].emission, glm::vec4(0.1f, 0, 0, 1));
+
+    s.materials[0].emission = {0, 0, 0, 1}; // VRML 1.0 lines: the diffuse colour where black
+    back = readVrmlText(encodeVrml2(s));
+    ASSERT_EQ(back.lines.size(), 1u);
+    EXPECT_EQ(back.materials[*back.lines[0].material].emission, glm::vec4(0.2f, 0.3f, 0.9f, 1));
+
+    s.format = "vrml2"; // VRML97 source: nothing to make up for
+    EXPECT_EQ(encodeVrml2(s).find("DirectionalLight"), std::string::npos);
+    s.format = "stl-binary";
+    s.shapes.clear();
+    s.lines.clear(); // nothing lit: no light
+    EXPECT_EQ(encodeVrml2(s).find("DirectionalLight"), std::string::npos);
 }
 
 TEST(VrmlWriter, ReadStlWrittenAsVrmlKeepsEveryTriangle) {

@@ -8,6 +8,13 @@ facet_add_gtest(test_frontends unit
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
   LIBS facet_cli)
+# `facet convert` keeps the look (tests/frontends/convert_look.h).
+facet_add_gtest(test_convert_look unit
+  SOURCES test_convert_look.cpp
+  LIBS facet_cli)
+facet_add_corpus_gtest(test_convert_corpus
+  SOURCES test_convert_corpus.cpp
+  LIBS facet_cli)
 
 # The checked-in sample is what tools/make_sample.cpp generates (run `ninja sample` if not).
 add_test(NAME sample_bracket_is_generated
