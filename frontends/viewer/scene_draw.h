@@ -10,8 +10,9 @@
 //   file's (lit == false: lighting off, its diffuse colour); per-vertex colours through
 //   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE). Then Scene::lines, unlit (linesPipelineState).
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
-//   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); VRML scenes have no global
-//   ambient, STL scenes keep GL's 0.2. Textures: the VRML rules of scene_textures.h.
+//   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
+//   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
+//   Textures: the VRML rules of scene_textures.h.
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
@@ -84,10 +85,11 @@ Light toGlLight(const SceneLight& light, const glm::mat4& view);
 //   Shape::scopedLights. Per shape the GL lights are the headlight, then the lights that
 //   apply to it in file order; past kMaxLights the later ones are dropped for that shape
 //   (deterministic; lightingSummary() says for how many shapes, so the CLI can warn).
-// * VRML has no global ambient: for VRML scenes the light-model ambient is 0, so light comes
-//   only from the lights (and emissiveColor). A file with no lights and headlight FALSE shows
-//   lit shapes in their emissive colour only (black by default), as VRML97 says;
-//   SceneLighting::dark reports it so the CLI can say so. STL scenes keep GL's 0.2 ambient.
+// * The light-model ambient is formats/scene_lighting.h's sceneGlobalAmbient(): VRML97 has none
+//   (0), so light comes only from the lights (and emissiveColor). A VRML97 file with no lights
+//   and headlight FALSE shows lit shapes in their emissive colour only (black by default), as
+//   VRML97 says; SceneLighting::dark reports it so the CLI can say so. STL and VRML 1.0 scenes
+//   keep GL's 0.2 ambient.
 //
 // Sets state.lights (all kMaxLights of them) and state.lightModel.ambient from the scene (see
 // above): the headlight and the global lights, plus `shape`'s scoped lights when given;
@@ -125,8 +127,9 @@ PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, 
 
 // Scene::lines (VRML IndexedLineSet / PointSet) are drawn after the shapes, in file order, with
 // drawLines / drawPoints (width and size 1, depth test as the shapes), unlit (VRML97 6.24,
-// 6.36, 4.14.2): in their per-vertex colours, else the material's emissiveColor (VRML 1.0:
-// the diffuse colour where the emissive one is black; no Material: white). With
+// 6.36, 4.14.2): in their per-vertex colours, else formats/scene_lighting.h's unlitLineColor()
+// (emissiveColor; VRML 1.0: the diffuse colour where the emissive one is black; no Material:
+// white). With
 // overrideFileMaterials, or without a file material, they take DrawSettings::material's diffuse
 // colour.
 //
