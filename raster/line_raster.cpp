@@ -117,6 +117,11 @@ struct LineShading {
     std::uint32_t uniformColor;
     int width;
     double inverseLength2;
+    // Texturing and fog (rasterizeLineVaryings), or null.
+    const FragmentPipeline* pipeline = nullptr;
+    const VertexVaryings* varyingsA = nullptr;
+    const VertexVaryings* varyingsB = nullptr;
+    float inverseLengthPixels = 0; // 1 / |b - a| in window pixels, for the level of detail
 
     void fragmentAt(int x, int y, std::uint32_t color, float z) const {
         if (x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1) return;
@@ -129,12 +134,42 @@ struct LineShading {
         target.color[offset] = color;
     }
 
+    // The colour of the fragment at parameter t after texturing and fog (3.8, 3.10).
+    std::uint32_t shadedColor(float t) const {
+        // 3.4.1 eq. 3.5 with the 1/w weights, for the colour and the varyings alike.
+        const float wa = (1.0f - t) * a.invW, wb = t * b.invW;
+        const float inverse = 1.0f / (wa + wb);
+        const float ka = wa * inverse, kb = wb * inverse;
+        const glm::vec4 color = uniform ? colorA : ka * colorA + kb * colorB;
+        const VertexVaryings& va = *varyingsA;
+        const VertexVaryings& vb = *varyingsB;
+        const float fogCoordinate = ka * va.fog + kb * vb.fog;
+        glm::vec2 st{0.0f, 0.0f};
+        float lambda = 0.0f;
+        if (pipeline->texturing) {
+            const float q = ka * va.q + kb * vb.q;
+            st = {(ka * va.s + kb * vb.s) / q, (ka * va.t + kb * vb.t) / q};
+            // 3.8.8 for a line: rho = |d(u, v)/dl|, the derivative along the segment per pixel of
+            // its length l. s/q = ((1 - t) s_a / w_a + t s_b / w_b) / Q with the same weights in
+            // Q = (1 - t) q_a / w_a + t q_b / w_b, so d(s/q)/dt = (s_b q_a - s_a q_b) / (w_a w_b
+            // Q^2), likewise t/q; and dt/dl = 1 / |b - a|.
+            const float qWeighted = wa * va.q + wb * vb.q;
+            const float scale = (a.invW * b.invW) / (qWeighted * qWeighted) * inverseLengthPixels;
+            const glm::vec2 alongLine{(vb.s * va.q - va.s * vb.q) * scale,
+                                      (vb.t * va.q - va.t * vb.q) * scale};
+            lambda = textureLambda(pipeline->texture->levels[0], alongLine, {0.0f, 0.0f});
+        }
+        return packRgba8(shadeFragment(*pipeline, color, st, lambda, fogCoordinate));
+    }
+
     // The width-1 fragment at pixel (x, y) and its replicas in the minor direction (3.4.2).
     void emit(int x, int y) const {
         const float t = lineParameter(segment, inverseLength2, x, y);
         const float z = (1.0f - t) * a.z + t * b.z;
         std::uint32_t color = uniformColor;
-        if (!uniform) {
+        if (pipeline) {
+            color = shadedColor(t);
+        } else if (!uniform) {
             // 3.4.1 eq. 3.5 with the 1/w weights: perspective-correct.
             const float wa = (1.0f - t) * a.invW, wb = t * b.invW;
             const float inverse = 1.0f / (wa + wb);
@@ -196,18 +231,28 @@ void lineMinorRange(glm::ivec2 a, glm::ivec2 b, int width, int majorLo, int majo
     minorHi = static_cast<int>(std::max(q0, q1) + 1 + (width - 1));
 }
 
-void rasterizeLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
-                   const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
-                   const glm::vec4& colorB, int width) {
+namespace {
+
+void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
+              const FragmentPipeline* pipeline, const ShadedVertex& a, const ShadedVertex& b,
+              const glm::vec4& colorA, const glm::vec4& colorB, int width,
+              const VertexVaryings* varyingsA, const VertexVaryings* varyingsB) {
     if (a.x == b.x && a.y == b.y) return; // zero length: a' and b' share every diamond
     if (clip.x0 >= clip.x1 || clip.y0 >= clip.y1) return;
     const Segment s = makeSegment({a.x, a.y}, {b.x, b.y}, width);
     const bool uniform = colorA == colorB;
     const std::int64_t dx = s.bx - s.ax, dy = s.by - s.ay;
-    const double inverseLength2 = 1.0 / static_cast<double>(dx * dx + dy * dy);
-    const std::uint32_t uniformColor = uniform ? packRgba8(colorA) : 0u;
-    const LineShading shade{target,       clip,  fragment,      s, a, b, colorA, colorB, uniform,
-                            uniformColor, width, inverseLength2};
+    const double length2 = static_cast<double>(dx * dx + dy * dy);
+    const double inverseLength2 = 1.0 / length2;
+    const std::uint32_t uniformColor = uniform && !pipeline ? packRgba8(colorA) : 0u;
+    LineShading shade{target,       clip,  fragment,      s, a, b, colorA, colorB, uniform,
+                      uniformColor, width, inverseLength2};
+    if (pipeline) {
+        shade.pipeline = pipeline;
+        shade.varyingsA = varyingsA;
+        shade.varyingsB = varyingsB;
+        shade.inverseLengthPixels = static_cast<float>(double(kSubpixelOne) / std::sqrt(length2));
+    }
 
     const glm::ivec2 pixelA = perturbedPixel(s.ax, s.ay), pixelB = perturbedPixel(s.bx, s.by);
     const bool inA = inPerturbedDiamond(s.ax, s.ay, pixelA);
@@ -262,6 +307,23 @@ void rasterizeLine(const TileTarget& target, const PixelRect& clip, const Fragme
         const std::int64_t minorA = s.xMajor ? pixelA.y : pixelA.x;
         if (!crossesDiamond(s, majorA, minorA)) produce(pixelA);
     }
+}
+
+} // namespace
+
+void rasterizeLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
+                   const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
+                   const glm::vec4& colorB, int width) {
+    scanLine(target, clip, fragment, nullptr, a, b, colorA, colorB, width, nullptr, nullptr);
+}
+
+void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
+                           const FragmentState& fragment, const FragmentPipeline& pipeline,
+                           const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
+                           const glm::vec4& colorB, int width, const VertexVaryings& varyingsA,
+                           const VertexVaryings& varyingsB) {
+    scanLine(target, clip, fragment, &pipeline, a, b, colorA, colorB, width, &varyingsA,
+             &varyingsB);
 }
 
 } // namespace facet

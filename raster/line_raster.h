@@ -16,13 +16,24 @@
 //   centre, clamped to [0, 1]; depth (1 - t) z_a + t z_b (linear in window space); colour
 //   perspective-correct, ((1 - t) c_a / w_a + t c_b / w_b) / ((1 - t) / w_a + t / w_b).
 //   Flat shading: the caller passes the provoking colour as both colours.
+// - Texturing and fog (rasterizeLineVaryings; 3.8, 3.10: GL textures and fogs every fragment,
+//   whatever primitive made it): the ends' VertexVaryings (raster/varyings.h) are interpolated
+//   with the same t and 1/w weights as the colour, so (s, t, q) and the fog coordinate are
+//   perspective-correct along the segment; the fragment gets (s/q, t/q) and shadeFragment()
+//   (raster/fragment_texture.h) applies the texture environment, then fog, as for triangles.
+//   The level of detail is the line formula of 3.8.8: rho = |d(u, v)/d l|, the derivative of the
+//   texel coordinates along the segment per window pixel of its length, taken analytically at
+//   the fragment's t (textureLambda() with that derivative as d/dx and zero as d/dy). The replicas
+//   of a wide line share their width-1 fragment's shaded colour.
 // - Every decision is a pure function of (segment, pixel), never of the tile: writes only pixels
 //   inside `clip`, the same ones whichever tiles a picture is cut into. Thread-safe as long as no
 //   two calls share a tile.
 #pragma once
 
+#include "raster/fragment_texture.h"
 #include "raster/shaded_vertex.h"
 #include "raster/triangle_raster.h"
+#include "raster/varyings.h"
 
 namespace facet {
 
@@ -50,5 +61,13 @@ inline bool lineIsXMajor(glm::ivec2 a, glm::ivec2 b) {
 void rasterizeLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                    const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
                    const glm::vec4& colorB, int width);
+
+// rasterizeLine() with texturing and fog: `pipeline` (active()) and the varyings of a and b.
+// Covers exactly the pixels rasterizeLine() covers, with the same depth.
+void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
+                           const FragmentState& fragment, const FragmentPipeline& pipeline,
+                           const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
+                           const glm::vec4& colorB, int width, const VertexVaryings& varyingsA,
+                           const VertexVaryings& varyingsB);
 
 } // namespace facet

@@ -21,13 +21,12 @@ PixelRect pointPixels(glm::ivec2 position, int size) {
     return {x0, y0, x0 + size, y0 + size};
 }
 
-void rasterizePoint(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
-                    const ShadedVertex& v, const glm::vec4& color, int size) {
-    const PixelRect square = pointPixels({v.x, v.y}, size);
+namespace {
+
+void fillPoint(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
+               const ShadedVertex& v, const PixelRect& square, std::uint32_t packed) {
     const int x0 = std::max(square.x0, clip.x0), x1 = std::min(square.x1, clip.x1);
     const int y0 = std::max(square.y0, clip.y0), y1 = std::min(square.y1, clip.y1);
-    if (x0 >= x1 || y0 >= y1) return;
-    const std::uint32_t packed = packRgba8(color);
     for (int y = y0; y < y1; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(target.stride);
         for (int x = x0; x < x1; ++x) {
@@ -39,6 +38,29 @@ void rasterizePoint(const TileTarget& target, const PixelRect& clip, const Fragm
             target.color[row + std::size_t(x)] = packed;
         }
     }
+}
+
+} // namespace
+
+void rasterizePoint(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
+                    const ShadedVertex& v, const glm::vec4& color, int size) {
+    fillPoint(target, clip, fragment, v, pointPixels({v.x, v.y}, size), packRgba8(color));
+}
+
+void rasterizePointVaryings(const TileTarget& target, const PixelRect& clip,
+                            const FragmentState& fragment, const FragmentPipeline& pipeline,
+                            const ShadedVertex& v, const glm::vec4& color, int size,
+                            const VertexVaryings& varyings) {
+    const PixelRect square = pointPixels({v.x, v.y}, size);
+    if (std::max(square.x0, clip.x0) >= std::min(square.x1, clip.x1) ||
+        std::max(square.y0, clip.y0) >= std::min(square.y1, clip.y1))
+        return; // not in this tile: nothing to sample
+    const glm::vec2 st = pipeline.texturing
+                             ? glm::vec2(varyings.s / varyings.q, varyings.t / varyings.q)
+                             : glm::vec2(0.0f, 0.0f);
+    const float lambda = 0.0f; // 3.8.8: rho = 1 for a point
+    const glm::vec4 shaded = shadeFragment(pipeline, color, st, lambda, varyings.fog);
+    fillPoint(target, clip, fragment, v, square, packRgba8(shaded));
 }
 
 } // namespace facet

@@ -404,6 +404,23 @@ __attribute__((noinline)) void clipVaryings(const ClipVertex in[3], std::uint32_
     for (int k = 0; k < n; ++k) out.push_back(fromVec4(clipped[k].colorFront));
 }
 
+// The varyings of a clipped segment's ends, put at index `base` of `out`, where its vertices are
+// in the range's clipped vertices: a second clipLine() of the same clip coordinates with the
+// varyings in the colour slot, as clipVaryings() does for triangles.
+__attribute__((noinline)) void clipLineVaryings(ClipVertex a, ClipVertex b, std::uint32_t planeMask,
+                                                const GuardBand& band,
+                                                const VertexVaryings& varyingsA,
+                                                const VertexVaryings& varyingsB, std::size_t base,
+                                                std::vector<VertexVaryings>& out) {
+    a.colorFront = toVec4(varyingsA);
+    b.colorFront = toVec4(varyingsB);
+    ClipVertex clippedA, clippedB;
+    clipLine(a, b, planeMask, band, clippedA, clippedB);
+    out.resize(base);
+    out.push_back(fromVec4(clippedA.colorFront));
+    out.push_back(fromVec4(clippedB.colorFront));
+}
+
 ShadedVertex windowVertex(const VertexSetup& vs, const ClipVertex& cv) {
     ShadedVertex sv;
     const float invW = 1.0f / cv.clip.w;
@@ -529,8 +546,12 @@ void Renderer::Impl::binRange(int range, const VertexSetup& vs, const VertexArra
             return;
         }
         for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
-        if (drawVaryings)
+        if (drawVaryings) {
+            // At the index of their vertices: earlier draws of the frame without varyings added
+            // vertices to `extra` only.
+            extraVaryings[range].resize(base);
             clipVaryings(in, c0 | c1 | c2, vs.band, drawVaryings, i0, i1, i2, extraVaryings[range]);
+        }
         for (int k = 1; k + 1 < n; ++k)
             emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit,
                  (base + k + 1) | kExtraVertexBit, xyOf(extraVertices[base]),
@@ -788,27 +809,42 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
 
 namespace {
 
-// A line or point entry of a tile's bin (see kLineSlot).
+// A line or point entry of a tile's bin (see kLineSlot). drawVaryings / extraVaryings: the
+// varyings parallel to drawVertices / extraVertices when draw.pipeline is active, else null.
 void rasterizeLineEntry(const TileTarget& tt, const PixelRect& clip, const DrawRecord& draw,
                         const BinEntry& e, const ShadedVertex* drawVertices,
-                        const ShadedVertex* extraVertices) {
+                        const ShadedVertex* extraVertices, const VertexVaryings* drawVaryings,
+                        const VertexVaryings* extraVaryings) {
     auto vertex = [&](std::uint32_t ref) -> const ShadedVertex& {
         return (ref & kExtraVertexBit) ? extraVertices[ref & ~kExtraVertexBit] : drawVertices[ref];
     };
+    auto varyings = [&](std::uint32_t ref) -> const VertexVaryings& {
+        return (ref & kExtraVertexBit) ? extraVaryings[ref & ~kExtraVertexBit] : drawVaryings[ref];
+    };
     const bool back = draw.twoSide && (e.flags & kBackFacingBit);
     auto color = [&](const ShadedVertex& v) -> const glm::vec4& { return back ? v.back : v.front; };
+    const bool shaded = drawVaryings != nullptr; // 3.8, 3.10: textured and fogged fragments
     const ShadedVertex& a = vertex(e.v[0]);
     if (e.v[1] == kPointEntry) {
-        rasterizePoint(tt, clip, draw.fragment, a, color(vertex(e.v[2])), draw.pointSize);
+        // The colour may be the provoking vertex's (flat); texture and fog coordinates are always
+        // the point's own.
+        const glm::vec4& c = color(vertex(e.v[2]));
+        if (shaded)
+            rasterizePointVaryings(tt, clip, draw.fragment, draw.pipeline, a, c, draw.pointSize,
+                                   varyings(e.v[0]));
+        else
+            rasterizePoint(tt, clip, draw.fragment, a, c, draw.pointSize);
         return;
     }
     const ShadedVertex& b = vertex(e.v[1]);
-    if (e.v[2] != kNoColorVertex) {
-        const glm::vec4& c = color(vertex(e.v[2]));
-        rasterizeLine(tt, clip, draw.fragment, a, b, c, c, draw.lineWidth);
-    } else {
-        rasterizeLine(tt, clip, draw.fragment, a, b, color(a), color(b), draw.lineWidth);
-    }
+    const bool flatColor = e.v[2] != kNoColorVertex;
+    const glm::vec4& colorA = flatColor ? color(vertex(e.v[2])) : color(a);
+    const glm::vec4& colorB = flatColor ? colorA : color(b);
+    if (shaded)
+        rasterizeLineVaryings(tt, clip, draw.fragment, draw.pipeline, a, b, colorA, colorB,
+                              draw.lineWidth, varyings(e.v[0]), varyings(e.v[1]));
+    else
+        rasterizeLine(tt, clip, draw.fragment, a, b, colorA, colorB, draw.lineWidth);
 }
 
 } // namespace
@@ -905,10 +941,10 @@ void Renderer::Impl::binLine(const LineBinning& lb, std::uint32_t ia, std::uint3
     entry.flags = lb.drawIndex | (kLineSlot << kProvokingShift) | (back ? kBackFacingBit : 0u);
     glm::ivec2 a = windowXY[ia], b = windowXY[ib];
     if (ca | cb) {
+        const ClipVertex endA = makeClipVertex(lb.vs, lb.va, lb.shaded[ia], ia);
+        const ClipVertex endB = makeClipVertex(lb.vs, lb.va, lb.shaded[ib], ib);
         ClipVertex clippedA, clippedB;
-        if (!clipLine(makeClipVertex(lb.vs, lb.va, lb.shaded[ia], ia),
-                      makeClipVertex(lb.vs, lb.va, lb.shaded[ib], ib), ca | cb, lb.vs.band,
-                      clippedA, clippedB) ||
+        if (!clipLine(endA, endB, ca | cb, lb.vs.band, clippedA, clippedB) ||
             !(clippedA.clip.w > 0.0f && clippedB.clip.w > 0.0f))
             return;
         std::vector<ShadedVertex>& extraVertices = extra[lb.range];
@@ -917,6 +953,9 @@ void Renderer::Impl::binLine(const LineBinning& lb, std::uint32_t ia, std::uint3
         extraVertices.push_back(windowVertex(lb.vs, clippedB));
         entry.v[0] = base | kExtraVertexBit;
         entry.v[1] = (base + 1) | kExtraVertexBit;
+        if (drawVaryings)
+            clipLineVaryings(endA, endB, ca | cb, lb.vs.band, drawVaryings[ia], drawVaryings[ib],
+                             base, extraVaryings[lb.range]);
         a = {extraVertices[base].x, extraVertices[base].y};
         b = {extraVertices[base + 1].x, extraVertices[base + 1].y};
     }
@@ -1031,7 +1070,10 @@ void Renderer::Impl::rasterizeTile(int tile) {
             for (; i < bin.size() && (bin[i].flags & kDrawIndexMask) == bestDraw; ++i) {
                 const BinEntry& e = bin[i];
                 if (draw.mixed && (e.flags >> kProvokingShift & 3u) == kLineSlot) {
-                    rasterizeLineEntry(tt, clip, draw, e, drawVertices, extraVertices);
+                    rasterizeLineEntry(tt, clip, draw, e, drawVertices, extraVertices,
+                                       withVaryings ? varyingBuffers[draw.vertexBuffer].data()
+                                                    : nullptr,
+                                       withVaryings ? extraVaryings[best].data() : nullptr);
                     continue;
                 }
                 const ShadedVertex* v[3];

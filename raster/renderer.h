@@ -30,7 +30,9 @@
 //   glDrawElements does.
 // - Texturing and fog (3.8, 3.10): a draw whose PipelineState enables them also computes
 //   per-vertex texture and fog coordinates (raster/varyings.h) and rasterises through
-//   raster/textured_triangle.h; other draws never touch that path. PipelineState::texture.texture
+//   raster/textured_triangle.h, rasterizeLineVaryings() and rasterizePointVaryings() (lines,
+//   points and polygon-mode edges and vertices are textured and fogged like triangles); other
+//   draws never touch that path. PipelineState::texture.texture
 //   is read at finish() time: keep the Texture alive and unchanged until then.
 // - A Renderer is not thread-safe: call it from one thread. It owns its worker threads and
 //   keeps its per-frame buffers between frames, so a steady frame loop does not allocate.

@@ -1,8 +1,11 @@
 // Lines (3.4): exact pixel sets of the diamond-exit rule (horizontal, vertical, diagonal, x- and
 // y-major, endpoints on and inside diamonds), closed polylines touching each pixel once, wide
-// lines, clipping against near/far and user planes, depth and colour along the segment, and a
-// brute-force check of the rule on random segments.
+// lines, clipping against near/far and user planes, depth and colour along the segment, a
+// brute-force check of the rule on random segments, and fog and texturing along the segment
+// (3.8, 3.10).
+#include "raster/fog.h"
 #include "raster/line_raster.h"
+#include "raster/texture.h"
 #include "raster_test_util.h"
 
 #include <algorithm>
@@ -448,6 +451,284 @@ TEST(LineRaster, RejectsBadIndicesAndArraysAndIgnoresAnIncompleteSegment) {
     r.finish();
     EXPECT_EQ(drawnPixels(fb), row(0, 0, 5));
     EXPECT_EQ(r.lastFrameStats().linesSubmitted, 1u);
+}
+
+// ---- Fog and texturing (3.8, 3.10): every fragment of a line is textured and fogged.
+
+// A white line from (0.5, 1.5) to (16.5, 1.5) at eye depths zA -> zB (window units, modelview
+// the identity, so |z_eye| = |z|): pixel x has t = x / 16 exactly.
+Framebuffer fogLine(const PipelineState& s, float zA, float zB, int threads = 1) {
+    Renderer r(threads);
+    Framebuffer fb;
+    fb.resize(24, 8);
+    LineScene scene;
+    scene.add({0.5f, 1.5f, zA}, {16.5f, 1.5f, zB});
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+    r.drawLines(fb, s, {scene.positions, {}, scene.colors}, scene.indices);
+    r.finish();
+    return fb;
+}
+
+TEST(LineRaster, FogAlongTheSegmentIsTheFogFormula) {
+    PipelineState s = windowState(24, 8);
+    s.fog.enabled = true;
+    s.fog.color = {0.0f, 0.25f, 1.0f, 1.0f};
+    // Eye depths 0.25 and 0.75: the fog coordinate at pixel x is 0.25 + x / 32 (exact here).
+    for (FogMode mode : {FogMode::Linear, FogMode::Exp, FogMode::Exp2}) {
+        s.fog.mode = mode;
+        s.fog.start = 0.125f;
+        s.fog.end = 1.0f;
+        s.fog.density = 1.5f;
+        const Framebuffer fb = fogLine(s, -0.25f, -0.75f);
+        EXPECT_EQ(drawnPixels(fb), row(1, 0, 15));
+        for (int x : {0, 4, 8, 12, 15}) {
+            const float c = 0.25f + float(x) / 32.0f;
+            const glm::vec4 expected = applyFog(s.fog, fogFactor(s.fog, c), kWhite);
+            EXPECT_EQ(fb.colorAt(x, 1), packRgba8(expected)) << int(mode) << " pixel " << x;
+        }
+    }
+    // By hand, Linear from 0 to 1 at pixel 8 (c = 1/2): halfway to the fog colour.
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 0.0f;
+    const Framebuffer fb = fogLine(s, -0.25f, -0.75f);
+    EXPECT_EQ(unpackRgba8(fb.colorAt(8, 1)), glm::u8vec4(128, 159, 255, 255));
+    // Fog off: white.
+    s.fog.enabled = false;
+    EXPECT_EQ(fogLine(s, -0.25f, -0.75f).colorAt(8, 1), packRgba8(kWhite));
+}
+
+TEST(LineRaster, FogCoordinateIsPerspectiveCorrect) {
+    // A receding segment in linear fog from 0 to 16: the fog factor at each fragment follows the
+    // eye-space distance of the point of the segment under its centre, not the window parameter.
+    Framebuffer fb;
+    fb.resize(64, 8);
+    PipelineState s;
+    s.viewport = {0, 0, 64, 8};
+    s.projection = glm::perspective(glm::radians(60.0f), 8.0f, 0.5f, 100.0f);
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 0.0f;
+    s.fog.end = 16.0f;
+    LineScene scene;
+    const glm::vec3 a{-3.0f, 0, -1.0f}, b{6.0f, 0, -12.0f};
+    scene.add(a, b);
+    Renderer r(1);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+    r.drawLines(fb, s, {scene.positions, {}, scene.colors}, scene.indices);
+    r.finish();
+    const PixelSet pixels = drawnPixels(fb);
+    ASSERT_GT(pixels.size(), 20u);
+    for (auto [x, y] : pixels) {
+        // The eye point whose window x is the pixel centre: x_ndc is a ratio of lines in u.
+        const double xc = (x + 0.5) / 32.0 - 1.0, p00 = s.projection[0][0];
+        // x_ndc(u) = p00 (a.x + u dx) / -(a.z + u dz), solved for u.
+        const double dx = b.x - a.x, dz = b.z - a.z;
+        const double u = (-xc * a.z - p00 * a.x) / (p00 * dx + xc * dz);
+        const double distance = -(a.z + std::clamp(u, 0.0, 1.0) * dz);
+        const double expected = 255.0 * (16.0 - distance) / 16.0;
+        EXPECT_NEAR(unpackRgba8(fb.colorAt(x, y)).r, expected, 1.5) << x;
+    }
+}
+
+// A w x 1 texture whose texel i is (16 i, 255 - 16 i, 7 i, 255).
+Texture rampTexture(int w) {
+    std::vector<std::uint8_t> bytes(std::size_t(w) * 4);
+    for (int i = 0; i < w; ++i) {
+        bytes[std::size_t(4 * i)] = std::uint8_t(16 * i);
+        bytes[std::size_t(4 * i + 1)] = std::uint8_t(255 - 16 * i);
+        bytes[std::size_t(4 * i + 2)] = std::uint8_t(7 * i);
+        bytes[std::size_t(4 * i + 3)] = 255;
+    }
+    return makeTexture(w, 1, TextureFormat::Rgba, bytes);
+}
+
+PipelineState texturedState(const Texture& texture, int w, int h) {
+    PipelineState s = windowState(w, h);
+    s.texture.enabled = true;
+    s.texture.texture = &texture;
+    s.texture.sampler.minFilter = TextureFilter::Nearest;
+    s.texture.sampler.magFilter = TextureFilter::Nearest;
+    s.texture.envMode = TextureEnvMode::Replace;
+    return s;
+}
+
+TEST(LineRaster, TexturedLineSamplesTheTexelsAlongIt) {
+    const Texture texture = rampTexture(4);
+    PipelineState s = texturedState(texture, 24, 8);
+    // s from 0 to 1 over pixels 0..15 (t = x / 16): texel floor(4 s) = floor(x / 4).
+    LineScene scene;
+    scene.add({0.5f, 1.5f, 0}, {16.5f, 1.5f, 0}, {255, 0, 0, 255}, {255, 0, 0, 255});
+    const std::vector<glm::vec2> st{{0.0f, 0.5f}, {1.0f, 0.5f}};
+    auto draw = [&](const PipelineState& state, int threads) {
+        Renderer r(threads);
+        Framebuffer fb;
+        fb.resize(24, 8);
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+        VertexArrays arrays{scene.positions, {}, scene.colors};
+        arrays.texCoords = st;
+        r.drawLines(fb, state, arrays, scene.indices);
+        r.finish();
+        return fb;
+    };
+    const Framebuffer fb = draw(s, 1);
+    EXPECT_EQ(drawnPixels(fb), row(1, 0, 15));
+    // Replace with an RGBA texture: the texel itself (3.8.13, table 3.22).
+    for (int x = 0; x < 16; ++x)
+        EXPECT_EQ(unpackRgba8(fb.colorAt(x, 1)), texture.levels[0].texels[std::size_t(x / 4)]) << x;
+    // Modulate with the red line colour: (R_t, 0, 0, A_t) (3.8.13, table 3.22).
+    s.texture.envMode = TextureEnvMode::Modulate;
+    const Framebuffer modulated = draw(s, 2);
+    for (int x = 0; x < 16; ++x)
+        EXPECT_EQ(unpackRgba8(modulated.colorAt(x, 1)), glm::u8vec4(16 * (x / 4), 0, 0, 255)) << x;
+}
+
+TEST(LineRaster, TextureCoordinatesArePerspectiveCorrect) {
+    // The receding segment of PerspectiveCorrectColour with s from 0 to 1 on a 16-texel ramp: the
+    // texel at each fragment is that of the eye-space point under its centre.
+    const Texture texture = rampTexture(16);
+    Framebuffer fb;
+    fb.resize(64, 8);
+    PipelineState s = texturedState(texture, 64, 8);
+    s.projection = glm::perspective(glm::radians(60.0f), 8.0f, 0.5f, 100.0f);
+    LineScene scene;
+    const glm::vec3 a{-3.0f, 0, -1.0f}, b{6.0f, 0, -12.0f};
+    scene.add(a, b);
+    const std::vector<glm::vec2> st{{0.0f, 0.5f}, {1.0f, 0.5f}};
+    VertexArrays arrays{scene.positions, {}, scene.colors};
+    arrays.texCoords = st;
+    Renderer r(1);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+    r.drawLines(fb, s, arrays, scene.indices);
+    r.finish();
+    const PixelSet pixels = drawnPixels(fb);
+    ASSERT_GT(pixels.size(), 20u);
+    int checked = 0;
+    for (auto [x, y] : pixels) {
+        const double xc = (x + 0.5) / 32.0 - 1.0, p00 = s.projection[0][0];
+        const double dx = b.x - a.x, dz = b.z - a.z;
+        const double u = std::clamp((-xc * a.z - p00 * a.x) / (p00 * dx + xc * dz), 0.0, 1.0);
+        const double texel = 16.0 * u;
+        if (std::abs(texel - std::round(texel)) < 0.05) continue; // on a texel boundary
+        EXPECT_EQ(unpackRgba8(fb.colorAt(x, y)).r, 16 * int(texel)) << x;
+        ++checked;
+    }
+    EXPECT_GT(checked, 15);
+}
+
+TEST(LineRaster, LevelOfDetailIsTheDerivativeAlongTheSegment) {
+    // 3.8.8 for a line: rho = |d(u, v)/dl|. A 16 x 1 texture with a uniform colour per level;
+    // s runs 0 -> 4 over 16 pixels of length: rho = 4 * 16 / 16 = 4, lambda = 2, and
+    // NEAREST_MIPMAP_NEAREST takes level ceil(2 + 1/2) - 1 = 2, horizontal or diagonal (where
+    // the larger of the per-axis derivatives, llvmpipe's rho, would give lambda 1.5 and level 1).
+    Texture texture;
+    for (int level = 0, w = 16; w >= 1; ++level, w /= 2) {
+        TextureLevel l;
+        l.width = w;
+        l.height = 1;
+        l.texels.assign(std::size_t(w), glm::u8vec4(40 * level, 255 - 40 * level, 0, 255));
+        texture.levels.push_back(l);
+    }
+    PipelineState s = texturedState(texture, 24, 24);
+    s.texture.sampler.minFilter = TextureFilter::NearestMipmapNearest;
+    const glm::u8vec4 level2(80, 175, 0, 255);
+    struct Case {
+        glm::vec3 a, b;
+        float sEnd;
+    };
+    const Case cases[] = {{{0.5f, 1.5f, 0}, {16.5f, 1.5f, 0}, 4.0f},
+                          {{2.5f, 0.5f, 0}, {2.5f, 16.5f, 0}, 4.0f},
+                          {{0.5f, 0.5f, 0}, {16.5f, 16.5f, 0}, 4.0f * std::sqrt(2.0f)}};
+    for (const Case& c : cases) {
+        LineScene scene;
+        scene.add(c.a, c.b);
+        const std::vector<glm::vec2> st{{0.0f, 0.5f}, {c.sEnd, 0.5f}};
+        VertexArrays arrays{scene.positions, {}, scene.colors};
+        arrays.texCoords = st;
+        Renderer r(1);
+        Framebuffer fb;
+        fb.resize(24, 24);
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+        r.drawLines(fb, s, arrays, scene.indices);
+        r.finish();
+        const PixelSet pixels = drawnPixels(fb);
+        EXPECT_EQ(pixels.size(), 16u);
+        for (auto [x, y] : pixels)
+            EXPECT_EQ(unpackRgba8(fb.colorAt(x, y)), level2) << x << "," << y;
+    }
+}
+
+TEST(LineRaster, ClippedFoggedTexturedLinesKeepTheirCoordinates) {
+    // A segment cut by the near plane (window z in [0, 1] keeps object z in [-1, 1]) after a draw
+    // without varyings that clipped too: the new end carries the clipped fog and texture
+    // coordinates, at the index of its vertex.
+    const Texture texture = rampTexture(16);
+    PipelineState s = texturedState(texture, 24, 8);
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 0.0f;
+    s.fog.end = 4.0f;
+    s.fog.color = {0, 0, 1, 1};
+    LineScene plain, scene;
+    plain.add({0.5f, 4.5f, -3.0f}, {20.5f, 4.5f, 3.0f});
+    // x from 0.5 to 16.5 with z from -1 to 3: kept for x <= 8.5 (z <= 1), s = (x - 0.5) / 16.
+    scene.add({0.5f, 1.5f, -1.0f}, {16.5f, 1.5f, 3.0f});
+    const std::vector<glm::vec2> st{{0.0f, 0.5f}, {1.0f, 0.5f}};
+    VertexArrays arrays{scene.positions, {}, scene.colors};
+    arrays.texCoords = st;
+    Renderer r(2);
+    Framebuffer fb;
+    fb.resize(24, 8);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+    r.drawLines(fb, windowState(24, 8), {plain.positions, {}, {}}, plain.indices);
+    r.drawLines(fb, s, arrays, scene.indices);
+    r.finish();
+    PixelSet kept;
+    for (auto [x, y] : drawnPixels(fb))
+        if (y == 1) kept.insert({x, y});
+    EXPECT_EQ(kept, row(1, 0, 7));
+    for (int x = 0; x < 8; ++x) {
+        // Texel floor(16 s) = x. The fog coordinate interpolates the ends' |z_eye| = 1 and 3 (2 at
+        // the cut): 1 + x / 8, exact here.
+        const float c = 1.0f + float(x) / 8.0f;
+        const glm::vec4 texel = glm::vec4(texture.levels[0].texels[std::size_t(x)]) / 255.0f;
+        EXPECT_EQ(fb.colorAt(x, 1), packRgba8(applyFog(s.fog, fogFactor(s.fog, c), texel))) << x;
+    }
+}
+
+TEST(LineRaster, FoggedTexturedLinesSameForAnyThreadCount) {
+    Texture texture = rampTexture(16);
+    buildMipmaps(texture);
+    LineScene scene;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> x(-40.0f, 340.0f), y(-30.0f, 230.0f), z(-1.6f, 1.6f);
+    std::vector<glm::vec2> st;
+    for (int k = 0; k < 2000; ++k) {
+        scene.add({x(rng), y(rng), z(rng)}, {x(rng), y(rng), z(rng)});
+        st.push_back({x(rng) / 50.0f, 0.5f});
+        st.push_back({y(rng) / 50.0f, 0.5f});
+    }
+    auto render = [&](int threads) {
+        Renderer r(threads);
+        Framebuffer fb;
+        fb.resize(301, 203);
+        PipelineState s = texturedState(texture, 301, 203);
+        s.texture.sampler.minFilter = TextureFilter::LinearMipmapLinear;
+        s.texture.sampler.magFilter = TextureFilter::Linear;
+        s.texture.envMode = TextureEnvMode::Modulate;
+        s.fog.enabled = true;
+        s.fog.mode = FogMode::Exp;
+        s.fog.density = 0.8f;
+        s.depthTest = true;
+        s.lineWidth = 2;
+        VertexArrays arrays{scene.positions, {}, scene.colors};
+        arrays.texCoords = st;
+        r.clear(fb, kClearColor | kClearDepth, {0.1f, 0.2f, 0.3f, 1});
+        r.drawLines(fb, s, arrays, scene.indices);
+        r.finish();
+        return fb.color;
+    };
+    const ColorBuffer one = render(1);
+    for (int t : {2, 8}) EXPECT_TRUE(render(t) == one) << t << " threads";
 }
 
 } // namespace
