@@ -1,6 +1,9 @@
 // Points (3.3): the squares of sizes 1, 2 and 3 around sub-pixel positions, size rounding and
-// clamping, clipping by the vertex, the depth test, lighting (front colour) and flat colours.
+// clamping, clipping by the vertex, the depth test, lighting (front colour) and flat colours, and
+// fog and texturing with the vertex's coordinates (3.8, 3.10).
+#include "raster/fog.h"
 #include "raster/point_raster.h"
+#include "raster/texture.h"
 #include "raster_test_util.h"
 
 #include <cmath>
@@ -146,6 +149,87 @@ TEST(PointRaster, LitWithTheFrontColour) {
 
 TEST(PointRaster, SameForAnyThreadCount) {
     for (int t : {2, 3, 8}) EXPECT_EQ(pointPixelsAt({7.3f, 6.1f}, 7, t), square(4, 3, 7)) << t;
+}
+
+// Points at eye depths 0.25, 0.5 and 1 (window units, modelview the identity: |z_eye| = |z|),
+// size 3, with texture coordinates s = 0.1, 0.4, 0.9 on a 4 x 1 texture.
+struct FogTexturePoints {
+    std::vector<glm::vec3> positions{
+        {3.5f, 3.5f, -0.25f}, {8.5f, 3.5f, -0.5f}, {13.5f, 8.5f, -1.0f}};
+    std::vector<glm::u8vec4> colors{{255, 255, 255, 255}, {255, 128, 0, 255}, {0, 0, 255, 255}};
+    std::vector<glm::vec2> texCoords{{0.1f, 0.5f}, {0.4f, 0.5f}, {0.9f, 0.5f}};
+    std::vector<std::uint32_t> indices{0, 1, 2};
+    Texture texture =
+        makeTexture(4, 1, TextureFormat::Rgb,
+                    std::vector<std::uint8_t>{255, 0, 0, 0, 255, 0, 0, 0, 255, 200, 200, 200});
+
+    Framebuffer draw(const PipelineState& s, int threads) const {
+        Renderer r(threads);
+        Framebuffer fb;
+        fb.resize(16, 12);
+        VertexArrays arrays{positions, {}, colors};
+        arrays.texCoords = texCoords;
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+        r.drawPoints(fb, s, arrays, indices);
+        r.finish();
+        return fb;
+    }
+};
+
+TEST(PointRaster, FogIsTheFogFormulaOfTheVertexDistance) {
+    const FogTexturePoints points;
+    PipelineState s = windowState(16, 12);
+    s.pointSize = 3;
+    s.fog.enabled = true;
+    s.fog.color = {0.5f, 0.0f, 1.0f, 1.0f};
+    const float distance[3] = {0.25f, 0.5f, 1.0f};
+    const glm::ivec2 corner[3] = {{2, 2}, {7, 2}, {12, 7}};
+    for (FogMode mode : {FogMode::Linear, FogMode::Exp, FogMode::Exp2}) {
+        s.fog.mode = mode;
+        s.fog.start = 0.0f;
+        s.fog.end = 1.25f;
+        s.fog.density = 1.7f;
+        const Framebuffer fb = points.draw(s, 1);
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec4 color = glm::vec4(points.colors[k]) / 255.0f;
+            const std::uint32_t expected =
+                packRgba8(applyFog(s.fog, fogFactor(s.fog, distance[k]), color));
+            for (auto [x, y] : square(corner[k].x, corner[k].y, 3))
+                EXPECT_EQ(fb.colorAt(x, y), expected) << int(mode) << " point " << k;
+        }
+    }
+    // By hand, Linear to 1.25 at distance 1: f = 0.2, so blue (0, 0, 1) becomes
+    // (0.4, 0, 1) -> (102, 0, 255).
+    s.fog.mode = FogMode::Linear;
+    EXPECT_EQ(unpackRgba8(points.draw(s, 1).colorAt(13, 8)), glm::u8vec4(102, 0, 255, 255));
+}
+
+TEST(PointRaster, TexturedWithTheVertexCoordinates) {
+    // Every fragment of a point samples at its vertex's (s, t): texel floor(4 s) = 0, 1, 3 with
+    // NEAREST; modulated by the vertex colour (3.8.13). rho = 1 (3.8.8): magnified, so the
+    // magnification filter applies even with a mipmapping minification filter.
+    FogTexturePoints points;
+    buildMipmaps(points.texture);
+    PipelineState s = windowState(16, 12);
+    s.pointSize = 3;
+    s.texture.enabled = true;
+    s.texture.texture = &points.texture;
+    s.texture.sampler.minFilter = TextureFilter::LinearMipmapLinear;
+    s.texture.sampler.magFilter = TextureFilter::Nearest;
+    const Framebuffer fb = points.draw(s, 2);
+    EXPECT_EQ(unpackRgba8(fb.colorAt(3, 3)), glm::u8vec4(255, 0, 0, 255));
+    EXPECT_EQ(unpackRgba8(fb.colorAt(2, 4)), glm::u8vec4(255, 0, 0, 255));
+    EXPECT_EQ(unpackRgba8(fb.colorAt(9, 2)), glm::u8vec4(0, 128, 0, 255));
+    EXPECT_EQ(unpackRgba8(fb.colorAt(14, 9)), glm::u8vec4(0, 0, 200, 255));
+    // With fog too, for any thread count.
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Exp;
+    s.fog.density = 0.9f;
+    s.fog.color = {0.2f, 0.7f, 0.1f, 1};
+    const Framebuffer one = points.draw(s, 1);
+    const glm::vec4 texel(0, 0, 200.0f / 255.0f, 1);
+    EXPECT_EQ(one.colorAt(13, 8), packRgba8(applyFog(s.fog, fogFactor(s.fog, 1.0f), texel)));
+    for (int t : {2, 8}) EXPECT_TRUE(points.draw(s, t).color == one.color) << t << " threads";
 }
 
 } // namespace

@@ -1,7 +1,10 @@
 // glPolygonMode (3.6.4): Line mode draws a triangle's three edges as drawLines would, Point mode
 // its vertices as drawPoints would, after culling by the triangle's facing; the facing picks the
 // mode and the two-sided colour; flat shading takes the triangle's provoking vertex; a triangle
-// cut by the near plane keeps its facing; order with filled triangles is kept.
+// cut by the near plane keeps its facing; order with filled triangles is kept; the edges and
+// vertices are textured and fogged as lines and points are (3.8, 3.10).
+#include "raster/fog.h"
+#include "raster/texture.h"
 #include "raster_test_util.h"
 
 #include <functional>
@@ -230,6 +233,73 @@ TEST(PolygonMode, EdgeFlagsHideTheEdgesInsideAPolygon) {
     const std::vector<std::uint8_t> shortFlags{1, 1};
     EXPECT_THROW(r.drawTriangles(fb, wire, {positions, {}, {}, {}, shortFlags}, triangles),
                  std::invalid_argument);
+}
+
+TEST(PolygonModeFog, FoggedTexturedWireframeIsTheFoggedTexturedLines) {
+    // The two triangles at depths along x, in fog and textured: Line mode gives exactly the
+    // image of drawLines of their edges with the same state, Point mode that of drawPoints, for
+    // 1, 2 and 8 threads; and fog changes the picture (it is applied at all).
+    TwoTriangles t;
+    for (std::size_t k = 0; k < t.positions.size(); ++k)
+        t.positions[k].z = -t.positions[k].x / 80.0f;
+    std::vector<glm::vec2> st;
+    for (const glm::vec3& p : t.positions) st.push_back({p.x / 20.0f, p.y / 20.0f});
+    std::vector<std::uint8_t> bytes;
+    for (int k = 0; k < 16; ++k) {
+        const auto v = std::uint8_t(k % 2 == (k / 4) % 2 ? 255 : 60);
+        bytes.push_back(v);
+    }
+    Texture texture = makeTexture(4, 4, TextureFormat::Luminance, bytes);
+    buildMipmaps(texture);
+    PipelineState s = windowState(kW, kH);
+    s.texture.enabled = true;
+    s.texture.texture = &texture;
+    s.texture.sampler.minFilter = TextureFilter::LinearMipmapLinear;
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 0.0f;
+    s.fog.end = 1.0f;
+    s.fog.color = {0.0f, 0.3f, 1.0f, 1.0f};
+    s.lineWidth = 2;
+    s.pointSize = 3;
+    VertexArrays arrays = t.arrays();
+    arrays.texCoords = st;
+    for (PolygonMode mode : {PolygonMode::Line, PolygonMode::Point}) {
+        PipelineState wire = s;
+        wire.polygonModeFront = wire.polygonModeBack = mode;
+        auto edges = [&](Renderer& r, Framebuffer& fb) {
+            r.drawTriangles(fb, wire, arrays, t.triangles);
+        };
+        const Framebuffer got = render(edges, 1);
+        const Framebuffer expected = render([&](Renderer& r, Framebuffer& fb) {
+            if (mode == PolygonMode::Line)
+                r.drawLines(fb, s, arrays, t.edges);
+            else
+                r.drawPoints(fb, s, arrays, t.triangles);
+        });
+        EXPECT_TRUE(got.color == expected.color) << int(mode);
+        for (int threads : {2, 8})
+            EXPECT_TRUE(render(edges, threads).color == got.color) << threads << " threads";
+        PipelineState clear = wire;
+        clear.fog.enabled = false;
+        const Framebuffer unfogged = render(
+            [&](Renderer& r, Framebuffer& fb) { r.drawTriangles(fb, clear, arrays, t.triangles); });
+        std::size_t changed = 0;
+        for (std::size_t i = 0; i < got.color.size(); ++i)
+            changed += got.color[i] != unfogged.color[i];
+        EXPECT_GT(changed, mode == PolygonMode::Line ? 200u : 30u) << int(mode);
+    }
+    // A vertex of Point mode by hand, untextured: vertex 1 (green) at (37.8, 9.6) has the eye
+    // distance 37.8 / 80, and linear fog from 0 to 1 gives f = 1 - 37.8 / 80.
+    PipelineState dots = s;
+    dots.texture.enabled = false;
+    dots.polygonModeFront = dots.polygonModeBack = PolygonMode::Point;
+    const Framebuffer fb = render([&](Renderer& r, Framebuffer& target) {
+        r.drawTriangles(target, dots, arrays, t.triangles);
+    });
+    const float c = 37.8f / 80.0f;
+    const glm::vec4 green(0, 1, 0, 1);
+    EXPECT_EQ(fb.colorAt(37, 9), packRgba8(applyFog(dots.fog, fogFactor(dots.fog, c), green)));
 }
 
 } // namespace
