@@ -71,24 +71,6 @@ std::string outputPrefix() {
     return std::string("conformance_") + driver + "_";
 }
 
-// Grey copy of `expected` with the pixels that differ by more than the tolerance in red.
-Image diffImage(const Image& actual, const Image& expected) {
-    Image out = expected;
-    for (std::size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
-        int worst = 0;
-        for (std::size_t c = 0; c < 4; ++c)
-            worst = std::max(worst, std::abs(int(actual.rgba[i + c]) - int(expected.rgba[i + c])));
-        const auto grey = static_cast<std::uint8_t>(
-            (expected.rgba[i] + expected.rgba[i + 1] + expected.rgba[i + 2]) / 6);
-        const bool differs = worst > kTolerance;
-        out.rgba[i] = differs ? 255 : grey;
-        out.rgba[i + 1] = differs ? 0 : grey;
-        out.rgba[i + 2] = differs ? 0 : grey;
-        out.rgba[i + 3] = 255;
-    }
-    return out;
-}
-
 struct Agreement {
     double withinPercent = 0;
     ImageDiff diff;
@@ -150,7 +132,7 @@ RenderStats expectMatchesMesa(const Bundle& bundle, double softpipeWithin = kReq
                                 << diff.firstDifferences;
     if (within < required)
         writePng(testOutputPath(outputPrefix() + scene.name + ".diff.png"),
-                 diffImage(facetImage, mesaImage));
+                 diffImage(facetImage, mesaImage, kTolerance));
     return stats;
 }
 
@@ -478,7 +460,9 @@ struct LineAgreement {
     std::size_t drawn = 0;
 };
 
-LineAgreement expectLinesMatchMesa(const Bundle& bundle, double requiredDrawnPercent) {
+// softpipeAllPercent: the all-pixel bar under softpipe (95 % unless a scene says why not).
+LineAgreement expectLinesMatchMesa(const Bundle& bundle, double requiredDrawnPercent,
+                                   double softpipeAllPercent = 95.0) {
     const ReferenceScene& scene = bundle.scene;
     Renderer renderer(2);
     Framebuffer facetFb;
@@ -515,10 +499,10 @@ LineAgreement expectLinesMatchMesa(const Bundle& bundle, double requiredDrawnPer
     if (llvmpipe)
         EXPECT_GE(result.drawnPercent, requiredDrawnPercent) << scene.name;
     else
-        EXPECT_GE(result.allPercent, 95.0) << scene.name;
+        EXPECT_GE(result.allPercent, softpipeAllPercent) << scene.name;
     if (result.drawnPercent < requiredDrawnPercent)
         writePng(testOutputPath(outputPrefix() + scene.name + ".diff.png"),
-                 diffImage(facetImage, mesaImage));
+                 diffImage(facetImage, mesaImage, kTolerance));
     return result;
 }
 
@@ -1118,6 +1102,101 @@ TEST(Conformance, ComparisonDetectsAMissingTexture) {
     std::printf("[conformance] %-22s %7.3f %% within %d/255 (must be below %.1f)\n",
                 "missing_texture", measured.withinPercent, kTolerance, kRequiredWithin);
     EXPECT_LT(measured.withinPercent, kRequiredWithin);
+}
+
+// ---- Fog and texturing of lines and points (3.8, 3.10: GL textures and fogs every fragment,
+// whatever primitive made it). Judged like the other line scenes (expectLinesMatchMesa): over
+// the drawn pixels against llvmpipe, over all pixels against softpipe, which places lines and
+// points differently (the texture and fog of the pixels both draw agree). Measured, drawn
+// pixels against llvmpipe / all pixels against softpipe: lines_fog 100 / 98.4 %, points_fog
+// 100 / 98.8 %, lines_textured 99.2 / 96.5 %, points_textured 100 / 98.3 %, wireframe_fog
+// 99.9 / 96.5 %. Unfogged and untextured lines and points (the defect these scenes guard
+// against) give 0 % of the drawn pixels against llvmpipe, and 85.9-96.4 % of all pixels.
+
+// The unlit floor of expectFogMatches's camera as lines or points, in fog of `mode`.
+PipelineState fogFloorState(FogMode mode) {
+    const PipelineState camera = cameraState({0, 2.5f, 6.0f}, {0, 0, -1.0f}, 1.0f, 16.0f);
+    PipelineState state = camera;
+    state.modelview = floorModelview(camera);
+    state.lighting = false;
+    state.fog.enabled = true;
+    state.fog.mode = mode;
+    state.fog.color = {0.6f, 0.65f, 0.75f, 1.0f};
+    state.fog.density = mode == FogMode::Exp ? 0.25f : 0.18f;
+    state.fog.start = 2.0f;
+    state.fog.end = 11.0f;
+    return state;
+}
+
+TEST(Conformance, FoggedLines) {
+    Bundle b = newBundle("lines_fog");
+    const Mesh& grid = b.keep(makeLineGrid(24, 4.0f));
+    const PipelineState s = fogFloorState(FogMode::Linear);
+    b.scene.draws.push_back({s, grid.arrays(), grid.indices, ReferencePrimitive::Lines});
+    expectLinesMatchMesa(b, 99.5);
+}
+
+TEST(Conformance, FoggedPoints) {
+    Bundle b = newBundle("points_fog");
+    Mesh grid = makeLineGrid(24, 4.0f);
+    grid.indices = vertexIndices(grid);
+    const Mesh& points = b.keep(std::move(grid));
+    PipelineState s = fogFloorState(FogMode::Exp);
+    s.pointSize = 3;
+    // Under softpipe 97.5 % of all pixels: unfogged points would still reach 96.4 %.
+    b.scene.draws.push_back({s, points.arrays(), points.indices, ReferencePrimitive::Points});
+    expectLinesMatchMesa(b, 99.5, 97.5);
+}
+
+// The floor of lines or points textured with a checkerboard (LINEAR both ways, so the level of
+// detail, where GL's line formula and Mesa's per-quad one differ, does not show), MODULATE.
+PipelineState texturedFloorLinesState(const Texture& texture) {
+    PipelineState s = fogFloorState(FogMode::Linear);
+    s.fog.enabled = false;
+    s.texture.enabled = true;
+    s.texture.texture = &texture;
+    s.texture.sampler = samplerOf(TextureFilter::Linear, TextureFilter::Linear);
+    s.texture.envMode = TextureEnvMode::Modulate;
+    return s;
+}
+
+TEST(Conformance, TexturedLines) {
+    TexturedBundle t = newTexturedBundle("lines_textured");
+    const Mesh& grid = t.bundle.keep(makeLineGrid(16, 4.0f));
+    const Texture& tex = t.keep(makeCheckerTexture(32, 32, 4));
+    PipelineState s = texturedFloorLinesState(tex);
+    s.lineWidth = 2;
+    t.bundle.scene.draws.push_back({s, grid.arrays(), grid.indices, ReferencePrimitive::Lines});
+    expectLinesMatchMesa(t.bundle, 98.5);
+}
+
+TEST(Conformance, TexturedPoints) {
+    TexturedBundle t = newTexturedBundle("points_textured");
+    Mesh grid = makeLineGrid(24, 4.0f);
+    grid.indices = vertexIndices(grid);
+    const Mesh& points = t.bundle.keep(std::move(grid));
+    const Texture& tex = t.keep(makeCheckerTexture(32, 32, 4));
+    PipelineState s = texturedFloorLinesState(tex);
+    s.pointSize = 4;
+    t.bundle.scene.draws.push_back(
+        {s, points.arrays(), points.indices, ReferencePrimitive::Points});
+    expectLinesMatchMesa(t.bundle, 99.5);
+}
+
+TEST(Conformance, FoggedWireframePolygonModeLine) {
+    // The lit wireframe sphere of WireframePolygonModeLine in GL_EXP2 fog over its depth.
+    Bundle b = newBundle("wireframe_fog");
+    const Mesh& sphere = b.keep(makeSphere(800));
+    PipelineState s = makeStandardState(kWidth, kHeight);
+    s.frontMaterial = materialPreset("gold");
+    s.polygonModeFront = s.polygonModeBack = PolygonMode::Line;
+    s.cull = CullMode::Back;
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Exp2;
+    s.fog.density = 0.3f;
+    s.fog.color = {0.6f, 0.65f, 0.75f, 1.0f};
+    b.draw(sphere, s);
+    expectLinesMatchMesa(b, 99.0);
 }
 
 } // namespace

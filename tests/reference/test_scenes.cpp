@@ -197,6 +197,30 @@ std::vector<std::uint32_t> edgeIndices(const Mesh& mesh) {
     return out;
 }
 
+Mesh makeLineGrid(int cells, float halfSize) {
+    Mesh mesh = makeGrid(cells, halfSize);
+    mesh.indices.clear();
+    const int rowLength = cells + 1;
+    for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+        const glm::vec2 st = mesh.texCoords[k];
+        mesh.colors.push_back({static_cast<std::uint8_t>(80 + 175 * st.x),
+                               static_cast<std::uint8_t>(230 - 150 * st.y), 90, 255});
+    }
+    auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * rowLength + j); };
+    for (int i = 0; i <= cells; ++i)
+        for (int j = 0; j < cells; ++j) {
+            mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i, j + 1)}); // along x
+            mesh.indices.insert(mesh.indices.end(), {at(j, i), at(j + 1, i)}); // along y
+        }
+    return mesh;
+}
+
+std::vector<std::uint32_t> vertexIndices(const Mesh& mesh) {
+    std::vector<std::uint32_t> out(mesh.positions.size());
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = static_cast<std::uint32_t>(k);
+    return out;
+}
+
 PipelineState makeLookAtState(int width, int height, glm::vec3 eye, glm::vec3 target, glm::vec3 up,
                               float fovyDegrees, float zNear, float zFar) {
     PipelineState state;

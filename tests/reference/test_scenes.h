@@ -92,6 +92,14 @@ ReferenceDraw drawOf(const Mesh& mesh, const PipelineState& state);
 // edges once), for line draws of a mesh's vertices.
 std::vector<std::uint32_t> edgeIndices(const Mesh& mesh);
 
+// makeGrid(cells, halfSize)'s vertices (positions, normals, texture coordinates) with a colour
+// ramp over them, and as indices the grid's lines (no diagonals) as a GL_LINES list: the floor of
+// the fogged and textured line scenes.
+Mesh makeLineGrid(int cells, float halfSize);
+
+// Every vertex of `mesh` once, in order, as a GL_POINTS index list.
+std::vector<std::uint32_t> vertexIndices(const Mesh& mesh);
+
 // The product's default viewing state for an object inside the sphere (center, radius), at a
 // width x height viewport: perspective camera (fovy 30 degrees, gluPerspective/gluLookAt
 // conventions through glm::perspective/glm::lookAt) looking at the centre from +z with the

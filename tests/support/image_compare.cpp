@@ -58,7 +58,7 @@ std::string testOutputPath(const std::string& fileName) {
     return (dir / fileName).string();
 }
 
-static Image diffPicture(const Image& actual, const Image& expected, int tolerance) {
+Image diffImage(const Image& actual, const Image& expected, int tolerance) {
     Image out = expected;
     for (std::size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
         bool differs = false;
@@ -95,7 +95,7 @@ static Image diffPicture(const Image& actual, const Image& expected, int toleran
     std::string diffNote;
     if (actual.width == expected.width && actual.height == expected.height) {
         std::string diffPath = testOutputPath(name + ".diff.png");
-        writePng(diffPath, diffPicture(actual, expected, tolerance));
+        writePng(diffPath, diffImage(actual, expected, tolerance));
         diffNote = ", diff " + diffPath;
     }
     return ::testing::AssertionFailure()

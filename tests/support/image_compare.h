@@ -23,6 +23,9 @@ struct ImageDiff {
 };
 
 ImageDiff compareImages(const Image& actual, const Image& expected, int tolerance);
+// A grey copy of `expected` with the pixels where any channel of `actual` differs by more than
+// `tolerance` in red; the images have the same size.
+Image diffImage(const Image& actual, const Image& expected, int tolerance);
 Image toImage(const Framebuffer& fb); // top-down RGBA
 
 std::string goldenPath(const std::string& name);         // tests/golden/NAME.png in the source tree
