@@ -1111,7 +1111,8 @@ TEST(Conformance, ComparisonDetectsAMissingTexture) {
 // pixels against llvmpipe / all pixels against softpipe: lines_fog 100 / 98.4 %, points_fog
 // 100 / 98.8 %, lines_textured 99.2 / 96.5 %, points_textured 100 / 98.3 %, wireframe_fog
 // 99.9 / 96.5 %. Unfogged and untextured lines and points (the defect these scenes guard
-// against) give 0 % of the drawn pixels against llvmpipe, and 85.9-96.4 % of all pixels.
+// against) give 0 % of the drawn pixels against either, and 84.7-95.8 % of all pixels against
+// softpipe.
 
 // The unlit floor of expectFogMatches's camera as lines or points, in fog of `mode`.
 PipelineState fogFloorState(FogMode mode) {
@@ -1143,7 +1144,7 @@ TEST(Conformance, FoggedPoints) {
     const Mesh& points = b.keep(std::move(grid));
     PipelineState s = fogFloorState(FogMode::Exp);
     s.pointSize = 3;
-    // Under softpipe 97.5 % of all pixels: unfogged points would still reach 96.4 %.
+    // Under softpipe 97.5 % of all pixels: unfogged points would still reach 95.8 %.
     b.scene.draws.push_back({s, points.arrays(), points.indices, ReferencePrimitive::Points});
     expectLinesMatchMesa(b, 99.5, 97.5);
 }
