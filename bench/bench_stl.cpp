@@ -2,6 +2,7 @@
 // of welding and smoothing alone, on a generated torus of about 1M triangles (1000 x 500 quads,
 // two triangles each), built in memory once per process.
 #include "formats/mesh_build.h"
+#include "formats/position_welder.h"
 #include "formats/stl/stl.h"
 
 #include <benchmark/benchmark.h>

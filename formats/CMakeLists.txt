@@ -5,6 +5,7 @@ add_library(facet_formats
   scene_view.cpp
   io/file_io.cpp
   mesh_build.cpp
+  position_welder.cpp
   stl/stl.cpp
   io/image_io.cpp
   io/gzip.cpp

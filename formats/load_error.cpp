@@ -2,12 +2,8 @@
 
 namespace facet {
 
-namespace {
-
-// "FILE:LINE:COLUMN: error: MESSAGE", "FILE: byte OFFSET: error: MESSAGE" or "FILE: error:
-// MESSAGE".
-std::string formatLoadError(const std::string& file, const SourcePlace& place,
-                            const std::string& message) {
+std::string formatSourceMessage(const std::string& file, const SourcePlace& place,
+                                const char* severity, const std::string& message) {
     std::string text = file;
     if (place.line) {
         text += ':' + std::to_string(*place.line);
@@ -15,15 +11,15 @@ std::string formatLoadError(const std::string& file, const SourcePlace& place,
     } else if (place.byteOffset) {
         text += ": byte " + std::to_string(*place.byteOffset);
     }
-    text += ": error: ";
+    text += ": ";
+    text += severity;
+    text += ": ";
     text += message;
     return text;
 }
 
-} // namespace
-
 LoadError::LoadError(const std::string& file, SourcePlace place, const std::string& message)
-    : std::runtime_error(formatLoadError(file, place, message)), file_(file), place_(place),
-      message_(message) {}
+    : std::runtime_error(formatSourceMessage(file, place, "error", message)), file_(file),
+      place_(place), message_(message) {}
 
 } // namespace facet

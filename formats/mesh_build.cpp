@@ -1,5 +1,23 @@
 #include "formats/mesh_build.h"
 
+// How buildDisplayMesh() works (the contract is in the header):
+// - Smoothing groups: at each position, the corners of the triangles around it are joined
+//   (union-find) when their triangles share an edge at that position and the geometric face
+//   normals differ by less than the crease angle, transitively, so a finely tessellated
+//   cylinder side is one group while its cap edge stays sharp. At a position with more than
+//   kSmallFan (16) corners (poles, non-manifold edges) the corners on one edge are compared in
+//   a chain (sorted by their other end: each with the first and with its neighbour) instead of
+//   all pairs, to bound the work; on manifold meshes both give the same groups.
+// - Group normal: the mean of the faces' shading normals weighted by the triangle's angle at
+//   the corner (Thuermer and Wuethrich 1998; unlike area weights, angle weights do not tilt
+//   normals where a quad is split into two triangles). The angle uses approxAcos (Abramowitz
+//   and Stegun 4.4.45, error < 7e-5 rad): it is only a weight.
+// - Output vertices: one per distinct key (normal bits, colour, texcoord bits) among a
+//   position's corners, numbered in the order of the positions and, within a position, in
+//   the order the keys sort.
+// - Meshes of 300k+ corners are processed on two threads, two halves of the positions, the
+//   second half renumbered after the first: the same result as one thread, bit for bit.
+
 #include "formats/io/file_io.h"
 
 #include <algorithm>
@@ -13,29 +31,6 @@
 #include <type_traits>
 
 namespace facet {
-
-PositionWelder::PositionWelder(std::size_t expectedPositions) {
-    std::size_t capacity = 16;
-    while (capacity < expectedPositions * 2) capacity *= 2;
-    reserveHuge(slots, capacity);
-    slots.assign(capacity, kEmpty);
-    mask = capacity - 1;
-    reserveHuge(positions, expectedPositions);
-}
-
-void PositionWelder::grow() {
-    std::size_t capacity = slots.size() * 2;
-    std::vector<std::uint32_t> bigger;
-    reserveHuge(bigger, capacity);
-    bigger.assign(capacity, kEmpty);
-    mask = capacity - 1;
-    for (std::uint32_t i = 0; i < positions.size(); ++i) {
-        std::size_t slot = hash(positions[i]) & mask;
-        while (bigger[slot] != kEmpty) slot = (slot + 1) & mask;
-        bigger[slot] = i;
-    }
-    slots.swap(bigger);
-}
 
 float approxAcos(float x) {
     x = std::clamp(x, -1.0f, 1.0f);

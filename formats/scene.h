@@ -12,6 +12,10 @@
 //   image); a Shape draws them through its textureTransform (the GL texture matrix, 2.10.2)
 //   with Scene::textures[*texture]; a shape with a texture always draws a mesh with texcoords
 //   (finite ones). Images are decoded once per distinct file and shared by the textures using them.
+// - Plain values: a Scene owns all its data (no pointers into the file read); copying or
+//   moving it is safe, and distinct Scenes may be used from distinct threads. Indices between
+//   its parts (Shape::mesh, ::material, ::texture, ...) are positions in its vectors.
+// - Errors: checkMesh() throws std::logic_error for a Mesh that breaks the rules above.
 // - No rasterizer types here: formats/ does not depend on raster/.
 #pragma once
 
@@ -146,8 +150,8 @@ struct SceneFog {
     float visibilityRange = 0.0f;
 };
 
-// Lines and points the file draws (VRML IndexedLineSet, PointSet); frontends/viewer/scene_draw.h draws
-// them unlit.
+// Lines and points the file draws (VRML IndexedLineSet, PointSet); frontends/viewer/scene_draw.h
+// draws them unlit.
 struct SceneLines {
     std::vector<glm::vec3> positions;   // object coordinates
     std::vector<glm::u8vec4> colors;    // empty, or one per position

@@ -15,7 +15,12 @@ namespace facet {
 
 namespace {
 
-// Below this a read() into a small buffer is as cheap as setting up a mapping.
+// Why mmap: a mapping with MAP_POPULATE hands over the page cache's pages without a copy into
+// fresh memory. On the virtual machines this runs on, the first touch of a new page costs
+// about 10 us (docs/ARCHITECTURE.md, "Data path"), which for a 50 MB STL would cost more than
+// parsing it. Transparent huge pages (adviseHugePages) halve that cost for the buffers the
+// readers must allocate. Below this size a read() into a small buffer is as cheap as setting
+// up a mapping.
 constexpr std::size_t kMapThreshold = 256 * 1024;
 
 [[noreturn]] void throwFileError(const std::string& path, const std::string& message) {

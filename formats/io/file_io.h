@@ -1,22 +1,20 @@
 // formats/io/file_io.h: reading a whole file into memory, fast, and big-buffer memory advice.
 //
 // Contract
-// - readWholeFile() maps a regular file read-only (mmap, MAP_POPULATE) so its bytes come
-//   straight from the page cache without a copy into fresh memory: on these virtual machines
-//   the first touch of a new page costs about 10 us (see shared/docs/RASTERIZER.md), which
-//   for a 50 MB STL would cost more than parsing it. Small files, and anything mmap cannot
-//   map (pipes, /proc files), are read with read() into a buffer instead.
-// - An empty file gives an empty span (no mapping). Errors (missing file, directory, read
-//   error, a FileLimits rule broken) throw LoadError (formats/load_error.h) naming the path
-//   and the reason: "PATH: error: cannot open: No such file or directory". Every reader's
-//   *File() function, the info command and VRML Inline read files through this one function.
-// - FileLimits: for files a reader opens on its own (VRML Inline), regularOnly refuses
-//   anything but a regular file ("no such regular file", decided before opening, so a FIFO
-//   or device never blocks the reader) and maxBytes refuses larger files.
-// - adviseHugePages() asks the kernel for transparent huge pages on the page-aligned interior
-//   of a large buffer that has not been touched yet (halves the first-touch cost here); it is
-//   only advice, never fails, and does nothing for buffers under 4 MiB.
-// - Thread-safety: FileBytes is a move-only value; distinct objects are independent.
+// - readWholeFile() gives all bytes of a file as one read-only span that lives as long as the
+//   FileBytes (move-only; release() frees it early). Large regular files are memory-mapped,
+//   anything else (small files, pipes, /proc) is read into memory: the caller cannot tell.
+// - An empty file gives an empty span. Errors (missing file, directory, read error, a
+//   FileLimits rule broken) throw LoadError (formats/load_error.h) naming the path and the
+//   reason: "PATH: error: cannot open: No such file or directory". Every reader's *File()
+//   function, the info command and VRML Inline read files through this one function.
+// - FileLimits, for files a reader opens on its own (VRML Inline, textures): regularOnly
+//   refuses anything but a regular file ("no such regular file", decided before opening, so a
+//   FIFO or device never blocks the reader); maxBytes refuses larger files.
+// - adviseHugePages() / reserveHuge(): advice for a large buffer not touched yet (transparent
+//   huge pages make its first touch cheaper); never fails, changes no value, does nothing
+//   under 4 MiB.
+// - Thread-safety: free functions; distinct FileBytes are independent.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +26,13 @@
 
 namespace facet {
 
-struct FileBytes {
+struct FileLimits {
+    bool regularOnly = false;
+    std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max();
+};
+
+class FileBytes {
+public:
     FileBytes() = default;
     FileBytes(FileBytes&& other) noexcept;
     FileBytes& operator=(FileBytes&& other) noexcept;
@@ -39,16 +43,13 @@ struct FileBytes {
     std::span<const std::byte> bytes() const { return {data_, size_}; }
     void release(); // unmaps or frees now; bytes() is then empty
 
-    // Internals, set by readWholeFile(): either a mapping (mapped_ true) or owned_ holds the bytes.
+private:
+    friend FileBytes readWholeFile(const std::string& path, const FileLimits& limits);
+    // Either a mapping (mapped_ true) or owned_ holds the bytes.
     const std::byte* data_ = nullptr;
     std::size_t size_ = 0;
     bool mapped_ = false;
     std::vector<std::byte> owned_;
-};
-
-struct FileLimits {
-    bool regularOnly = false;
-    std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max();
 };
 
 FileBytes readWholeFile(const std::string& path, const FileLimits& limits = {});

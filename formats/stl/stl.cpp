@@ -3,6 +3,7 @@
 #include "formats/io/file_io.h"
 #include "formats/load_error.h"
 #include "formats/mesh_build.h"
+#include "formats/position_welder.h"
 
 #include <algorithm>
 #include <array>
@@ -78,15 +79,6 @@ SourcePlace textPlace(std::string_view text, std::size_t offset) {
 
 SourcePlace bytePlace(std::uint64_t offset) {
     return SourcePlace{std::nullopt, std::nullopt, offset};
-}
-
-std::string warningText(const std::string& name, const SourcePlace& place,
-                        const std::string& message) {
-    // Same shape as LoadError's message, with "warning" for "error".
-    std::string text = LoadError(name, place, message).what();
-    std::size_t at = text.find(": error: ");
-    if (at != std::string::npos) text.replace(at, 9, ": warning: ");
-    return text;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -231,10 +223,10 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
     Scene scene;
     scene.format = "stl-ascii";
     if (badNormals > 0)
-        scene.warnings.push_back(
-            warningText(name, textPlace(text, firstBadNormal),
-                        std::to_string(badNormals) +
-                            " facet normal(s) NaN or infinite: recomputed from the vertices"));
+        scene.warnings.push_back(formatSourceMessage(
+            name, textPlace(text, firstBadNormal), "warning",
+            std::to_string(badNormals) +
+                " facet normal(s) NaN or infinite: recomputed from the vertices"));
     MeshBuildInput input;
     input.positions = welder.positions;
     input.indices = indices;
@@ -382,14 +374,14 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     Scene scene;
     scene.format = "stl-binary";
     if (size > needed)
-        scene.warnings.push_back(
-            warningText(name, bytePlace(needed),
-                        std::to_string(size - needed) + " byte(s) after the last facet ignored"));
+        scene.warnings.push_back(formatSourceMessage(name, bytePlace(needed), "warning",
+                                                     std::to_string(size - needed) +
+                                                         " byte(s) after the last facet ignored"));
     if (badNormals > 0)
-        scene.warnings.push_back(
-            warningText(name, bytePlace(firstBadNormal),
-                        std::to_string(badNormals) +
-                            " facet normal(s) NaN or infinite: recomputed from the vertices"));
+        scene.warnings.push_back(formatSourceMessage(
+            name, bytePlace(firstBadNormal), "warning",
+            std::to_string(badNormals) +
+                " facet normal(s) NaN or infinite: recomputed from the vertices"));
 
     // Colour convention.
     const std::size_t colorAt = findInHeader(data, "COLOR=", 4);

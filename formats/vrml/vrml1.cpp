@@ -257,12 +257,6 @@ struct Reader1 {
         return it->second;
     }
 
-    std::optional<std::uint32_t> addMesh(Mesh mesh) {
-        if (mesh.indices.empty()) return std::nullopt;
-        b.scene.meshes.push_back(std::move(mesh));
-        return static_cast<std::uint32_t>(b.scene.meshes.size() - 1);
-    }
-
     // Cone/Cylinder parts: an SFBitMask (single word or ( A | B )); default ALL.
     static bool hasPart(const Node& n, const char* part) {
         const Value* v = n.find("parts");
@@ -277,24 +271,24 @@ struct Reader1 {
         const int seg = std::max(3, b.options.circleSegments);
         const std::string& t = n.type;
         if (t == "Cube") // width 2 height 2 depth 2
-            return addMesh(soupToMesh(
+            return b.addMesh(soupToMesh(
                 boxSoup(glm::max(glm::vec3(getFloat(b, n, "width", 2), getFloat(b, n, "height", 2),
                                            getFloat(b, n, "depth", 2)),
                                  glm::vec3(0))),
                 textured));
         if (t == "Sphere")
-            return addMesh(soupToMesh(sphereSoup(getFloat(b, n, "radius", 1), seg), textured));
+            return b.addMesh(soupToMesh(sphereSoup(getFloat(b, n, "radius", 1), seg), textured));
         if (t == "Cone") // parts ALL (SIDES, BOTTOM), bottomRadius 1, height 2
-            return addMesh(
+            return b.addMesh(
                 soupToMesh(coneSoup(getFloat(b, n, "bottomRadius", 1), getFloat(b, n, "height", 2),
                                     hasPart(n, "SIDES"), hasPart(n, "BOTTOM"), seg),
                            textured));
         if (t == "Cylinder") // parts ALL (SIDES, TOP, BOTTOM), radius 1, height 2
-            return addMesh(soupToMesh(cylinderSoup(getFloat(b, n, "radius", 1),
-                                                   getFloat(b, n, "height", 2), hasPart(n, "SIDES"),
-                                                   hasPart(n, "TOP"), hasPart(n, "BOTTOM"), seg),
-                                      textured));
-        return addMesh(faceSet(n, state, textured));
+            return b.addMesh(soupToMesh(
+                cylinderSoup(getFloat(b, n, "radius", 1), getFloat(b, n, "height", 2),
+                             hasPart(n, "SIDES"), hasPart(n, "TOP"), hasPart(n, "BOTTOM"), seg),
+                textured));
+        return b.addMesh(faceSet(n, state, textured));
     }
 
     // IndexedFaceSet with the current coordinates, normals, materials and bindings.

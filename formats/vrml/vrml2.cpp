@@ -1,5 +1,6 @@
 // VRML97 (ISO/IEC 14772-1:1997) node tree -> Scene. Node semantics from chapter 6 of the
 // standard; section numbers beside each node.
+#include "formats/position_welder.h"
 #include "formats/vrml/vrml_build.h"
 #include "formats/vrml/vrml_extrusion.h"
 
@@ -245,36 +246,30 @@ struct Reader2 {
         return it->second;
     }
 
-    std::optional<std::uint32_t> addMesh(Mesh mesh) {
-        if (mesh.indices.empty()) return std::nullopt;
-        b.scene.meshes.push_back(std::move(mesh));
-        return static_cast<std::uint32_t>(b.scene.meshes.size() - 1);
-    }
-
     // textured: the mesh carries texture coordinates.
     std::optional<std::uint32_t> mesh(const Node& g, bool textured) {
         const int seg = std::max(3, b.options.circleSegments);
-        if (g.type == "IndexedFaceSet") return addMesh(faceSet(g, textured));
+        if (g.type == "IndexedFaceSet") return b.addMesh(faceSet(g, textured));
         if (g.type == "Box") {
             // 6.4: size 2 2 2.
             glm::vec3 size = getVec3(b, g, "size", glm::vec3(2));
-            return addMesh(soupToMesh(boxSoup(glm::max(size, glm::vec3(0))), textured));
+            return b.addMesh(soupToMesh(boxSoup(glm::max(size, glm::vec3(0))), textured));
         }
         if (g.type == "Sphere") // 6.44: radius 1.
-            return addMesh(soupToMesh(sphereSoup(getFloat(b, g, "radius", 1.0f), seg), textured));
+            return b.addMesh(soupToMesh(sphereSoup(getFloat(b, g, "radius", 1.0f), seg), textured));
         if (g.type == "Cone") // 6.11: bottomRadius 1, height 2, side TRUE, bottom TRUE.
-            return addMesh(soupToMesh(
+            return b.addMesh(soupToMesh(
                 coneSoup(getFloat(b, g, "bottomRadius", 1.0f), getFloat(b, g, "height", 2.0f),
                          getBool(b, g, "side", true), getBool(b, g, "bottom", true), seg),
                 textured));
         if (g.type == "Cylinder") // 6.12: radius 1, height 2, bottom side top TRUE.
-            return addMesh(soupToMesh(
+            return b.addMesh(soupToMesh(
                 cylinderSoup(getFloat(b, g, "radius", 1.0f), getFloat(b, g, "height", 2.0f),
                              getBool(b, g, "side", true), getBool(b, g, "top", true),
                              getBool(b, g, "bottom", true), seg),
                 textured));
-        if (g.type == "ElevationGrid") return addMesh(elevationGrid(g, textured));
-        if (g.type == "Extrusion") return addMesh(extrusion(g, textured));
+        if (g.type == "ElevationGrid") return b.addMesh(elevationGrid(g, textured));
+        if (g.type == "Extrusion") return b.addMesh(extrusion(g, textured));
         if (g.type == "Text") {
             b.warn(g, g.type + " is not supported yet: not drawn");
             return std::nullopt;

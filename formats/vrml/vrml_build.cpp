@@ -1,5 +1,8 @@
 #include "formats/vrml/vrml_build.h"
 
+#include "formats/load_error.h"
+#include "formats/position_welder.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,7 +16,8 @@ void Builder::warn(std::uint32_t line, std::uint32_t column, const std::string& 
     if (scene.warnings.size() < kMaxWarnings)
         scene.warnings.push_back(formatWarning(name, line, column, message));
     else if (scene.warnings.size() == kMaxWarnings)
-        scene.warnings.push_back(name + ": warning: more warnings not shown");
+        scene.warnings.push_back(
+            formatSourceMessage(name, SourcePlace{}, "warning", "more warnings not shown"));
 }
 
 std::uint32_t Builder::addMaterial(const SceneMaterial& m) {
@@ -29,6 +33,12 @@ std::uint32_t Builder::addMaterial(const SceneMaterial& m) {
     scene.materials.push_back(m);
     materialIndex.emplace(std::move(key), index);
     return index;
+}
+
+std::optional<std::uint32_t> Builder::addMesh(Mesh mesh) {
+    if (mesh.indices.empty()) return std::nullopt;
+    scene.meshes.push_back(std::move(mesh));
+    return static_cast<std::uint32_t>(scene.meshes.size() - 1);
 }
 
 bool Builder::takeShape(const Node& at) {
@@ -187,19 +197,37 @@ std::vector<NodePtr> getNodes(const Node& node, const char* field) {
     return v ? v->nodes : std::vector<NodePtr>{};
 }
 
-std::vector<glm::vec3> getVec3List(Builder& b, const Node& node, const char* field) {
-    std::vector<glm::vec3> out;
+namespace {
+
+// MFVec2f / MFVec3f: N numbers per vector; a count that is not a multiple of N is warned and
+// the incomplete last vector ignored.
+template <int N>
+std::vector<glm::vec<N, float>> getVectorList(Builder& b, const Node& node, const char* field) {
+    std::vector<glm::vec<N, float>> out;
     const Value* v = node.find(field);
     if (!v) return out;
-    if (v->numbers.size() % 3 != 0)
+    if (v->numbers.size() % N != 0)
         b.warn(v->line, v->column,
                std::string(field) + " of " + node.type + " has " +
-                   std::to_string(v->numbers.size()) +
-                   " numbers, not a multiple of 3: the last incomplete one ignored");
-    out.resize(v->numbers.size() / 3);
+                   std::to_string(v->numbers.size()) + " numbers, not a multiple of " +
+                   std::to_string(N) + ": the last incomplete one ignored");
+    out.resize(v->numbers.size() / N);
     for (std::size_t i = 0; i < out.size(); ++i)
-        out[i] = glm::vec3(float(v->numbers[3 * i]), float(v->numbers[3 * i + 1]),
-                           float(v->numbers[3 * i + 2]));
+        for (int k = 0; k < N; ++k) out[i][k] = float(v->numbers[N * i + std::size_t(k)]);
+    return out;
+}
+
+} // namespace
+
+std::vector<glm::vec3> getVec3List(Builder& b, const Node& node, const char* field) {
+    return getVectorList<3>(b, node, field);
+}
+
+std::vector<glm::vec2> getVec2List(Builder& b, const Node& node, const char* field) {
+    std::vector<glm::vec2> out = getVectorList<2>(b, node, field);
+    for (glm::vec2& p : out)
+        for (int k = 0; k < 2; ++k)
+            if (!std::isfinite(p[k])) p[k] = 0.0f;
     return out;
 }
 
@@ -406,11 +434,12 @@ Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coor
                  std::span<const glm::u8vec4> cornerColors, float creaseAngleDegrees,
                  std::span<const glm::vec2> cornerTexCoords) {
     PositionWelder welder(points.size());
-    std::vector<std::uint32_t> remap(points.size(), PositionWelder::kEmpty);
+    constexpr std::uint32_t kNotWelded = 0xFFFFFFFFu;
+    std::vector<std::uint32_t> remap(points.size(), kNotWelded);
     std::vector<std::uint32_t> indices(tri.corners.size());
     for (std::size_t k = 0; k < tri.corners.size(); ++k) {
         auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
-        if (remap[p] == PositionWelder::kEmpty) remap[p] = welder.add(points[p]);
+        if (remap[p] == kNotWelded) remap[p] = welder.add(points[p]);
         indices[k] = remap[p];
     }
     MeshBuildInput in;

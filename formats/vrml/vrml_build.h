@@ -3,6 +3,11 @@
 // material de-duplication, polygon triangulation, primitive tessellation, warnings, Inline.
 //
 // Contract
+// - Private to the VRML reader (the .cpp files of formats/vrml/): callers use
+//   formats/vrml/vrml.h. Builder holds the state of one read; matrices are object -> the
+//   current view node's coordinates (world outside Billboard / LOD), see toWorld().
+// - Bad values are warnings through Builder::warn ("FILE:LINE:COL: warning: ..."; after 200
+//   in Scene::warnings one "more warnings not shown" ends the list), never errors.
 // - Value accessors take the spec default when the field is absent or has too few numbers
 //   (a short value is a warning). Clamped values warn once per field place.
 // - triangulateFaces(): coordIndex polygons (ended by -1 or the end) -> triangles given as
@@ -53,6 +58,9 @@ struct Builder {
         warn(node.line, node.column, message);
     }
     std::uint32_t addMaterial(const SceneMaterial& material);
+    // Appends mesh to Scene::meshes and returns its index; nullopt (nothing added) when it has
+    // no triangles.
+    std::optional<std::uint32_t> addMesh(Mesh mesh);
     // false when the instance limit is reached (warned once).
     bool takeShape(const Node& at);
     glm::mat4 toWorld(const glm::mat4& m) const { return viewNode ? viewWorld * m : m; }
@@ -84,7 +92,10 @@ std::string getWord(const Node& node, const char* field, const std::string& fall
 int getInt(const Node& node, const char* field, int fallback);
 const Node* getNode(const Node& node, const char* field); // first node of an SF/MFNode field
 std::vector<NodePtr> getNodes(const Node& node, const char* field);
+// MFVec3f / MFVec2f: a count that is not a multiple of 3 / 2 is warned and the incomplete last
+// vector ignored. getVec2List (texture coordinates) makes non-finite values 0.
 std::vector<glm::vec3> getVec3List(Builder& b, const Node& node, const char* field);
+std::vector<glm::vec2> getVec2List(Builder& b, const Node& node, const char* field);
 std::span<const double> getNumbers(const Node& node, const char* field);
 
 // --- math -----------------------------------------------------------------------------------

@@ -6,6 +6,46 @@
 #include <cmath>
 #include <optional>
 
+// How the spine-aligned cross-section planes (SCP, ISO/IEC 14772-1 6.18.1) are made, one per
+// spine point, in this order; where the spec is silent the choice is marked.
+// - Coincident consecutive spine points are merged first: they share one SCP ("if two points
+//   are coincident, they both have the same SCP"); the rules below run on the distinct ones.
+// - The spine is closed when its first and last points are equal (exactly).
+// - Y: interior point i: spine[i+1] - spine[i-1]; first/last point of an open spine: the
+//   first/last segment; first and last of a closed spine: spine[1] - spine[n-2]. A zero Y
+//   (the spine turns back on itself) takes the segment to the next point.
+// - Z: interior point i: (spine[i+1] - spine[i]) x (spine[i-1] - spine[i]); first/last of an
+//   open spine: the Z of the second / second-to-last point; first and last of a closed spine:
+//   (spine[1] - spine[0]) x (spine[n-2] - spine[0]). A zero Z (collinear points) takes the
+//   previous point's Z, or for the leading collinear points the first defined one. When the Z
+//   of a point points against the previous one's (dot < 0) it is negated, so the SCP does not
+//   flip at an inflection.
+// - Entirely collinear spine: every SCP is the rotation taking +Y to the spine direction
+//   applied to the identity frame (so Z = that rotation of +Z; for a spine along -Y, the half
+//   turn about X). A spine of one distinct point has the identity frame.
+// - X = Y x Z; Z is then re-made perpendicular (Z = X x Y), all unit length.
+// - scale and orientation: one value for all points, or one per spine point; a list of another
+//   length uses its last value for the points it lacks (warned by the reader: the spec leaves
+//   it undefined). Scaled, then rotated by orientation relative to the SCP, then placed.
+// - Caps: the crossSection polygon with its closing point (when equal to the first) left out.
+//
+// Texture coordinates (6.18.1: "Textures are mapped so that the coordinates range in the U
+// direction from 0 to 1 along the crossSection curve (with 0 corresponding to the first point
+// in crossSection and 1 to the last) and in the V direction from 0 to 1 along the spine
+// curve"):
+// - Side point (j, k): s = the crossSection's length (of the field's 2D points, unscaled) up to
+//   point k over its whole length, t = the spine's length up to point j over its whole length
+//   (coincident points add nothing; a total length of 0 gives k / (m - 1), j / (n - 1)).
+// - Caps: "the crossSection curve is uniformly scaled and translated so that the larger
+//   dimension of the cross-section (X or Z) produces texture coordinates that range from 0.0
+//   to 1.0", S and T along X and Z: s = (x - minX) / d, t = (z - minZ) / d with d the larger
+//   side of the cap points' bounding box (0 when d is 0); both caps alike, as the spec says
+//   (Coin flips T on the end cap and scales the axes separately: not followed).
+// - Per corner: a side corner and a cap corner at one position are split wherever their
+//   coordinates differ (one vertex only where position, normal and coordinate all agree), and
+//   a closed crossSection or spine gets seam vertices (s or t 0 and 1 at one position) while
+//   smoothing still runs across the seam.
+
 namespace facet::vrml {
 
 namespace {

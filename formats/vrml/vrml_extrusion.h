@@ -2,53 +2,22 @@
 //
 // Contract
 // - Input: the node's fields already read (vrml2.cpp reads them, with the spec defaults when a
-//   field is absent). No Node here: the geometry is a pure function, testable by value.
-// - Spine-aligned cross-section planes (SCP, 6.18.1), one per spine point, in this order:
-//   * Coincident consecutive spine points are merged first: they share one SCP ("if two points
-//     are coincident, they both have the same SCP"); the rules below run on the distinct ones.
-//   * The spine is closed when its first and last points are equal (exactly).
-//   * Y: interior point i: spine[i+1] - spine[i-1]; first/last point of an open spine: the
-//     first/last segment; first and last of a closed spine: spine[1] - spine[n-2]. A zero Y
-//     (the spine turns back on itself) takes the segment to the next point.
-//   * Z: interior point i: (spine[i+1] - spine[i]) x (spine[i-1] - spine[i]); first/last of an
-//     open spine: the Z of the second / second-to-last point; first and last of a closed spine:
-//     (spine[1] - spine[0]) x (spine[n-2] - spine[0]). A zero Z (collinear points) takes the
-//     previous point's Z, or for the leading collinear points the first defined one. When the Z
-//     of a point points against the previous one's (dot < 0) it is negated, so the SCP does not
-//     flip at an inflection.
-//   * Entirely collinear spine: every SCP is the rotation taking +Y to the spine direction
-//     applied to the identity frame (so Z = that rotation of +Z; for a spine along -Y, the half
-//     turn about X). A spine of one distinct point has the identity frame.
-//   * X = Y x Z; Z is then re-made perpendicular (Z = X x Y), all unit length.
+//   field is absent). No Node here: the geometry is a pure function, testable by value. Units
+//   and axes are the file's (object coordinates).
 // - Point (j, k) = spine[j] + SCP_j * orientation_j * (crossSection[k].x * scale_j.x, 0,
-//   crossSection[k].y * scale_j.y) (6.18.1: scaled, then rotated by orientation relative to the
-//   SCP, then placed). scale and orientation: one value for all points, or one per spine point;
-//   a list of another length uses its last value for the points it lacks (warned by the
-//   reader: the spec leaves it undefined).
-// - Faces: per spine segment and cross-section segment one quad (j,k) (j,k+1) (j+1,k+1) (j+1,k),
-//   which faces outwards for the default counter-clockwise (seen from +Y) crossSection. Caps
-//   (beginCap at spine[0] facing back along the spine, endCap at the last point facing forward)
-//   are the crossSection polygon (its closing point, when equal to the first, left out),
-//   triangulated like IndexedFaceSet faces (formats/vrml/vrml_build.h triangulateFaces: convex
-//   polygons as fans, others ear-clipped; the convex field is not trusted). ccw FALSE turns
-//   every face. Normals: creaseAngle as for IndexedFaceSet (positions welded, so a closed spine
-//   or crossSection smooths across its seam).
-// - Texture coordinates (6.18.1, only when asked for: "Textures are mapped so that the
-//   coordinates range in the U direction from 0 to 1 along the crossSection curve (with 0
-//   corresponding to the first point in crossSection and 1 to the last) and in the V direction
-//   from 0 to 1 along the spine curve"): side point (j, k) gets s = the crossSection's length
-//   (of the field's 2D points, unscaled) up to point k over its whole length, t = the spine's
-//   length up to point j over its whole length (coincident points add nothing; a total length
-//   of 0 gives k / (m - 1), j / (n - 1)). Caps: "the crossSection curve is uniformly scaled and
-//   translated so that the larger dimension of the cross-section (X or Z) produces texture
-//   coordinates that range from 0.0 to 1.0", S and T along X and Z: s = (x - minX) / d,
-//   t = (z - minZ) / d with d the larger side of the cap points' bounding box (0 when d is 0);
-//   both caps alike, as the spec says (Coin flips T on the end cap and scales the axes
-//   separately: not followed). Texture coordinates are per corner (formats/mesh_build.h): a
-//   side corner and a cap corner at one position are split wherever their coordinates differ
-//   (one vertex only where position, normal and coordinate all agree), and a closed
-//   crossSection or spine gets seam vertices (s or t 0 and 1 at one position) while smoothing
-//   still runs across the seam.
+//   crossSection[k].y * scale_j.y), with the spine-aligned cross-section planes (SCP) of
+//   6.18.1. Where the spec leaves a case open (coincident or collinear spine points, a closed
+//   spine, a Z that flips at an inflection, scale / orientation lists of another length than
+//   the spine: their last value), the rule chosen is written out in vrml_extrusion.cpp.
+// - Faces: one quad (j,k) (j,k+1) (j+1,k+1) (j+1,k) per spine segment and cross-section
+//   segment, outward for the default counter-clockwise crossSection; caps (beginCap at
+//   spine[0] facing back, endCap facing forward) are the crossSection polygon, triangulated
+//   like IndexedFaceSet faces (formats/vrml/vrml_build.h triangulateFaces; convex not
+//   trusted). ccw FALSE turns every face. Normals: creaseAngle as for IndexedFaceSet
+//   (positions welded, so a closed spine or crossSection smooths across its seam).
+// - Texture coordinates (only when asked for): 6.18.1, sides by accumulated length along the
+//   crossSection (s) and the spine (t), caps by the cap's bounding box, both caps alike;
+//   per corner, so seams and side / cap edges split vertices (formats/mesh_build.h).
 // - Fewer than 2 spine points or 2 crossSection points, or a non-finite point: no geometry.
 // - Thread-safety: pure functions.
 #pragma once

@@ -567,8 +567,7 @@ private:
 
 std::string formatWarning(const std::string& name, std::uint32_t line, std::uint32_t column,
                           const std::string& message) {
-    return name + ":" + std::to_string(line) + ":" + std::to_string(column) +
-           ": warning: " + message;
+    return formatSourceMessage(name, SourcePlace{line, column, std::nullopt}, "warning", message);
 }
 
 Parsed parse(std::string_view data, const std::string& name, std::vector<std::string>& warnings,

@@ -289,25 +289,6 @@ glm::mat4 vrml1Texture2Transform(Builder& b, const Node& n) {
         getVec2(b, n, "scaleFactor", glm::vec2(1)), getVec2(b, n, "center", glm::vec2(0)));
 }
 
-std::vector<glm::vec2> getVec2List(Builder& b, const Node& node, const char* field) {
-    std::vector<glm::vec2> out;
-    const Value* v = node.find(field);
-    if (!v) return out;
-    if (v->numbers.size() % 2 != 0)
-        b.warn(v->line, v->column,
-               std::string(field) + " of " + node.type + " has " +
-                   std::to_string(v->numbers.size()) +
-                   " numbers, not a multiple of 2: the last incomplete one ignored");
-    out.resize(v->numbers.size() / 2);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        glm::vec2 p(float(v->numbers[2 * i]), float(v->numbers[2 * i + 1]));
-        for (int k = 0; k < 2; ++k)
-            if (!std::isfinite(p[k])) p[k] = 0.0f;
-        out[i] = p;
-    }
-    return out;
-}
-
 std::vector<glm::vec2> faceSetTexCoords(Builder& b, const Node& faceSet, const char* indexField,
                                         std::span<const glm::vec3> points,
                                         std::span<const double> coordIndex,

@@ -69,9 +69,6 @@ glm::mat4 texture2TransformMatrix(glm::vec2 translation, float rotation, glm::ve
 glm::mat4 vrml97TextureTransform(Builder& b, const Node& textureTransform);
 glm::mat4 vrml1Texture2Transform(Builder& b, const Node& texture2Transform);
 
-// MFVec2f (an odd count: warning, the last number ignored; non-finite: 0).
-std::vector<glm::vec2> getVec2List(Builder& b, const Node& node, const char* field);
-
 std::vector<glm::vec2> faceSetTexCoords(Builder& b, const Node& faceSet, const char* indexField,
                                         std::span<const glm::vec3> points,
                                         std::span<const double> coordIndex,

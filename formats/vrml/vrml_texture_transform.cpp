@@ -8,6 +8,13 @@
 
 namespace facet::vrml {
 
+// The search: the rotation from atan2 (with sx >= 0, or half a turn away with sx < 0, and up
+// to two whole turns either way, as a file may give any angle); scale and offset within
+// kSteps float steps of their estimates; the offset split into translation and center four
+// ways (T = u; C = 0; C = -u; T = 0). Each candidate is evaluated through
+// textureTransformMatrix() in float, as the reader evaluates it, and the search stops at the
+// first exact match; rows whose angle's cosine exceeds 1e-5 are not orthogonal (a shear).
+
 namespace {
 
 // Sum of the differences in the entries that reach a 2D texture: s' and t' rows, columns s, t

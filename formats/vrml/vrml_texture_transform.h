@@ -1,23 +1,19 @@
-// formats/vrml/vrml_texture_transform.h: the VRML97 TextureTransform fields that reproduce a texture
-// matrix, the inverse of vrml::textureTransformMatrix() (formats/vrml/vrml_texture.h), for the writer.
+// formats/vrml/vrml_texture_transform.h: the VRML97 TextureTransform fields that reproduce a
+// texture matrix, the inverse of vrml::textureTransformMatrix() (formats/vrml/vrml_texture.h),
+// for the writer.
 //
 // Contract
-// - A texture matrix m acts on (s, t, 0, 1) as GL's texture matrix does (2.10.2). Only six
-//   entries reach a 2D texture: the s, t and constant terms of s' and t' (r = 0 makes the third
-//   column irrelevant, r' is not sampled); q' must stay 1 (m[0][3] = m[1][3] = 0, m[3][3] = 1).
-// - ISO/IEC 14772-1 6.49: Tc' = -C x S x R x C x T x Tc, an affine map whose linear part is
-//   S x R = diag(sx, sy) x rotation: its two rows are orthogonal. textureTransformFields()
-//   returns nullopt for any other matrix (a projective q', a non-finite entry, rows whose
-//   angle's cosine exceeds 1e-5: a shear, or a non-uniform scale applied after a rotation as a
-//   VRML 1.0 Texture2Transform makes it), else the fields whose textureTransformMatrix(),
-//   evaluated in float as the reader evaluates it, comes closest to m in those six entries.
-// - Search: the rotation from atan2 (with sx >= 0, or half a turn away with sx < 0, and up to
-//   two whole turns either way, as a file may give any angle), scale and offset within 2 float
-//   steps of their estimates, the offset split into translation and center four ways (T = u;
-//   C = 0; C = -u; T = 0); it stops at the first exact match. Every matrix the readers make
-//   from a VRML97 TextureTransform (rotation within 5 pi) or a uniformly scaled VRML 1.0
-//   Texture2Transform is matched exactly in the tests (tests/formats/
-//   test_vrml_texture_transform.cpp); otherwise the difference is float rounding.
+// - m acts on (s, t, 0, 1) as GL's texture matrix does (2.10.2). Only six entries reach a 2D
+//   texture (the s, t and constant terms of s' and t'); q' must stay 1 (m[0][3] = m[1][3] = 0,
+//   m[3][3] = 1).
+// - ISO/IEC 14772-1 6.49: Tc' = -C x S x R x C x T x Tc, whose linear part S x R has orthogonal
+//   rows. textureTransformFields() returns nullopt for any other matrix (projective q', a
+//   non-finite entry, a shear, or a non-uniform scale applied after a rotation as a VRML 1.0
+//   Texture2Transform makes it), else the fields whose textureTransformMatrix(), evaluated in
+//   float as the reader evaluates it, comes closest to m in those six entries: exactly m for
+//   every matrix the readers make from a VRML97 TextureTransform (rotation within 5 pi) or a
+//   uniformly scaled Texture2Transform (tests/formats/test_vrml_texture_transform.cpp),
+//   otherwise within float rounding.
 // - An axis-aligned map gets rotation 0 (a mirror is a negative scale); the identity gives the
 //   fields' defaults.
 // - Thread-safety: pure function.

@@ -5,8 +5,9 @@
 // - Streams: next() scans one token from the current position; nothing is buffered for the
 //   whole file. Token text is a view into the input (strings with escapes are unescaped into
 //   the token's own storage), valid until the next call to next().
-// - White space: spaces, tabs, CR, LF, commas (ISO/IEC 14772-1 5.1.2) and # comments to the
-//   end of the line. Lines end at LF, CRLF or a lone CR; columns are 1-based bytes.
+// - White space: spaces, tabs, CR, LF, commas (ISO/IEC 14772-1 5.1.2; form feed and vertical
+//   tab too) and # comments to the end of the line. Lines end at LF, CRLF or a lone CR; columns are
+//   1-based bytes.
 // - Numbers: anything starting with a digit, or with + - . followed by a digit (or '.' digit):
 //   1, -1.5, .5, 1e-3, 1.E+2, +3, and hex integers 0x1F (SFInt32, SFImage). Parsed with
 //   fast_float into a double (every int32 is exact). A malformed number is a token of kind
@@ -59,8 +60,8 @@ std::string describe(const Token& token);
 
 enum class Version { V1, V2 };
 
-// Which header the data starts with; nullopt when it is none of ours. `lineEnd` receives the
-// offset just after the header line.
+// Which header the data starts with ("#VRML V1.0 ascii", "#VRML V2.0 utf8", "#Inventor V2.1
+// ascii"); false when it is none of ours (a BOM must be removed first).
 struct Header {
     Version version;
     std::string_view text; // e.g. "#VRML V2.0 utf8"

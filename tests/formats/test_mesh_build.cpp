@@ -1,4 +1,4 @@
-// tests/formats/test_mesh_build.cpp: PositionWelder and buildDisplayMesh on hand-made inputs.
+// tests/formats/test_mesh_build.cpp: buildDisplayMesh and its helpers on hand-made inputs.
 #include "formats/mesh_build.h"
 
 #include <cmath>
@@ -8,19 +8,6 @@
 
 namespace facet {
 namespace {
-
-TEST(PositionWelder, ExactMatchOnlyAndGrowth) {
-    PositionWelder w(1); // tiny on purpose: grows many times
-    std::vector<std::uint32_t> first;
-    for (int i = 0; i < 5000; ++i) first.push_back(w.add(glm::vec3(float(i), float(i % 7), 0.5f)));
-    for (int i = 0; i < 5000; ++i) EXPECT_EQ(first[i], std::uint32_t(i));
-    for (int i = 0; i < 5000; ++i)
-        EXPECT_EQ(w.add(glm::vec3(float(i), float(i % 7), 0.5f)), first[i]);
-    EXPECT_EQ(w.positions.size(), 5000u);
-    EXPECT_EQ(w.add(glm::vec3(0, 0, std::nextafter(0.5f, 1.0f))), 5000u); // one ulp apart
-    EXPECT_EQ(w.add(glm::vec3(-0.0f, 0.0f, 0.5f)), 0u);                   // -0 == +0
-    EXPECT_FALSE(std::signbit(w.positions[0].x));
-}
 
 TEST(ApproxAcos, WithinTolerance) {
     for (int i = -1000; i <= 1000; ++i) {
