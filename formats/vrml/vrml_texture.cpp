@@ -189,6 +189,11 @@ std::optional<std::uint32_t> vrml1Texture(Builder& b, const Node& texture2) {
     return textureFromImage(b, texture2, "image", repeatS, repeatT);
 }
 
+// SFImage (ISO/IEC 14772-1 5.5): width height components, then width x height pixels bottom
+// row first, each one integer in any notation (0xRRGGBB, decimal): 1 component 0xII, 2 0xIIAA,
+// 3 0xRRGGBB, 4 0xRRGGBBAA (a negative 4-component value is read as its 32-bit two's
+// complement, as some writers print them). Malformed: fewer pixels than the size says,
+// components outside 1..4, a value that does not fit.
 std::optional<TextureImage> parseSfImage(Builder& b, const Node& node, const char* field) {
     const Value* v = node.find(field);
     if (!v || v->numbers.empty()) return std::nullopt;

@@ -11,12 +11,8 @@
 //   An empty url list (or only "" in it) means no texture, without a warning.
 // - VRML 1.0 Texture2: filename (as an ImageTexture url), else image (SFImage); both empty
 //   turns texturing off. wrapS / wrapT REPEAT (default) or CLAMP.
-// - SFImage (5.5): width height components, then width x height pixels bottom row first, each
-//   one integer in any notation (0xRRGGBB, decimal): 1 component 0xII, 2 0xIIAA, 3 0xRRGGBB,
-//   4 0xRRGGBBAA (a negative 4-component value is read as its 32-bit two's complement, as
-//   some writers print them). "0 0 0" is no image. Malformed (fewer pixels than the size
-//   says, components outside 1..4, a value that does not fit): warning, no image; more pixels
-//   than needed: warning, the extra ones ignored.
+// - SFImage (5.5, rules in parseSfImage): "0 0 0" is no image; malformed: warning, no image;
+//   more pixels than needed: warning, the extra ones ignored.
 // - One TextureImage per distinct file (canonical path) per read, shared across Inline files;
 //   one SceneTexture per distinct (image, repeatS, repeatT).
 // - Matrices act on (s, t, 0, 1) as GL's texture matrix does (2.10.2):
