@@ -189,6 +189,11 @@ std::optional<std::uint32_t> vrml1Texture(Builder& b, const Node& texture2) {
     return textureFromImage(b, texture2, "image", repeatS, repeatT);
 }
 
+// SFImage (ISO/IEC 14772-1 5.5): width height components, then width x height pixels bottom
+// row first, each one integer in any notation (0xRRGGBB, decimal): 1 component 0xII, 2 0xIIAA,
+// 3 0xRRGGBB, 4 0xRRGGBBAA (a negative 4-component value is read as its 32-bit two's
+// complement, as some writers print them). Malformed: fewer pixels than the size says,
+// components outside 1..4, a value that does not fit.
 std::optional<TextureImage> parseSfImage(Builder& b, const Node& node, const char* field) {
     const Value* v = node.find(field);
     if (!v || v->numbers.empty()) return std::nullopt;
@@ -287,25 +292,6 @@ glm::mat4 vrml1Texture2Transform(Builder& b, const Node& n) {
     return texture2TransformMatrix(
         getVec2(b, n, "translation", glm::vec2(0)), getFloat(b, n, "rotation", 0.0f),
         getVec2(b, n, "scaleFactor", glm::vec2(1)), getVec2(b, n, "center", glm::vec2(0)));
-}
-
-std::vector<glm::vec2> getVec2List(Builder& b, const Node& node, const char* field) {
-    std::vector<glm::vec2> out;
-    const Value* v = node.find(field);
-    if (!v) return out;
-    if (v->numbers.size() % 2 != 0)
-        b.warn(v->line, v->column,
-               std::string(field) + " of " + node.type + " has " +
-                   std::to_string(v->numbers.size()) +
-                   " numbers, not a multiple of 2: the last incomplete one ignored");
-    out.resize(v->numbers.size() / 2);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        glm::vec2 p(float(v->numbers[2 * i]), float(v->numbers[2 * i + 1]));
-        for (int k = 0; k < 2; ++k)
-            if (!std::isfinite(p[k])) p[k] = 0.0f;
-        out[i] = p;
-    }
-    return out;
 }
 
 std::vector<glm::vec2> faceSetTexCoords(Builder& b, const Node& faceSet, const char* indexField,
