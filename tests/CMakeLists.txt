@@ -39,6 +39,7 @@ function(facet_add_corpus_gtest name)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(layout)
 add_subdirectory(raster)
 add_subdirectory(formats)
 add_subdirectory(frontends)
