@@ -10,7 +10,9 @@
 #include "tests/reference/test_scenes.h"
 #include "tests/support/image_compare.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -63,6 +65,14 @@ Light directionalLight(glm::vec3 towardsLight, float diffuse, float specular) {
     return light;
 }
 
+// The worker threads of the facet side of each comparison: 2, or FACET_CONFORMANCE_THREADS
+// (scripts/test.sh's portable stage renders every scene with 1, 2 and 8 and compares the
+// .facet.png pictures byte for byte across thread counts and builds).
+int facetThreads() {
+    const char* threads = std::getenv("FACET_CONFORMANCE_THREADS");
+    return threads ? std::max(1, std::atoi(threads)) : 2;
+}
+
 // "conformance_" plus the driver when it is not the default llvmpipe, so that a softpipe run
 // (GALLIUM_DRIVER=softpipe) does not overwrite the llvmpipe pictures.
 std::string outputPrefix() {
@@ -110,7 +120,7 @@ Agreement agreement(const Framebuffer& facetFb, const Framebuffer& mesaFb) {
 // kRequiredWithin.
 RenderStats expectMatchesMesa(const Bundle& bundle, double softpipeWithin = kRequiredWithin) {
     const ReferenceScene& scene = bundle.scene;
-    Renderer renderer(2);
+    Renderer renderer(facetThreads());
     Framebuffer facetFb;
     renderWithFacet(renderer, facetFb, scene);
     const Framebuffer mesaFb = renderWithMesa(scene);
@@ -480,7 +490,7 @@ struct LineAgreement {
 
 LineAgreement expectLinesMatchMesa(const Bundle& bundle, double requiredDrawnPercent) {
     const ReferenceScene& scene = bundle.scene;
-    Renderer renderer(2);
+    Renderer renderer(facetThreads());
     Framebuffer facetFb;
     renderWithFacet(renderer, facetFb, scene);
     const Framebuffer mesaFb = renderWithMesa(scene);

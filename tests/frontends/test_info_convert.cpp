@@ -7,6 +7,7 @@
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
+#include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 
@@ -21,8 +22,6 @@ namespace {
 const std::string kVrml = std::string(FACET_TEST_DATA_DIR) + "/vrml/";
 const std::string kTiny = kVrml + "info_tiny_v2.wrl";
 const std::string kLights = kVrml + "lights_viewpoints_v2.wrl";
-const std::string kCameraV1 = kVrml + "camera_materials_v1.wrl";
-const std::string kLinesPoints = kVrml + "lines_points_v2.wrl";
 const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
 
 using test::readText;
@@ -440,54 +439,50 @@ TEST(RenderVrml, HeadlightOffWithoutLightsIsDarkAndSaysSo) {
 }
 
 // Goldens of the project's own VRML files (look at them when regenerating with
-// FACET_UPDATE_GOLDEN=1).
-void expectVrmlGolden(const std::string& model, const std::string& name,
-                      std::vector<std::string> options = {}) {
+// FACET_UPDATE_GOLDEN=1); each one's command line is in tests/support/golden_scenes.cpp.
+void expectVrmlGolden(const std::string& name, std::vector<std::string> extra = {}) {
     std::string out = scratch(name + ".png");
-    std::vector<std::string> args{"render", model, "-o", out, "--resolution", "160,120"};
-    args.insert(args.end(), options.begin(), options.end());
-    RunResult r = facet(args);
+    RunResult r = facet(test::renderArguments(test::goldenScene(name), out, extra));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
 
 TEST(RenderVrmlGolden, LightsAndFirstViewpoint) {
-    expectVrmlGolden(kLights, "frontends_vrml_lights_overview");
+    expectVrmlGolden("frontends_vrml_lights_overview");
 }
 
 TEST(RenderVrmlGolden, LightsFromTheTopViewpoint) {
-    expectVrmlGolden(kLights, "frontends_vrml_lights_top", {"--viewpoint", "top"});
+    expectVrmlGolden("frontends_vrml_lights_top");
 }
 
 TEST(RenderVrmlGolden, Vrml1CameraAndPerFaceMaterials) {
-    expectVrmlGolden(kCameraV1, "frontends_vrml1_camera_materials");
+    expectVrmlGolden("frontends_vrml1_camera_materials");
 }
 
 TEST(RenderVrmlGolden, IndexedLineSetAndPointSet) {
-    expectVrmlGolden(kLinesPoints, "frontends_vrml_lines_points");
+    expectVrmlGolden("frontends_vrml_lines_points");
 }
 
 // An ImageTexture read from a PNG beside the file, on primitives and a face set, lit and unlit.
 TEST(RenderVrmlGolden, ImageTextureOnPrimitivesAndAFaceSet) {
-    expectVrmlGolden(kVrml + "image_texture_v2.wrl", "frontends_vrml_image_texture");
+    expectVrmlGolden("frontends_vrml_image_texture");
 }
 
 TEST(RenderVrmlGolden, ExtrusionTorusVaseAndStar) {
-    expectVrmlGolden(kVrml + "extrusion_v2.wrl", "frontends_vrml_extrusion");
+    expectVrmlGolden("frontends_vrml_extrusion");
 }
 
 // Extrusions with the VRML97 6.18.1 texture coordinates (a PixelTexture): sides by accumulated
 // length, the seam of a closed crossSection, caps by the crossSection's bounding box.
 TEST(RenderVrmlGolden, TexturedExtrusionSidesSeamAndCaps) {
     for (const char* threads : {"1", "2", "8"})
-        expectVrmlGolden(kVrml + "extrusion_texture_v2.wrl", "frontends_vrml_extrusion_texture",
-                         {"--threads", threads});
+        expectVrmlGolden("frontends_vrml_extrusion_texture", {"--threads", threads});
 }
 
 // From the file's viewpoint: one LOD at its second level, one at its first, a Billboard about
 // +Y facing the viewer (edge-on without turning) and a screen-aligned one.
 TEST(RenderVrmlGolden, BillboardAndLodFromTheViewpoint) {
-    expectVrmlGolden(kVrml + "billboard_lod_v2.wrl", "frontends_vrml_billboard_lod");
+    expectVrmlGolden("frontends_vrml_billboard_lod");
     // Same picture on 1 and 8 threads.
     std::string one = scratch("bb1.png"), eight = scratch("bb8.png");
     for (auto [out, threads] : {std::pair{one, "1"}, std::pair{eight, "8"}})

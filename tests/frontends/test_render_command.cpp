@@ -1,7 +1,8 @@
-// Tests of frontends/cli/render_command.h: `facet render` in-process (parsing, exit codes, messages,
-// atomic output, goldens of the sample model).
+// Tests of frontends/cli/render_command.h: `facet render` in-process (parsing, exit codes,
+// messages, atomic output, goldens of the sample model).
 #include "formats/io/image_io.h"
 #include "frontends/cli/render_command.h"
+#include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_files.h"
 
@@ -10,7 +11,9 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 namespace facet {
@@ -335,34 +338,41 @@ TEST(Sample, BracketIsAClosedMeshOfTheExpectedSize) {
 }
 
 // Goldens of the sample, small. Regenerate with FACET_UPDATE_GOLDEN=1 (and look at them).
-void expectGolden(const std::string& name, std::vector<std::string> options) {
+// The list that the golden tests and tests/portable/render_scenes.cpp share names every
+// picture in tests/golden/ once, and nothing else.
+TEST(GoldenScenes, ListAndGoldenFolderHoldTheSameNames) {
+    std::set<std::string> listed, folder;
+    for (const test::GoldenScene& scene : test::goldenScenes())
+        EXPECT_TRUE(listed.insert(scene.name).second) << "listed twice: " << scene.name;
+    const auto goldens = std::filesystem::path(test::goldenPath("x")).parent_path();
+    for (const auto& entry : std::filesystem::directory_iterator(goldens))
+        if (entry.path().extension() == ".png") folder.insert(entry.path().stem().string());
+    EXPECT_EQ(listed, folder);
+    EXPECT_GE(listed.size(), 20u);
+    EXPECT_THROW(test::goldenScene("no_such_golden"), std::out_of_range);
+}
+
+// Each one's command line is in tests/support/golden_scenes.cpp.
+void expectGolden(const std::string& name) {
     std::string out = scratch(name + ".png");
-    std::vector<std::string> args{"render", kSample, "-o", out, "--resolution", "200,150"};
-    args.insert(args.end(), options.begin(), options.end());
-    RunResult r = run(args);
+    RunResult r = run(test::renderArguments(test::goldenScene(name), out));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
 
 TEST(RenderGolden, BracketIso) {
-    expectGolden("frontends_bracket_iso", {"--up", "+Z", "--view", "iso"});
+    expectGolden("frontends_bracket_iso");
 }
 
 TEST(RenderGolden, BracketFlatChromeFront) {
-    expectGolden("frontends_bracket_front_flat_chrome",
-                 {"--up", "+Z", "--view", "front", "--shading", "flat", "--material", "chrome"});
+    expectGolden("frontends_bracket_front_flat_chrome");
 }
 
 TEST(RenderGolden, BracketTopCulledTwoThreadsEqualsOneThread) {
     std::string one = scratch("top_1.png"), two = scratch("top_2.png");
-    std::vector<std::string> common{"render", kSample, "--resolution", "200,150",
-                                    "--up",   "+Z",    "--view",       "top",
-                                    "--cull", "back",  "--material",   "gold"};
-    std::vector<std::string> a = common, b = common;
-    a.insert(a.end(), {"-o", one, "--threads", "1"});
-    b.insert(b.end(), {"-o", two, "--threads", "2"});
-    ASSERT_EQ(run(a).code, 0);
-    ASSERT_EQ(run(b).code, 0);
+    const test::GoldenScene& scene = test::goldenScene("frontends_bracket_top_gold_culled");
+    ASSERT_EQ(run(test::renderArguments(scene, one, {"--threads", "1"})).code, 0);
+    ASSERT_EQ(run(test::renderArguments(scene, two, {"--threads", "2"})).code, 0);
     EXPECT_TRUE(test::matchesGolden(readImage(one), "frontends_bracket_top_gold_culled"));
     test::ImageDiff d = test::compareImages(readImage(two), readImage(one), 0);
     EXPECT_EQ(d.differingPixels, 0u) << d.firstDifferences;

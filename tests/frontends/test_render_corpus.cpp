@@ -3,6 +3,7 @@
 // corpus: goldens with the file's own materials, lights, background and first viewpoint.
 #include "formats/io/image_io.h"
 #include "frontends/cli/render_command.h"
+#include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
 
 #include <cctype>
@@ -79,7 +80,8 @@ TEST(CorpusRender, EmptyStlRendersBackgroundWithAWarning) {
 }
 
 // VRML goldens (160x120, the file's first viewpoint or the fitted front view, its lights,
-// Background and materials). Regenerate with FACET_UPDATE_GOLDEN=1 and look at every one.
+// Background and materials; command lines in tests/support/golden_scenes.cpp). Regenerate with
+// FACET_UPDATE_GOLDEN=1 and look at every one.
 class CorpusVrmlGolden : public ::testing::TestWithParam<const char*> {};
 
 std::string goldenName(std::string file) {
@@ -89,12 +91,11 @@ std::string goldenName(std::string file) {
 }
 
 TEST_P(CorpusVrmlGolden, MatchesGolden) {
-    std::string model = std::string(FACET_CORPUS_DIR) + "/" + GetParam();
     std::string name = goldenName(GetParam());
     std::string out = test::testOutputPath(name + ".png");
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
     std::ostringstream o, e;
-    int code = runRenderCommandLine({"render", model, "-o", out, "--resolution", "160,120"}, o, e);
+    int code = runRenderCommandLine(test::renderArguments(test::goldenScene(name), out), o, e);
     ASSERT_EQ(code, 0) << e.str();
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
@@ -116,38 +117,29 @@ INSTANTIATE_TEST_SUITE_P(Vrml, CorpusVrmlGolden,
                          });
 
 // Golden pictures of real STL files: per-facet colours (VisCAM/SolidView bits), a 50k-facet
-// Blender export with several bodies, and a Z-up teapot, each with the fitted iso camera.
-struct StlGoldenCase {
-    const char* file;
-    const char* up;
-};
-
-class CorpusStlGolden : public ::testing::TestWithParam<StlGoldenCase> {};
+// Blender export with several bodies, and a Z-up teapot, each with the fitted iso camera and
+// the file's up axis (tests/support/golden_scenes.cpp).
+class CorpusStlGolden : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CorpusStlGolden, MatchesGolden) {
-    const StlGoldenCase& c = GetParam();
-    std::string model = std::string(FACET_CORPUS_DIR) + "/" + c.file;
-    std::string name = goldenName(c.file);
+    std::string name = goldenName(GetParam());
     std::string out = test::testOutputPath(name + ".png");
     std::ostringstream o, e;
-    int code = runRenderCommandLine(
-        {"render", model, "-o", out, "--resolution", "160,120", "--view", "iso", "--up", c.up}, o,
-        e);
+    int code = runRenderCommandLine(test::renderArguments(test::goldenScene(name), out), o, e);
     ASSERT_EQ(code, 0) << e.str();
     EXPECT_TRUE(test::matchesGolden(readImage(out), name));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Stl, CorpusStlGolden,
-    ::testing::Values(StlGoldenCase{"threejs_colored_viscam_binary.stl", "+Y"},
-                      StlGoldenCase{"castle_simple_mesh_blender_binary.stl", "+Z"},
-                      StlGoldenCase{"trimesh_teapot_blender_attr0x2020_binary.stl", "+Z"}),
-    [](const ::testing::TestParamInfo<StlGoldenCase>& p) {
-        std::string n = p.param.file;
-        for (char& ch : n)
-            if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-        return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Stl, CorpusStlGolden,
+                         ::testing::Values("threejs_colored_viscam_binary.stl",
+                                           "castle_simple_mesh_blender_binary.stl",
+                                           "trimesh_teapot_blender_attr0x2020_binary.stl"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                             std::string n = p.param;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
 
 } // namespace
 } // namespace facet

@@ -1,0 +1,86 @@
+#include "tests/support/golden_scenes.h"
+
+#include <cctype>
+#include <stdexcept>
+
+namespace facet::test {
+namespace {
+
+// "frontends_corpus_" + the file name with every non-alphanumeric character as '_'.
+std::string corpusGoldenName(std::string file) {
+    for (char& ch : file)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return "frontends_corpus_" + file;
+}
+
+std::vector<GoldenScene> makeGoldenScenes() {
+    const std::string sample = "samples/bracket.stl";
+    const std::string vrml = "tests/data/vrml/";
+    const std::vector<std::string> small{"--resolution", "200,150"};
+    const std::vector<std::string> vrmlSize{"--resolution", "160,120"};
+    auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
+    std::vector<GoldenScene> scenes{
+        // The sample model (tests/frontends/test_render_command.cpp).
+        {"frontends_bracket_iso", sample, false, with(small, {"--up", "+Z", "--view", "iso"})},
+        {"frontends_bracket_front_flat_chrome", sample, false,
+         with(small,
+              {"--up", "+Z", "--view", "front", "--shading", "flat", "--material", "chrome"})},
+        {"frontends_bracket_top_gold_culled", sample, false,
+         with(small, {"--up", "+Z", "--view", "top", "--cull", "back", "--material", "gold"})},
+        // The project's own VRML files (tests/frontends/test_info_convert.cpp).
+        {"frontends_vrml_lights_overview", vrml + "lights_viewpoints_v2.wrl", false, vrmlSize},
+        {"frontends_vrml_lights_top", vrml + "lights_viewpoints_v2.wrl", false,
+         with(vrmlSize, {"--viewpoint", "top"})},
+        {"frontends_vrml1_camera_materials", vrml + "camera_materials_v1.wrl", false, vrmlSize},
+        {"frontends_vrml_lines_points", vrml + "lines_points_v2.wrl", false, vrmlSize},
+        {"frontends_vrml_image_texture", vrml + "image_texture_v2.wrl", false, vrmlSize},
+        {"frontends_vrml_extrusion", vrml + "extrusion_v2.wrl", false, vrmlSize},
+        {"frontends_vrml_extrusion_texture", vrml + "extrusion_texture_v2.wrl", false, vrmlSize},
+        {"frontends_vrml_billboard_lod", vrml + "billboard_lod_v2.wrl", false, vrmlSize},
+    };
+    // Corpus VRML files: their own viewpoint, lights, background and materials
+    // (tests/frontends/test_render_corpus.cpp).
+    for (const char* file :
+         {"threejs_house_vrml2.wrl", "freewrl_dilbert_hanim_lod.wrl",
+          "freewrl_ses_elevationgrid.wrl", "castle_vrml2_reuse_switch.wrl",
+          "castle_vrml2_proto_nested.wrl", "castle_vrml1_materials.wrl",
+          "castle_vrml1_material_per_face_vertex.wrl", "castle_vrml1_cones_gzip.wrl.gz"})
+        scenes.push_back({corpusGoldenName(file), file, true, vrmlSize});
+    // Corpus STL files with the fitted iso camera and the file's up axis.
+    for (auto [file, up] : {std::pair{"threejs_colored_viscam_binary.stl", "+Y"},
+                            std::pair{"castle_simple_mesh_blender_binary.stl", "+Z"},
+                            std::pair{"trimesh_teapot_blender_attr0x2020_binary.stl", "+Z"}})
+        scenes.push_back(
+            {corpusGoldenName(file), file, true, with(vrmlSize, {"--view", "iso", "--up", up})});
+    return scenes;
+}
+
+} // namespace
+
+const std::vector<GoldenScene>& goldenScenes() {
+    static const std::vector<GoldenScene> scenes = makeGoldenScenes();
+    return scenes;
+}
+
+const GoldenScene& goldenScene(const std::string& name) {
+    for (const GoldenScene& scene : goldenScenes())
+        if (scene.name == name) return scene;
+    throw std::out_of_range("no golden scene called " + name);
+}
+
+std::string modelPath(const GoldenScene& scene) {
+    return std::string(scene.inCorpus ? FACET_CORPUS_DIR : FACET_SOURCE_DIR) + "/" + scene.model;
+}
+
+std::vector<std::string> renderArguments(const GoldenScene& scene, const std::string& out,
+                                         const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"render", modelPath(scene), "-o", out};
+    args.insert(args.end(), scene.options.begin(), scene.options.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+}
+
+} // namespace facet::test
