@@ -661,9 +661,16 @@ std::vector<Facet> checksumModel(bool fine) {
         case 3:
             f.normal = glm::vec3(std::nanf(""), 0, 0);
             break;
-        case 4:
-            f.normal = glm::vec3(float(next()) - 8e6f, float(next()) - 8e6f, float(next()) - 8e6f);
+        case 4: {
+            // Drawn z, y, x one statement each: the order of a call's arguments is unspecified
+            // (GCC evaluates them right to left, clang left to right), and the pinned checksums
+            // below are of this order.
+            const float z = float(next()) - 8e6f;
+            const float y = float(next()) - 8e6f;
+            const float x = float(next()) - 8e6f;
+            f.normal = glm::vec3(x, y, z);
             break;
+        }
         default:
             f.normal = n;
             break;
