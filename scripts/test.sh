@@ -197,14 +197,14 @@ stage_portable() {
     local results=""
     for dir in "${builds[@]}"; do
         banner "[portable] $dir: 2 and 8 threads against 1 thread"
-        if compare_threads "$dir"; then results+="$dir threads equal; "; else results+="$dir THREADS DIFFER; "; rc=1; fi
+        if compare_threads "$dir"; then results+="$dir threads equal, "; else results+="$dir THREADS DIFFER, "; rc=1; fi
     done
     for dir in build-x86-64 build-clang; do
         banner "[portable] $dir against build/ (native, $native_simd)"
         if compare_pictures build/portable "$dir/portable"; then
-            results+="$dir = native; "
+            results+="$dir = native, "
         else
-            results+="$dir DIFFERS FROM native; "; rc=1
+            results+="$dir DIFFERS FROM native, "; rc=1
         fi
     done
     # The goldens were written by the same encoder, so the native pictures equal their bytes too.
@@ -214,8 +214,8 @@ stage_portable() {
         local golden=tests/golden/$(basename "$file" .t1.png).png
         cmp -s "$file" "$golden" || { echo "  differs: $file $golden"; golden_differ=1; }
     done
-    if ((golden_differ)); then results+="native DIFFERS FROM tests/golden; "; rc=1; else results+="native = tests/golden; "; fi
-    note="$pictures pictures per build, native $native_simd: ${results%; }"
+    if ((golden_differ)); then results+="native DIFFERS FROM tests/golden, "; rc=1; else results+="native = tests/golden, "; fi
+    note="$pictures pictures per build, native $native_simd: ${results%, }"
     echo "portable: $note"
     return $rc
 }
