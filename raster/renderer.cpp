@@ -691,9 +691,10 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     const std::size_t primitiveCount = indices.size() / verticesPerPrimitive;
     if (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1 || primitiveCount == 0 ||
         vp.width <= 0 || vp.height <= 0) {
-        (kind == PrimitiveKind::Triangles ? im.last.trianglesSubmitted
-         : kind == PrimitiveKind::Lines   ? im.last.linesSubmitted
-                                          : im.last.pointsSubmitted) += primitiveCount;
+        // Counted with the frame they belong to: flush() publishes pending.
+        (kind == PrimitiveKind::Triangles ? im.pending.trianglesSubmitted
+         : kind == PrimitiveKind::Lines   ? im.pending.linesSubmitted
+                                          : im.pending.pointsSubmitted) += primitiveCount;
         return;
     }
 
@@ -1071,7 +1072,16 @@ void Renderer::Impl::rasterizeVaryingsTriangle(const DrawRecord& draw, int range
 }
 
 void Renderer::Impl::flush() {
-    if (draws.empty() && clear.bits == 0) return;
+    if (draws.empty() && clear.bits == 0) {
+        // Nothing to rasterise, but a frame of draws that were all skipped (empty viewport or
+        // scissor) still has its counts.
+        if (pending.trianglesSubmitted != 0 || pending.linesSubmitted != 0 ||
+            pending.pointsSubmitted != 0) {
+            last = pending;
+            pending = {};
+        }
+        return;
+    }
     const double t0 = nowMilliseconds();
     pool.run(tileCount(), [&](int tile) { rasterizeTile(tile); });
     last = pending;

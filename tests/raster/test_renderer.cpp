@@ -441,5 +441,54 @@ TEST(Renderer, BinningEightAtATimeMatchesOneByOne) {
         }
 }
 
+// Every counter of lastFrameStats(), including the draws skipped for an empty viewport, which are
+// submitted but never binned.
+TEST(Renderer, FrameStatsCountSkippedDraws) {
+    const int w = 64, h = 64;
+    TriangleSoup soup;
+    soup.add({4, 4}, {40, 4}, {4, 40});     // counter-clockwise: front, binned
+    soup.add({4, 4}, {4, 40}, {40, 40});    // clockwise: culled
+    soup.add({10, 10}, {20, 10}, {30, 10}); // zero area: culled
+    PipelineState s = windowState(w, h);
+    s.cull = CullMode::Back;
+    PipelineState empty = s;
+    empty.viewport = {0, 0, 0, h};
+    const std::vector<std::uint32_t> lineIndices = {0, 1, 1, 2};
+    const std::vector<std::uint32_t> pointIndices = {0, 1, 2};
+    for (int threads : {1, 3}) {
+        Renderer r(threads);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 1});
+        r.drawTriangles(fb, empty, {soup.positions, {}, {}}, soup.indices);
+        r.drawTriangles(fb, s, {soup.positions, {}, {}}, soup.indices);
+        r.drawLines(fb, empty, {soup.positions, {}, {}}, lineIndices);
+        r.drawLines(fb, s, {soup.positions, {}, {}}, lineIndices);
+        r.drawPoints(fb, empty, {soup.positions, {}, {}}, pointIndices);
+        r.drawPoints(fb, s, {soup.positions, {}, {}}, pointIndices);
+        r.finish();
+        const RenderStats st = r.lastFrameStats();
+        EXPECT_EQ(st.trianglesSubmitted, 6u) << threads;
+        EXPECT_EQ(st.trianglesCulled, 2u) << threads;
+        EXPECT_EQ(st.trianglesClipped, 0u) << threads;
+        EXPECT_EQ(st.trianglesBinned, 1u) << threads;
+        EXPECT_EQ(st.linesSubmitted, 4u) << threads;
+        EXPECT_EQ(st.linesBinned, 2u) << threads;
+        EXPECT_EQ(st.pointsSubmitted, 6u) << threads;
+        EXPECT_EQ(st.pointsBinned, 3u) << threads;
+
+        // A frame whose only draw is skipped reports it, and not the previous frame's counts.
+        r.clear(fb, kClearColor, {0, 0, 0, 1});
+        r.finish();
+        r.drawTriangles(fb, empty, {soup.positions, {}, {}}, soup.indices);
+        r.finish();
+        const RenderStats skipped = r.lastFrameStats();
+        EXPECT_EQ(skipped.trianglesSubmitted, 3u) << threads;
+        EXPECT_EQ(skipped.trianglesBinned, 0u) << threads;
+        EXPECT_EQ(skipped.linesSubmitted, 0u) << threads;
+        EXPECT_EQ(skipped.pointsSubmitted, 0u) << threads;
+    }
+}
+
 } // namespace
 } // namespace facet::test
