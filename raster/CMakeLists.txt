@@ -3,6 +3,9 @@ add_library(facet_raster
   framebuffer.cpp
   state.cpp
   renderer.cpp
+  detail/vertex_stage.cpp
+  detail/triangle_binning.cpp
+  detail/line_binning.cpp
   thread_pool.cpp
   lighting.cpp
   clipper.cpp

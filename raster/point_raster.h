@@ -11,7 +11,7 @@
 #pragma once
 
 #include "raster/shaded_vertex.h"
-#include "raster/triangle_raster.h"
+#include "raster/tile_target.h"
 
 namespace facet {
 

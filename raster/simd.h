@@ -1,4 +1,4 @@
-// raster/simd.h: the 8-lane vector types of the pipeline's hot loops.
+// raster/simd.h: the lane (SIMD vector) types of the pipeline's hot loops and their helpers.
 //
 // Contract
 // - GCC vector extensions: the compiler maps them onto the target's SIMD (AVX-512, AVX2, or SSE
@@ -18,12 +18,16 @@
 
 namespace facet {
 
+// The lane count of every hot loop: one AVX2 register of floats. Code that means "one lane per
+// vertex / pixel / triangle" uses kLanes and these names, never a literal 8.
 constexpr int kLanes = 8;
-typedef float VF __attribute__((vector_size(32)));
-typedef std::int32_t VI __attribute__((vector_size(32)));
-typedef std::int64_t VL __attribute__((vector_size(64)));
-typedef float VF4 __attribute__((vector_size(16)));
-typedef std::int32_t VI4 __attribute__((vector_size(16)));
+// kLanes floats, int32 (also lane masks: -1 true, 0 false, as vector comparisons give), int64.
+typedef float VF __attribute__((vector_size(kLanes * sizeof(float))));
+typedef std::int32_t VI __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
+typedef std::int64_t VL __attribute__((vector_size(kLanes * sizeof(std::int64_t))));
+// Four floats / int32: an RGBA value, or one 4-pixel row of a stamp.
+typedef float VF4 __attribute__((vector_size(4 * sizeof(float))));
+typedef std::int32_t VI4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
 
 inline bool anyLane(VI m) {
 #if defined(__AVX__)

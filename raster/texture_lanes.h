@@ -86,7 +86,8 @@ inline VI mulLanes(VI a, VI b) {
     return reinterpret_cast<VI>(reinterpret_cast<VU>(a) * reinterpret_cast<VU>(b));
 }
 
-inline VF clampLanes(VF v, VF lo, VF hi) { // std::clamp's selections
+inline VF clampLanes(VF v, VF lo,
+                     VF hi) { // std::clamp's selections
     v = v < lo ? lo : v;
     return hi < v ? hi : v;
 }

@@ -1,7 +1,9 @@
 #include "raster/textured_triangle.h"
 
 #include "raster/depth_test.h"
+#include "raster/edge_function.h"
 #include "raster/framebuffer.h"
+#include "raster/plane_equation.h"
 #include "raster/simd.h"
 #include "raster/texture_lanes.h"
 
@@ -12,49 +14,6 @@
 namespace facet {
 
 namespace {
-
-// The edge function and top-left rule of raster/triangle_raster.cpp (makeEdge), which this path
-// must reproduce exactly: E(p) = A p.x + B p.y + C, C biased by -1 on edges that are neither top
-// nor left. test_texture's coverage test pins the two paths to the same pixels.
-struct Edge {
-    std::int64_t a, b, c;
-    bool topLeft;
-};
-
-Edge makeEdge(const ShadedVertex& p, const ShadedVertex& q) {
-    Edge e;
-    e.a = std::int64_t(p.y) - q.y;
-    e.b = std::int64_t(q.x) - p.x;
-    e.c = -(e.a * p.x + e.b * p.y);
-    e.topLeft = e.a > 0 || (e.a == 0 && e.b < 0);
-    if (!e.topLeft) e.c -= 1;
-    return e;
-}
-
-struct Plane {
-    float a0, ax, ay;
-    float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
-};
-
-// Plane set-up of triangle_raster.cpp's TriangleShading (same expressions, so depth agrees bit for
-// bit with the untextured stamp paths).
-struct PlaneSetup {
-    float dx1, dy1, dx2, dy2, invDet;
-    PlaneSetup(const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2) {
-        const float inv256 = 1.0f / kSubpixelOne;
-        const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                   (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
-        dx1 = float(v1.x - v0.x) * inv256;
-        dy1 = float(v1.y - v0.y) * inv256;
-        dx2 = float(v2.x - v0.x) * inv256;
-        dy2 = float(v2.y - v0.y) * inv256;
-        invDet = 1.0f / (float(area2) * (inv256 * inv256));
-    }
-    Plane plane(float a0, float a1, float a2) const {
-        const float d1 = a1 - a0, d2 = a2 - a0;
-        return Plane{a0, (d1 * dy2 - d2 * dy1) * invDet, (d2 * dx1 - d1 * dx2) * invDet};
-    }
-};
 
 // Attribute planes of a/w: [0] 1/w, [1..4] colour, [5..7] s, t, q, [8] fog coordinate.
 constexpr int kPlaneCount = 9;
@@ -98,23 +57,25 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
     const int half = kSubpixelOne / 2;
     const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
     const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
-    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits;
-    const int fullX1 = (maxX - half) >> kSubpixelBits;
-    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits;
-    const int fullY1 = (maxY - half) >> kSubpixelBits;
+    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
+    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
     const int px0 = std::max(clip.x0, fullX0), px1 = std::min(clip.x1 - 1, fullX1);
     const int py0 = std::max(clip.y0, fullY0), py1 = std::min(clip.y1 - 1, fullY1);
     if (px0 > px1 || py0 > py1) return;
     // The micro-triangle rule of rasterizeTriangle(), decided from the whole triangle.
     const bool micro = (fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4;
 
-    const Edge e0 = makeEdge(v1, v2), e1 = makeEdge(v2, v0), e2 = makeEdge(v0, v1);
-    const PlaneSetup setup(v0, v1, v2);
+    // The edges, fill rule and planes of rasterizeTriangle() (raster/edge_function.h,
+    // raster/plane_equation.h), so a triangle covers the same pixels with the same depth textured
+    // or not; test_texture's coverage test pins the two paths together.
+    const glm::ivec2 p0 = windowPosition(v0), p1 = windowPosition(v1), p2 = windowPosition(v2);
+    const Edge e0 = makeEdge(p1, p2), e1 = makeEdge(p2, p0), e2 = makeEdge(p0, p1);
+    const std::int64_t area2 = twiceSignedArea(p0, p1, p2);
+    const PlaneGeometry setup =
+        planeGeometry(v1.x - v0.x, v1.y - v0.y, v2.x - v0.x, v2.y - v0.y, area2);
     const Plane pz = setup.plane(v0.z, v1.z, v2.z);
-    const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                               (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
     const float invArea = 1.0f / float(area2);
-    const std::int64_t bias1 = e1.topLeft ? 0 : 1, bias2 = e2.topLeft ? 0 : 1;
+    const std::int64_t bias1 = fillRuleBias(e1.a, e1.b), bias2 = fillRuleBias(e2.a, e2.b);
 
     const glm::vec4 &c0 = *colors.c[0], &c1 = *colors.c[1], &c2 = *colors.c[2];
     const bool uniformColor = colors.flat || (c0 == c1 && c1 == c2);
@@ -124,7 +85,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
 
     // The attribute planes, built at the first stamp with a visible pixel (hidden triangles, such
     // as a sphere's back half drawn after its front, never build them). One lane per plane: each
-    // lane does exactly PlaneSetup::plane()'s arithmetic.
+    // lane does exactly PlaneGeometry::plane()'s arithmetic.
     bool havePlanes = false;
     Plane planes[kPlaneCount] = {}; // zero only to keep the compiler sure of it
     auto buildPlanes = [&] {

@@ -1,7 +1,9 @@
 #include "raster/triangle_raster.h"
 
 #include "raster/depth_test.h"
+#include "raster/edge_function.h"
 #include "raster/framebuffer.h"
+#include "raster/plane_equation.h"
 #include "raster/simd.h"
 
 #include <algorithm>
@@ -12,33 +14,9 @@ namespace facet {
 
 namespace {
 
-// Edge function of the directed edge a -> b (3.5.1, equation 3.6 in integer form):
-// E(p) = (b - a) x (p - a) = A * p.x + B * p.y + C, positive to the left, i.e. inside a
-// counter-clockwise triangle.
-struct Edge {
-    std::int64_t a, b, c; // c includes the fill-rule bias
-    bool topLeft;
-};
-
-Edge makeEdge(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
-    Edge e;
-    e.a = std::int64_t(ay) - by;
-    e.b = std::int64_t(bx) - ax;
-    e.c = -(e.a * ax + e.b * ay);
-    // Top-left rule in GL window coordinates (y up): for a counter-clockwise triangle a "left"
-    // edge runs downwards (a > 0) and a "top" edge is horizontal running in -x (a == 0, b < 0).
-    // Pixel centres exactly on other edges are not ours: E - 1 >= 0 makes the test strict.
-    e.topLeft = e.a > 0 || (e.a == 0 && e.b < 0);
-    if (!e.topLeft) e.c -= 1;
-    return e;
-}
-Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) {
-    return makeEdge(va.x, va.y, vb.x, vb.y);
-}
-
 // The three edge functions of a small triangle (vertex box <= 64 pixels) with vertex 0 as the
 // origin, in exact 32-bit integers: E_k(p) = a[k] * (p.x - x0) + b[k] * (p.y - y0) + c[k], the
-// same integers as makeEdge's (an edge function does not depend on where the origin is). The
+// same integers as makeEdge()'s (an edge function does not depend on where the origin is). The
 // edges v2->v0 and v0->v1 pass through the origin, so only edge 0 has a constant: twice the
 // area. Bounds: |a|, |b| <= 2^14 and offsets within 8 pixels of the box stay below 2^14.2, so
 // |E| < 2^30.
@@ -54,19 +32,11 @@ SmallEdges makeSmallEdges(std::int32_t rx1, std::int32_t ry1, std::int32_t rx2, 
     e.a[1] = ry2, e.b[1] = -rx2;            // v2 -> v0
     e.a[2] = -ry1, e.b[2] = rx1;            // v0 -> v1
     for (int k = 0; k < 3; ++k) {
-        // The top-left rule as in makeEdge.
-        e.bias[k] = (e.a[k] > 0 || (e.a[k] == 0 && e.b[k] < 0)) ? 0 : 1;
+        e.bias[k] = fillRuleBias(e.a[k], e.b[k]);
         e.c[k] = (k == 0 ? area2 : 0) - e.bias[k];
     }
     return e;
 }
-
-struct Plane {
-    float a0, ax, ay; // value at vertex 0, gradient per pixel
-    // One evaluation order everywhere (scalar and lanes, every walker): (a0 + ay*fy) + ax*fx, so
-    // the per-row part can be computed once per stamp row without changing a single bit.
-    float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
-};
 
 const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
 
@@ -99,9 +69,11 @@ inline void storeRows4(V16 v, T* row, int stride) {
                        row + 2 * stride, stride);
 }
 
-typedef float SF __attribute__((vector_size(64))); // 16 lanes, for 4x4 stamps
-typedef std::int32_t SI __attribute__((vector_size(64)));
-typedef std::int64_t SL __attribute__((vector_size(128)));
+// Twice kLanes, for the 4x4 stamps of large triangles.
+constexpr int kWideLanes = 2 * kLanes;
+typedef float SF __attribute__((vector_size(kWideLanes * sizeof(float))));
+typedef std::int32_t SI __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
+typedef std::int64_t SL __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
 
 using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
 inline bool anyLane(SI m) {
@@ -179,46 +151,31 @@ struct TriangleShading {
     bool haveGeometry, haveDepth, haveColor;
     // Filled by the need*() functions below before any use (left uninitialised on purpose: this
     // struct is built for every triangle in every tile).
-    float dx1, dy1, dx2, dy2, invDet;
+    PlaneGeometry geometry;
     Plane pz;
     Plane colorPlanes[5]; // 1/w, then r/w, g/w, b/w, a/w
     bool uniformColor, uniformAlpha;
     std::uint32_t alphaBits;
     std::uint32_t flatColor;
 
-    Plane plane(float a0, float a1, float a2) const {
-        const float d1 = a1 - a0, d2 = a2 - a0;
-        return Plane{a0, (d1 * dy2 - d2 * dy1) * invDet, (d2 * dx1 - d1 * dx2) * invDet};
-    }
     // The small path has the integer differences and the area already.
     void setGeometry(std::int32_t rx1, std::int32_t ry1, std::int32_t rx2, std::int32_t ry2,
                      std::int32_t area2) {
         haveGeometry = true;
-        const float inv256 = 1.0f / kSubpixelOne;
-        dx1 = float(rx1) * inv256;
-        dy1 = float(ry1) * inv256;
-        dx2 = float(rx2) * inv256;
-        dy2 = float(ry2) * inv256;
-        invDet = 1.0f / (float(area2) * (inv256 * inv256));
+        geometry = planeGeometry(rx1, ry1, rx2, ry2, area2);
     }
     void needGeometry() {
         if (haveGeometry) return;
         haveGeometry = true;
-        const float inv256 = 1.0f / kSubpixelOne;
-        // det = twice the area in pixels, from the exact integer area.
-        const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                   (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
-        dx1 = float(v1.x - v0.x) * inv256;
-        dy1 = float(v1.y - v0.y) * inv256;
-        dx2 = float(v2.x - v0.x) * inv256;
-        dy2 = float(v2.y - v0.y) * inv256;
-        invDet = 1.0f / (float(area2) * (inv256 * inv256));
+        geometry = planeGeometry(
+            v1.x - v0.x, v1.y - v0.y, v2.x - v0.x, v2.y - v0.y,
+            twiceSignedArea(windowPosition(v0), windowPosition(v1), windowPosition(v2)));
     }
     void needDepth() {
         if (haveDepth) return;
         needGeometry();
         haveDepth = true;
-        pz = plane(v0.z, v1.z, v2.z); // window z is linear in window space (3.5.1)
+        pz = geometry.plane(v0.z, v1.z, v2.z); // window z is linear in window space (3.5.1)
     }
     void needColor() {
         if (haveColor) return;
@@ -234,14 +191,15 @@ struct TriangleShading {
         }
         // Perspective-correct (3.5.1, eq. 3.9): 1/w and c/w are linear in window space. The five
         // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does
-        // exactly the scalar plane() arithmetic.
+        // exactly PlaneGeometry::plane()'s arithmetic.
         const VF one = VF{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
         const VF two = VF{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
         const VF three = VF{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
         const VF a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
         const VF d1 = a1 - a0, d2 = a2 - a0;
-        const VF ax = (d1 * dy2 - d2 * dy1) * invDet;
-        const VF ay = (d2 * dx1 - d1 * dx2) * invDet;
+        const PlaneGeometry& g = geometry;
+        const VF ax = (d1 * g.dy2 - d2 * g.dy1) * g.invDet;
+        const VF ay = (d2 * g.dx1 - d1 * g.dx2) * g.invDet;
         for (int k = 0; k < 5; ++k) colorPlanes[k] = Plane{a0[k], ax[k], ay[k]};
         // Alpha is usually the same at all three vertices (opaque CAD parts): then it is constant.
         uniformAlpha = c0.a == c1.a && c1.a == c2.a;
@@ -567,8 +525,6 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     sh.needColor();
     const int bx0 = t.px0 & ~(kBlock - 1), by0 = t.py0 & ~(kBlock - 1);
     const int blockCount = ((t.px1 & ~(kBlock - 1)) - bx0) / kBlock + 1;
-    // The lanes of [px0, px1] x [py0, py1] within an 8-aligned column or row of stamps.
-    const I xMask = I{} - 1;
 
     for (int by = by0; by <= t.py1; by += kBlock) {
         // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
@@ -598,7 +554,7 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                 const int bx = bx0 + i * kBlock;
                 for (int sx = std::max(bx, t.px0 & ~(S::W - 1)); sx < bx + kBlock && sx <= t.px1;
                      sx += S::W) {
-                    I mask = yMask & xMask;
+                    I mask = yMask;
                     if (sx < t.px0 || sx + S::W - 1 > t.px1) {
                         const I x = S::dx + sx;
                         mask &= (x >= t.px0) & (x <= t.px1);
@@ -670,14 +626,11 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
                        const FragmentState& fragment, const ShadedVertex& v0,
                        const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors) {
-    // Bounding box of pixel centres: centre of pixel p is p * 256 + 128 on the fixed grid.
+    // Bounding box of the pixel centres in the vertex box.
     const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
     const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
-    const int half = kSubpixelOne / 2;
-    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits,
-              fullX1 = (maxX - half) >> kSubpixelBits;
-    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits,
-              fullY1 = (maxY - half) >> kSubpixelBits;
+    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
+    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
     const int px0 = std::max(clip.x0, fullX0), px1 = std::min(clip.x1 - 1, fullX1);
     const int py0 = std::max(clip.y0, fullY0), py1 = std::min(clip.y1 - 1, fullY1);
     if (px0 > px1 || py0 > py1) return;
@@ -705,9 +658,10 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
             return;
         }
     }
-    const Edge e0 = makeEdge(v1, v2); // weight of v0
-    const Edge e1 = makeEdge(v2, v0); // weight of v1
-    const Edge e2 = makeEdge(v0, v1); // weight of v2
+    const glm::ivec2 p0 = windowPosition(v0), p1 = windowPosition(v1), p2 = windowPosition(v2);
+    const Edge e0 = makeEdge(p1, p2); // weight of v0
+    const Edge e1 = makeEdge(p2, p0); // weight of v1
+    const Edge e2 = makeEdge(p0, p1); // weight of v2
     if (small)
         walkSmall(walk, e0, e1, e2);
     else

@@ -1,0 +1,40 @@
+// raster/tile_target.h: what every rasteriser (triangles, lines, points) writes into and under
+// which per-fragment state (OpenGL 2.1, 4.1).
+//
+// Contract
+// - TileTarget is the framebuffer seen by one tile's rasterisation: colour words (packRgba8,
+//   raster/framebuffer.h) and depth values, row 0 at the bottom (GL window coordinates, y up),
+//   `stride` pixels per row, `height` rows. It does not own the memory.
+// - PixelRect is a half-open rectangle of pixels [x0, x1) x [y0, y1); the renderer passes a
+//   tile's rectangle intersected with the scissor as a rasteriser's `clip`, and a rasteriser
+//   writes only pixels inside it.
+// - FragmentState is the per-fragment state of one draw that the rasterisers apply themselves
+//   (the depth test of 4.1.5); texturing and fog are raster/fragment_texture.h.
+// - Plain data: a TileTarget may be shared by threads as long as no two write the same tile.
+#pragma once
+
+#include "raster/state.h"
+
+#include <cstdint>
+
+namespace facet {
+
+struct PixelRect {
+    int x0, y0, x1, y1; // half-open [x0, x1) x [y0, y1)
+};
+
+// Per-fragment state of one draw (4.1).
+struct FragmentState {
+    bool depthTest = false;
+    CompareFunc depthFunc = CompareFunc::Less;
+    bool depthMask = true;
+};
+
+struct TileTarget {
+    std::uint32_t* color; // framebuffer base (row 0 at the bottom)
+    float* depth;
+    int stride; // pixels per row (= framebuffer width)
+    int height; // rows
+};
+
+} // namespace facet
