@@ -6,7 +6,7 @@
 // - Window coordinates are 24.8 fixed point (kSubpixelBits): snapToSubpixel() rounds to nearest,
 //   once per vertex. The centre of pixel p is p * kSubpixelOne + kPixelCentre on that grid.
 // - firstPixelCentre(min) / lastPixelCentre(max): the inclusive range of pixels whose centres lie
-//   in [min, max] of a vertex box (one axis). Work on int32 and on VI alike.
+//   in [min, max] of a vertex box (one axis). Work on int32 and on IntLanes alike.
 // - Edge function of the directed edge a -> b (3.5.1, eq. 3.6 in integer form):
 //   E(p) = (b - a) x (p - a) = A p.x + B p.y + C, positive to the left, i.e. inside a
 //   counter-clockwise triangle. twiceSignedArea() is E_ab(c): positive for counter-clockwise.
@@ -36,7 +36,7 @@ inline std::int32_t snapToSubpixel(float windowCoordinate) {
 }
 
 // The first pixel whose centre is at or after `minCoordinate`, and the last one whose centre is at
-// or before `maxCoordinate` (24.8 coordinates; int32 or VI).
+// or before `maxCoordinate` (24.8 coordinates; int32 or IntLanes).
 template <typename T>
 inline T firstPixelCentre(T minCoordinate) {
     return (minCoordinate - kPixelCentre + kSubpixelOne - 1) >> kSubpixelBits;

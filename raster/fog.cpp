@@ -20,7 +20,8 @@ float fogFactor(const Fog& fog, float c) {
         // e^(-x) = 1 / e^x with x >= 0 (c = |z_eye| >= 0, density >= 0): powLanes' domain.
         float x = std::max(0.0f, fog.density * c);
         if (fog.mode == FogMode::Exp2) x *= x;
-        const VF ex = powLanes(VF{} + 2.71828183f, VF{} + std::min(x, 80.0f));
+        const FloatLanes ex =
+            powLanes(FloatLanes{} + 2.71828183f, FloatLanes{} + std::min(x, 80.0f));
         f = 1.0f / ex[0];
         break;
     }

@@ -57,27 +57,27 @@ LightingSetup prepareLighting(const PipelineState& state) {
 
 namespace {
 
-inline VF dot3(const Lanes3& a, const Lanes3& b) {
+inline FloatLanes dot3(const Vec3Lanes& a, const Vec3Lanes& b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-inline VF dot3(const Lanes3& a, glm::vec3 b) {
+inline FloatLanes dot3(const Vec3Lanes& a, glm::vec3 b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-inline Lanes3 normalize3(const Lanes3& v) {
-    const VF inv = 1.0f / sqrtLanes(dot3(v, v));
+inline Vec3Lanes normalize3(const Vec3Lanes& v) {
+    const FloatLanes inv = 1.0f / sqrtLanes(dot3(v, v));
     return {v.x * inv, v.y * inv, v.z * inv};
 }
-inline VF clampLanes(VF v) {
+inline FloatLanes clampLanes(FloatLanes v) {
     v = v > 0.0f ? v : 0.0f;
     return v < 1.0f ? v : 1.0f;
 }
 
 // Adds one side's term of one light: ambient, and where n.L > 0 diffuse and (n.H > 0) specular.
-inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const Lanes4& vc,
-                         VF factor, VF nl, VF nh, Lanes3& c) {
-    const VI lit = nl > 0.0f;
-    const VF diffuseScale = select(lit, nl, VF{});
-    Lanes3 term;
+inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const Vec4Lanes& vc,
+                         FloatLanes factor, FloatLanes nl, FloatLanes nh, Vec3Lanes& c) {
+    const IntLanes lit = nl > 0.0f;
+    const FloatLanes diffuseScale = select(lit, nl, FloatLanes{});
+    Vec3Lanes term;
     if (cm) {
         term.x = vc.r * l.lightAmbient.r + diffuseScale * (vc.r * l.lightDiffuse.r);
         term.y = vc.g * l.lightAmbient.g + diffuseScale * (vc.g * l.lightDiffuse.g);
@@ -88,10 +88,11 @@ inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const 
         term.z = l.ambient.b + diffuseScale * l.diffuse.b;
     }
     if (l.specular != glm::vec3(0.0f)) {
-        const VI shiny = lit & (nh > 0.0f);
+        const IntLanes shiny = lit & (nh > 0.0f);
         if (anyLane(shiny)) {
-            const VF s =
-                select(shiny, powLanes(select(shiny, nh, VF{}), VF{} + side.shininess), VF{});
+            const FloatLanes s = select(
+                shiny, powLanes(select(shiny, nh, FloatLanes{}), FloatLanes{} + side.shininess),
+                FloatLanes{});
             term.x += s * l.specular.r;
             term.y += s * l.specular.g;
             term.z += s * l.specular.b;
@@ -102,55 +103,58 @@ inline void addLightTerm(const LitSide& side, const LitLight& l, bool cm, const 
     c.z += factor * term.z;
 }
 
-inline Lanes3 sideBase(const LitSide& side, bool cm, const Lanes4& vc) {
-    if (!cm) return {VF{} + side.base.r, VF{} + side.base.g, VF{} + side.base.b};
+inline Vec3Lanes sideBase(const LitSide& side, bool cm, const Vec4Lanes& vc) {
+    if (!cm)
+        return {FloatLanes{} + side.base.r, FloatLanes{} + side.base.g, FloatLanes{} + side.base.b};
     return {side.emission.r + vc.r * side.sceneAmbient.r,
             side.emission.g + vc.g * side.sceneAmbient.g,
             side.emission.b + vc.b * side.sceneAmbient.b};
 }
 
-inline Lanes4 finishLanes(const LitSide& side, bool cm, const Lanes4& vc, const Lanes3& c) {
+inline Vec4Lanes finishLanes(const LitSide& side, bool cm, const Vec4Lanes& vc,
+                             const Vec3Lanes& c) {
     return {clampLanes(c.x), clampLanes(c.y), clampLanes(c.z),
-            clampLanes(cm ? vc.a : VF{} + side.alpha)};
+            clampLanes(cm ? vc.a : FloatLanes{} + side.alpha)};
 }
 
 } // namespace
 
-void litColorsLanes(const LightingSetup& setup, const Lanes3& V, const Lanes3& n, const Lanes4& vc,
-                    bool twoSide, Lanes4& front, Lanes4& back) {
+void litColorsLanes(const LightingSetup& setup, const Vec3Lanes& V, const Vec3Lanes& n,
+                    const Vec4Lanes& vc, bool twoSide, Vec4Lanes& front, Vec4Lanes& back) {
     const bool cm = setup.colorMaterial;
-    Lanes3 cf = sideBase(setup.front, cm, vc);
-    Lanes3 cb = twoSide ? sideBase(setup.back, cm, vc) : cf;
-    Lanes3 toEye{VF{}, VF{}, VF{} + 1.0f};
+    Vec3Lanes cf = sideBase(setup.front, cm, vc);
+    Vec3Lanes cb = twoSide ? sideBase(setup.back, cm, vc) : cf;
+    Vec3Lanes toEye{FloatLanes{}, FloatLanes{}, FloatLanes{} + 1.0f};
     if (setup.localViewer) toEye = normalize3({-V.x, -V.y, -V.z});
     for (int k = 0; k < setup.lightCount; ++k) {
         const LitLight& l = setup.front.lights[k];
-        Lanes3 L, H;
-        VF factor = VF{} + 1.0f;
+        Vec3Lanes L, H;
+        FloatLanes factor = FloatLanes{} + 1.0f;
         if (l.positional) {
-            const Lanes3 d{l.position.x - V.x, l.position.y - V.y, l.position.z - V.z};
-            const VF dist = sqrtLanes(dot3(d, d));
+            const Vec3Lanes d{l.position.x - V.x, l.position.y - V.y, l.position.z - V.z};
+            const FloatLanes dist = sqrtLanes(dot3(d, d));
             L = {d.x / dist, d.y / dist, d.z / dist};
             if (l.attenuated) factor = 1.0f / (l.k0 + l.k1 * dist + l.k2 * dist * dist);
             if (l.spot) {
-                const VF cosAngle = -dot3(L, l.spotDirection);
-                const VI inside = cosAngle >= l.spotCosCutoff;
+                const FloatLanes cosAngle = -dot3(L, l.spotDirection);
+                const IntLanes inside = cosAngle >= l.spotCosCutoff;
                 if (!anyLane(inside)) continue;
                 if (l.spotExponent != 0.0f)
-                    factor *=
-                        powLanes(select(cosAngle > 0.0f, cosAngle, VF{}), VF{} + l.spotExponent);
-                factor = select(inside, factor, VF{});
+                    factor *= powLanes(select(cosAngle > 0.0f, cosAngle, FloatLanes{}),
+                                       FloatLanes{} + l.spotExponent);
+                factor = select(inside, factor, FloatLanes{});
             }
             H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
         } else {
-            L = {VF{} + l.direction.x, VF{} + l.direction.y, VF{} + l.direction.z};
+            L = {FloatLanes{} + l.direction.x, FloatLanes{} + l.direction.y,
+                 FloatLanes{} + l.direction.z};
             if (setup.localViewer)
                 H = normalize3({L.x + toEye.x, L.y + toEye.y, L.z + toEye.z});
             else
-                H = {VF{} + l.halfVectorInfinite.x, VF{} + l.halfVectorInfinite.y,
-                     VF{} + l.halfVectorInfinite.z};
+                H = {FloatLanes{} + l.halfVectorInfinite.x, FloatLanes{} + l.halfVectorInfinite.y,
+                     FloatLanes{} + l.halfVectorInfinite.z};
         }
-        const VF nl = dot3(n, L), nh = dot3(n, H);
+        const FloatLanes nl = dot3(n, L), nh = dot3(n, H);
         addLightTerm(setup.front, l, cm, vc, factor, nl, nh, cf);
         if (twoSide) addLightTerm(setup.back, setup.back.lights[k], cm, vc, factor, -nl, -nh, cb);
     }

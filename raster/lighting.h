@@ -56,13 +56,14 @@ LightingSetup prepareLighting(const PipelineState& state);
 // normal: eye space, facing the front side; vertexColor: the colorMaterial colour (ignored
 // otherwise). The exponents go through powLanes (relative error < 2e-6 against pow()). With
 // twoSide, `back` gets the back side's colour (lit with -normal and the back material).
-struct Lanes3 {
-    VF x, y, z;
+struct Vec3Lanes {
+    FloatLanes x, y, z;
 };
-struct Lanes4 {
-    VF r, g, b, a;
+struct Vec4Lanes {
+    FloatLanes r, g, b, a;
 };
-void litColorsLanes(const LightingSetup& setup, const Lanes3& eyePosition, const Lanes3& normal,
-                    const Lanes4& vertexColor, bool twoSide, Lanes4& front, Lanes4& back);
+void litColorsLanes(const LightingSetup& setup, const Vec3Lanes& eyePosition,
+                    const Vec3Lanes& normal, const Vec4Lanes& vertexColor, bool twoSide,
+                    Vec4Lanes& front, Vec4Lanes& back);
 
 } // namespace facet

@@ -268,15 +268,15 @@ inline glm::vec4 linear(const TextureLevel& l, TextureFormat format, const Textu
     auto fetch = [&](int i, int j) {
         if (i < 0 || i >= l.width || j < 0 || j >= l.height) { // Clamp only
             const glm::vec4 b = borderTexel(format, sampler.borderColor);
-            return VF4{b.r, b.g, b.b, b.a};
+            return Float4{b.r, b.g, b.b, b.a};
         }
         U8x4 texel;
         std::memcpy(&texel, &l.texels[static_cast<std::size_t>(j) * l.width + i], sizeof texel);
-        return __builtin_convertvector(texel, VF4) * (1.0f / 255.0f);
+        return __builtin_convertvector(texel, Float4) * (1.0f / 255.0f);
     };
-    const VF4 sum = (1.0f - alpha) * (1.0f - beta) * fetch(i0, j0) +
-                    alpha * (1.0f - beta) * fetch(i1, j0) + (1.0f - alpha) * beta * fetch(i0, j1) +
-                    alpha * beta * fetch(i1, j1);
+    const Float4 sum = (1.0f - alpha) * (1.0f - beta) * fetch(i0, j0) +
+                       alpha * (1.0f - beta) * fetch(i1, j0) +
+                       (1.0f - alpha) * beta * fetch(i0, j1) + alpha * beta * fetch(i1, j1);
     return {sum[0], sum[1], sum[2], sum[3]};
 }
 

@@ -54,77 +54,83 @@ inline LevelTable makeLevelTable(const Texture& texture) {
 }
 
 // textureLambda() per lane (3.8.8), from the derivatives of s and t.
-[[gnu::always_inline]] inline VF textureLambdaLanes(const TextureLevel& base, VF dsdx, VF dtdx,
-                                                    VF dsdy, VF dtdy) {
+[[gnu::always_inline]] inline FloatLanes textureLambdaLanes(const TextureLevel& base,
+                                                            FloatLanes dsdx, FloatLanes dtdx,
+                                                            FloatLanes dsdy, FloatLanes dtdy) {
     const float w = float(base.width), h = float(base.height);
-    const VF dudx = dsdx * w, dvdx = dtdx * h;
-    const VF dudy = dsdy * w, dvdy = dtdy * h;
-    const VF lengthX = dudx * dudx + dvdx * dvdx, lengthY = dudy * dudy + dvdy * dvdy;
-    const VF rho2 = lengthX < lengthY ? lengthY : lengthX; // std::max's selection
-    VF lambda = 0.5f * log2Lanes(rho2);
+    const FloatLanes dudx = dsdx * w, dvdx = dtdx * h;
+    const FloatLanes dudy = dsdy * w, dvdy = dtdy * h;
+    const FloatLanes lengthX = dudx * dudx + dvdx * dvdx, lengthY = dudy * dudy + dvdy * dvdy;
+    const FloatLanes rho2 = lengthX < lengthY ? lengthY : lengthX; // std::max's selection
+    FloatLanes lambda = 0.5f * log2Lanes(rho2);
     lambda = rho2 < 3.0e38f ? lambda : 1000.0f;
     return rho2 > 0.0f ? lambda : -1000.0f;
 }
 
 // One texel channel per vector: what glm::vec4(texel) * (1 / 255) gives per component.
 struct TexelLanes {
-    VF r, g, b, a;
+    FloatLanes r, g, b, a;
 };
 
 namespace texture_lanes_detail {
 
 // Index arithmetic that wraps: lanes with non-finite coordinates (or not selected by a
 // following select) may hold INT_MIN, and signed overflow there would be undefined.
-typedef std::uint32_t VU __attribute__((vector_size(32)));
-inline VI addLanes(VI a, VI b) {
-    return reinterpret_cast<VI>(reinterpret_cast<VU>(a) + reinterpret_cast<VU>(b));
+typedef std::uint32_t UintLanes __attribute__((vector_size(32)));
+inline IntLanes addLanes(IntLanes a, IntLanes b) {
+    return reinterpret_cast<IntLanes>(reinterpret_cast<UintLanes>(a) +
+                                      reinterpret_cast<UintLanes>(b));
 }
-inline VI subLanes(VI a, VI b) {
-    return reinterpret_cast<VI>(reinterpret_cast<VU>(a) - reinterpret_cast<VU>(b));
+inline IntLanes subLanes(IntLanes a, IntLanes b) {
+    return reinterpret_cast<IntLanes>(reinterpret_cast<UintLanes>(a) -
+                                      reinterpret_cast<UintLanes>(b));
 }
-inline VI mulLanes(VI a, VI b) {
-    return reinterpret_cast<VI>(reinterpret_cast<VU>(a) * reinterpret_cast<VU>(b));
+inline IntLanes mulLanes(IntLanes a, IntLanes b) {
+    return reinterpret_cast<IntLanes>(reinterpret_cast<UintLanes>(a) *
+                                      reinterpret_cast<UintLanes>(b));
 }
 
-inline VF clampLanes(VF v, VF lo,
-                     VF hi) { // std::clamp's selections
+inline FloatLanes clampLanes(FloatLanes v, FloatLanes lo,
+                             FloatLanes hi) { // std::clamp's selections
     v = v < lo ? lo : v;
     return hi < v ? hi : v;
 }
-inline VI clampLanes(VI v, VI lo, VI hi) {
+inline IntLanes clampLanes(IntLanes v, IntLanes lo, IntLanes hi) {
     v = v < lo ? lo : v;
     return hi < v ? hi : v;
 }
-inline VI floorToIntLanes(VF x) {
-    x = clampLanes(x, VF{} - 1.0e9f, VF{} + 1.0e9f);
-    return __builtin_convertvector(floorLanes(x), VI);
+inline IntLanes floorToIntLanes(FloatLanes x) {
+    x = clampLanes(x, FloatLanes{} - 1.0e9f, FloatLanes{} + 1.0e9f);
+    return __builtin_convertvector(floorLanes(x), IntLanes);
 }
 // wrapCoordinate() of raster/texture.cpp.
-[[gnu::always_inline]] inline VF wrapLanes(TextureWrap wrap, VF s, VF size) {
+[[gnu::always_inline]] inline FloatLanes wrapLanes(TextureWrap wrap, FloatLanes s,
+                                                   FloatLanes size) {
     switch (wrap) {
     case TextureWrap::Repeat:
         return (s - floorLanes(s)) * size;
     case TextureWrap::ClampToEdge: {
-        const VF half = 0.5f / size;
+        const FloatLanes half = 0.5f / size;
         return clampLanes(s, half, 1.0f - half) * size;
     }
     case TextureWrap::Clamp:
-        return clampLanes(s, VF{}, VF{} + 1.0f) * size;
+        return clampLanes(s, FloatLanes{}, FloatLanes{} + 1.0f) * size;
     }
     return s * size;
 }
-[[gnu::always_inline]] inline VI nearestIndexLanes(TextureWrap wrap, VF u, VI size) {
-    VI i = floorToIntLanes(u);
+[[gnu::always_inline]] inline IntLanes nearestIndexLanes(TextureWrap wrap, FloatLanes u,
+                                                         IntLanes size) {
+    IntLanes i = floorToIntLanes(u);
     if (wrap == TextureWrap::Repeat) i = i >= size ? subLanes(i, size) : i;
-    return clampLanes(i, VI{}, size - 1);
+    return clampLanes(i, IntLanes{}, size - 1);
 }
-[[gnu::always_inline]] inline void linearIndexLanes(TextureWrap wrap, VF u, VI size, VI& i0, VI& i1,
-                                                    VF& alpha) {
-    const VF shifted = u - 0.5f;
-    const VI i = floorToIntLanes(shifted);
-    alpha = shifted - __builtin_convertvector(i, VF);
+[[gnu::always_inline]] inline void linearIndexLanes(TextureWrap wrap, FloatLanes u, IntLanes size,
+                                                    IntLanes& i0, IntLanes& i1, FloatLanes& alpha) {
+    const FloatLanes shifted = u - 0.5f;
+    const IntLanes i = floorToIntLanes(shifted);
+    alpha = shifted - __builtin_convertvector(i, FloatLanes);
     i0 = i;
-    i1 = addLanes(i, VI{} + 1);
+    i1 = addLanes(i, IntLanes{} + 1);
     switch (wrap) {
     case TextureWrap::Repeat:
         i0 = i0 < 0 ? addLanes(i0, size) : i0;
@@ -132,30 +138,31 @@ inline VI floorToIntLanes(VF x) {
         i1 = i1 >= size ? subLanes(i1, size) : i1;
         break;
     case TextureWrap::ClampToEdge:
-        i0 = clampLanes(i0, VI{}, size - 1);
-        i1 = clampLanes(i1, VI{}, size - 1);
+        i0 = clampLanes(i0, IntLanes{}, size - 1);
+        i1 = clampLanes(i1, IntLanes{}, size - 1);
         break;
     case TextureWrap::Clamp:
         break;
     }
 }
-[[gnu::always_inline]] inline TexelLanes unpackTexels(VI texel) {
+[[gnu::always_inline]] inline TexelLanes unpackTexels(IntLanes texel) {
     const float k = 1.0f / 255.0f;
-    return {__builtin_convertvector(texel & 0xff, VF) * k,
-            __builtin_convertvector((texel >> 8) & 0xff, VF) * k,
-            __builtin_convertvector((texel >> 16) & 0xff, VF) * k,
-            __builtin_convertvector((texel >> 24) & 0xff, VF) * k};
+    return {__builtin_convertvector(texel & 0xff, FloatLanes) * k,
+            __builtin_convertvector((texel >> 8) & 0xff, FloatLanes) * k,
+            __builtin_convertvector((texel >> 16) & 0xff, FloatLanes) * k,
+            __builtin_convertvector((texel >> 24) & 0xff, FloatLanes) * k};
 }
 // The level of each lane: its size, and where its texels are.
 struct LevelLanes {
-    VI width, height;
-    VL byteOffset;              // from level 0's texels, where levels differ between lanes
+    IntLanes width, height;
+    Int64Lanes byteOffset;      // from level 0's texels, where levels differ between lanes
     const glm::u8vec4* uniform; // the one level's texels when every lane has the same level
 };
-[[gnu::always_inline]] inline LevelLanes levelLanes(const LevelTable& table, VI level) {
+[[gnu::always_inline]] inline LevelLanes levelLanes(const LevelTable& table, IntLanes level) {
     const int first = level[0];
     if (!anyLane(level != first))
-        return {VI{} + table.width[first], VI{} + table.height[first], VL{}, table.texels[first]};
+        return {IntLanes{} + table.width[first], IntLanes{} + table.height[first], Int64Lanes{},
+                table.texels[first]};
     LevelLanes r;
     r.uniform = nullptr;
     for (int k = 0; k < kLanes; ++k) {
@@ -166,30 +173,30 @@ struct LevelLanes {
     return r;
 }
 // Texel `index` of each lane's level, as a little-endian RGBA word.
-[[gnu::always_inline]] inline VI gatherTexels(const LevelTable& table, const LevelLanes& level,
-                                              VI index) {
+[[gnu::always_inline]] inline IntLanes gatherTexels(const LevelTable& table,
+                                                    const LevelLanes& level, IntLanes index) {
 #if defined(__AVX2__)
     if (level.uniform)
-        return reinterpret_cast<VI>(_mm256_i32gather_epi32(
+        return reinterpret_cast<IntLanes>(_mm256_i32gather_epi32(
             reinterpret_cast<const int*>(level.uniform), reinterpret_cast<__m256i>(index), 4));
-    const VL bytes = level.byteOffset + __builtin_convertvector(index, VL) * 4;
+    const Int64Lanes bytes = level.byteOffset + __builtin_convertvector(index, Int64Lanes) * 4;
     const int* base = reinterpret_cast<const int*>(table.texels[0]);
 #if defined(__AVX512F__)
     // The masked form: GCC 12's unmasked one reads an uninitialised source (-Wmaybe-uninitialized).
-    return reinterpret_cast<VI>(_mm512_mask_i64gather_epi32(
+    return reinterpret_cast<IntLanes>(_mm512_mask_i64gather_epi32(
         _mm256_setzero_si256(), __mmask8(0xff), reinterpret_cast<__m512i>(bytes), base, 1));
 #else
-    typedef std::int64_t VL4 __attribute__((vector_size(32)));
-    const VL4 lo = __builtin_shufflevector(bytes, bytes, 0, 1, 2, 3);
-    const VL4 hi = __builtin_shufflevector(bytes, bytes, 4, 5, 6, 7);
-    const VI4 a =
-        reinterpret_cast<VI4>(_mm256_i64gather_epi32(base, reinterpret_cast<__m256i>(lo), 1));
-    const VI4 b =
-        reinterpret_cast<VI4>(_mm256_i64gather_epi32(base, reinterpret_cast<__m256i>(hi), 1));
+    typedef std::int64_t Int64x4 __attribute__((vector_size(32)));
+    const Int64x4 lo = __builtin_shufflevector(bytes, bytes, 0, 1, 2, 3);
+    const Int64x4 hi = __builtin_shufflevector(bytes, bytes, 4, 5, 6, 7);
+    const Int4 a =
+        reinterpret_cast<Int4>(_mm256_i64gather_epi32(base, reinterpret_cast<__m256i>(lo), 1));
+    const Int4 b =
+        reinterpret_cast<Int4>(_mm256_i64gather_epi32(base, reinterpret_cast<__m256i>(hi), 1));
     return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
 #endif
 #else
-    VI r;
+    IntLanes r;
     for (int k = 0; k < kLanes; ++k) {
         const auto* texels =
             reinterpret_cast<const unsigned char*>(table.texels[0]) + level.byteOffset[k];
@@ -201,44 +208,47 @@ struct LevelLanes {
 }
 
 // Nearest (eq. 3.25) on level `level` of each lane.
-[[gnu::always_inline]] inline TexelLanes
-nearestLanes(const LevelTable& table, const TextureSampler& sampler, VI level, VF s, VF t) {
+[[gnu::always_inline]] inline TexelLanes nearestLanes(const LevelTable& table,
+                                                      const TextureSampler& sampler, IntLanes level,
+                                                      FloatLanes s, FloatLanes t) {
     const LevelLanes lanes = levelLanes(table, level);
-    const VI w = lanes.width, h = lanes.height;
-    const VI i = nearestIndexLanes(sampler.wrapS,
-                                   wrapLanes(sampler.wrapS, s, __builtin_convertvector(w, VF)), w);
-    const VI j = nearestIndexLanes(sampler.wrapT,
-                                   wrapLanes(sampler.wrapT, t, __builtin_convertvector(h, VF)), h);
+    const IntLanes w = lanes.width, h = lanes.height;
+    const IntLanes i = nearestIndexLanes(
+        sampler.wrapS, wrapLanes(sampler.wrapS, s, __builtin_convertvector(w, FloatLanes)), w);
+    const IntLanes j = nearestIndexLanes(
+        sampler.wrapT, wrapLanes(sampler.wrapT, t, __builtin_convertvector(h, FloatLanes)), h);
     return unpackTexels(gatherTexels(table, lanes, addLanes(mulLanes(j, w), i)));
 }
 
 // Linear (eq. 3.27) on level `level` of each lane; `border` is borderTexel() of the sampler.
 [[gnu::always_inline]] inline TexelLanes linearLanes(const LevelTable& table,
                                                      const TextureSampler& sampler,
-                                                     const glm::vec4& border, VI level, VF s,
-                                                     VF t) {
+                                                     const glm::vec4& border, IntLanes level,
+                                                     FloatLanes s, FloatLanes t) {
     const LevelLanes lanes = levelLanes(table, level);
-    const VI w = lanes.width, h = lanes.height;
-    VI i0, i1, j0, j1;
-    VF alpha, beta;
-    linearIndexLanes(sampler.wrapS, wrapLanes(sampler.wrapS, s, __builtin_convertvector(w, VF)), w,
-                     i0, i1, alpha);
-    linearIndexLanes(sampler.wrapT, wrapLanes(sampler.wrapT, t, __builtin_convertvector(h, VF)), h,
-                     j0, j1, beta);
+    const IntLanes w = lanes.width, h = lanes.height;
+    IntLanes i0, i1, j0, j1;
+    FloatLanes alpha, beta;
+    linearIndexLanes(sampler.wrapS,
+                     wrapLanes(sampler.wrapS, s, __builtin_convertvector(w, FloatLanes)), w, i0, i1,
+                     alpha);
+    linearIndexLanes(sampler.wrapT,
+                     wrapLanes(sampler.wrapT, t, __builtin_convertvector(h, FloatLanes)), h, j0, j1,
+                     beta);
     // Indices outside the level are the border (Clamp) or come from non-finite coordinates: they
     // read texel 0, and Clamp's then take the border colour.
-    const VI in0 = (i0 >= 0) & (i0 < w), in1 = (i1 >= 0) & (i1 < w);
-    const VI jn0 = (j0 >= 0) & (j0 < h), jn1 = (j1 >= 0) & (j1 < h);
-    const VI v00 = in0 & jn0, v10 = in1 & jn0, v01 = in0 & jn1, v11 = in1 & jn1;
-    const VI row0 = mulLanes(j0, w), row1 = mulLanes(j1, w);
-    const VI x00 = v00 & addLanes(row0, i0), x10 = v10 & addLanes(row0, i1);
-    const VI x01 = v01 & addLanes(row1, i0), x11 = v11 & addLanes(row1, i1);
+    const IntLanes in0 = (i0 >= 0) & (i0 < w), in1 = (i1 >= 0) & (i1 < w);
+    const IntLanes jn0 = (j0 >= 0) & (j0 < h), jn1 = (j1 >= 0) & (j1 < h);
+    const IntLanes v00 = in0 & jn0, v10 = in1 & jn0, v01 = in0 & jn1, v11 = in1 & jn1;
+    const IntLanes row0 = mulLanes(j0, w), row1 = mulLanes(j1, w);
+    const IntLanes x00 = v00 & addLanes(row0, i0), x10 = v10 & addLanes(row0, i1);
+    const IntLanes x01 = v01 & addLanes(row1, i0), x11 = v11 & addLanes(row1, i1);
     TexelLanes f00 = unpackTexels(gatherTexels(table, lanes, x00));
     TexelLanes f10 = unpackTexels(gatherTexels(table, lanes, x10));
     TexelLanes f01 = unpackTexels(gatherTexels(table, lanes, x01));
     TexelLanes f11 = unpackTexels(gatherTexels(table, lanes, x11));
     if (sampler.wrapS == TextureWrap::Clamp || sampler.wrapT == TextureWrap::Clamp) {
-        auto toBorder = [&](TexelLanes & f, VI valid) __attribute__((always_inline)) {
+        auto toBorder = [&](TexelLanes & f, IntLanes valid) __attribute__((always_inline)) {
             f.r = valid ? f.r : border.r;
             f.g = valid ? f.g : border.g;
             f.b = valid ? f.b : border.b;
@@ -250,16 +260,17 @@ nearestLanes(const LevelTable& table, const TextureSampler& sampler, VI level, V
         toBorder(f11, v11);
     }
     // eq. 3.27 in sampleLinear's order: (1-a)(1-b) t00 + a(1-b) t10 + (1-a)b t01 + ab t11.
-    const VF w00 = (1.0f - alpha) * (1.0f - beta), w10 = alpha * (1.0f - beta);
-    const VF w01 = (1.0f - alpha) * beta, w11 = alpha * beta;
-    auto blend = [&](VF c00, VF c10, VF c01, VF c11) __attribute__((always_inline)) {
+    const FloatLanes w00 = (1.0f - alpha) * (1.0f - beta), w10 = alpha * (1.0f - beta);
+    const FloatLanes w01 = (1.0f - alpha) * beta, w11 = alpha * beta;
+    auto blend = [&](FloatLanes c00, FloatLanes c10, FloatLanes c01, FloatLanes c11)
+        __attribute__((always_inline)) {
         return w00 * c00 + w10 * c10 + w01 * c01 + w11 * c11;
     };
     return {blend(f00.r, f10.r, f01.r, f11.r), blend(f00.g, f10.g, f01.g, f11.g),
             blend(f00.b, f10.b, f01.b, f11.b), blend(f00.a, f10.a, f01.a, f11.a)};
 }
 
-inline TexelLanes selectTexels(VI mask, const TexelLanes& a, const TexelLanes& b) {
+inline TexelLanes selectTexels(IntLanes mask, const TexelLanes& a, const TexelLanes& b) {
     return {mask ? a.r : b.r, mask ? a.g : b.g, mask ? a.b : b.b, mask ? a.a : b.a};
 }
 
@@ -282,10 +293,9 @@ inline glm::vec4 borderTexelOf(TextureFormat format, glm::vec4 border) {
 }
 
 // sampleTexture() per lane: lane k samples (s[k], t[k]) at level of detail lambda[k].
-[[gnu::always_inline]] inline TexelLanes sampleTextureLanes(const LevelTable& table,
-                                                            TextureFormat format,
-                                                            const TextureSampler& sampler, VF s,
-                                                            VF t, VF lambda, VI active) {
+[[gnu::always_inline]] inline TexelLanes
+sampleTextureLanes(const LevelTable& table, TextureFormat format, const TextureSampler& sampler,
+                   FloatLanes s, FloatLanes t, FloatLanes lambda, IntLanes active) {
     using namespace texture_lanes_detail;
     const TextureFilter minFilter = sampler.minFilter;
     const float c = (sampler.magFilter == TextureFilter::Linear &&
@@ -293,17 +303,18 @@ inline glm::vec4 borderTexelOf(TextureFormat format, glm::vec4 border) {
                       minFilter == TextureFilter::NearestMipmapLinear))
                         ? 0.5f
                         : 0.0f;
-    const VI all = VI{} - 1;
-    const VI magnified = ~(lambda > c);
+    const IntLanes all = IntLanes{} - 1;
+    const IntLanes magnified = ~(lambda > c);
     const bool magLinear = sampler.magFilter == TextureFilter::Linear;
     const bool minLinear = minFilter == TextureFilter::Linear ||
                            minFilter == TextureFilter::LinearMipmapNearest ||
                            minFilter == TextureFilter::LinearMipmapLinear;
-    const VI useLinear = magnified ? (magLinear ? all : VI{}) : (minLinear ? all : VI{});
+    const IntLanes useLinear =
+        magnified ? (magLinear ? all : IntLanes{}) : (minLinear ? all : IntLanes{});
     // Per lane: level d1, and for the LINEAR_MIPMAP filters a second level d2 blended by frac
     // (eq. 3.28) where `blended`.
-    VI d1 = VI{}, d2 = VI{}, blended = VI{};
-    VF frac = VF{};
+    IntLanes d1 = IntLanes{}, d2 = IntLanes{}, blended = IntLanes{};
+    FloatLanes frac = FloatLanes{};
     const int last = table.last;
     switch (minFilter) {
     case TextureFilter::Nearest:
@@ -312,30 +323,31 @@ inline glm::vec4 borderTexelOf(TextureFormat format, glm::vec4 border) {
     case TextureFilter::NearestMipmapNearest:
     case TextureFilter::LinearMipmapNearest: {
         // 3.8.9: d = ceil(lambda + 1/2) - 1 for lambda > 1/2, else 0; at most the last level.
-        const VF clampedLambda = lambda < 1000.0f ? lambda : 1000.0f; // std::min's selection
-        VI d = __builtin_convertvector(ceilLanes(clampedLambda + 0.5f), VI) - 1;
+        const FloatLanes clampedLambda =
+            lambda < 1000.0f ? lambda : 1000.0f; // std::min's selection
+        IntLanes d = __builtin_convertvector(ceilLanes(clampedLambda + 0.5f), IntLanes) - 1;
         d = last < d ? last : d;
-        d1 = lambda <= 0.5f ? VI{} : d;
+        d1 = lambda <= 0.5f ? IntLanes{} : d;
         break;
     }
     case TextureFilter::NearestMipmapLinear:
     case TextureFilter::LinearMipmapLinear: {
-        const VI atLast = lambda >= float(last);
-        const VF floorLambda = floorLanes(lambda);
-        const VI d = __builtin_convertvector(floorLambda, VI);
-        d1 = atLast ? VI{} + last : d;
+        const IntLanes atLast = lambda >= float(last);
+        const FloatLanes floorLambda = floorLanes(lambda);
+        const IntLanes d = __builtin_convertvector(floorLambda, IntLanes);
+        d1 = atLast ? IntLanes{} + last : d;
         d2 = d + 1;
-        frac = lambda - __builtin_convertvector(d, VF);
+        frac = lambda - __builtin_convertvector(d, FloatLanes);
         blended = ~atLast;
         break;
     }
     }
-    const VI minified = ~magnified & active;
-    d1 = minified ? d1 : VI{};
+    const IntLanes minified = ~magnified & active;
+    d1 = minified ? d1 : IntLanes{};
     blended &= minified;
-    d2 = blended ? d2 : VI{};
+    d2 = blended ? d2 : IntLanes{};
     const glm::vec4 border = borderTexelOf(format, sampler.borderColor);
-    auto filtered = [&](VI level, VI lanes) __attribute__((always_inline)) {
+    auto filtered = [&](IntLanes level, IntLanes lanes) __attribute__((always_inline)) {
         const bool anyLinear = anyLane(useLinear & lanes), anyNearest = anyLane(~useLinear & lanes);
         if (!anyNearest) return linearLanes(table, sampler, border, level, s, t);
         if (!anyLinear) return nearestLanes(table, sampler, level, s, t);
@@ -345,7 +357,7 @@ inline glm::vec4 borderTexelOf(TextureFormat format, glm::vec4 border) {
     TexelLanes result = filtered(d1, active);
     if (anyLane(blended)) {
         const TexelLanes second = filtered(d2, blended);
-        const VF keep = 1.0f - frac;
+        const FloatLanes keep = 1.0f - frac;
         const TexelLanes mixed = {
             keep * result.r + frac * second.r, keep * result.g + frac * second.g,
             keep * result.b + frac * second.b, keep * result.a + frac * second.a};
@@ -356,7 +368,7 @@ inline glm::vec4 borderTexelOf(TextureFormat format, glm::vec4 border) {
 
 // A fragment colour per lane, components in [0, 1].
 struct ColorLanes {
-    VF r, g, b, a;
+    FloatLanes r, g, b, a;
 };
 
 // textureEnvironment() per lane (3.8.13, table 3.22).
@@ -372,7 +384,7 @@ textureEnvironmentLanes(TextureEnvMode mode, TextureFormat format, const ColorLa
     case TextureEnvMode::Decal:
         if (format == TextureFormat::Rgb) return {tex.r, tex.g, tex.b, f.a};
         if (format == TextureFormat::Rgba) {
-            const VF keep = 1.0f - tex.a;
+            const FloatLanes keep = 1.0f - tex.a;
             return {f.r * keep + tex.r * tex.a, f.g * keep + tex.g * tex.a,
                     f.b * keep + tex.b * tex.a, f.a};
         }
@@ -382,9 +394,9 @@ textureEnvironmentLanes(TextureEnvMode mode, TextureFormat format, const ColorLa
                 f.g * (1.0f - tex.g) + envColor.g * tex.g,
                 f.b * (1.0f - tex.b) + envColor.b * tex.b, hasAlpha ? f.a * tex.a : f.a};
     case TextureEnvMode::Add: {
-        auto sum = [](VF x, VF y) {
-            const VF v = x + y;
-            return 1.0f < v ? VF{} + 1.0f : v; // glm::min's selection
+        auto sum = [](FloatLanes x, FloatLanes y) {
+            const FloatLanes v = x + y;
+            return 1.0f < v ? FloatLanes{} + 1.0f : v; // glm::min's selection
         };
         return {sum(f.r, tex.r), sum(f.g, tex.g), sum(f.b, tex.b), hasAlpha ? f.a * tex.a : f.a};
     }
@@ -393,11 +405,11 @@ textureEnvironmentLanes(TextureEnvMode mode, TextureFormat format, const ColorLa
 }
 
 // packRgba8() per lane (2.14.9: round(c * 255) after clamping to [0, 1]; NaN gives 0).
-[[gnu::always_inline]] inline VI packRgba8Lanes(const ColorLanes& c) {
-    auto q = [](VF v) {
+[[gnu::always_inline]] inline IntLanes packRgba8Lanes(const ColorLanes& c) {
+    auto q = [](FloatLanes v) {
         v = v > 0.0f ? v : 0.0f; // NaN too
         v = v < 1.0f ? v : 1.0f;
-        return __builtin_convertvector(v * 255.0f + 0.5f, VI);
+        return __builtin_convertvector(v * 255.0f + 0.5f, IntLanes);
     };
     return q(c.r) | q(c.g) << 8 | q(c.b) << 16 | q(c.a) << 24;
 }

@@ -21,9 +21,9 @@ constexpr int kPlaneCount = 9;
 // Two quads side by side, 4x2 pixels aligned to (x % 4 == 0, y even): lane k is pixel
 // (k % 4, k / 4) of the stamp; quad A is lanes {0, 1, 4, 5}, quad B lanes {2, 3, 6, 7}, and quad
 // pixel j (x + (j & 1), y + (j >> 1)) of A is lane (j & 1) + 4 (j >> 1).
-const VI kLaneDx = {0, 1, 2, 3, 0, 1, 2, 3};
-const VI kLaneDy = {0, 0, 0, 0, 1, 1, 1, 1};
-const VI kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+const IntLanes kLaneDx = {0, 1, 2, 3, 0, 1, 2, 3};
+const IntLanes kLaneDy = {0, 0, 0, 0, 1, 1, 1, 1};
+const IntLanes kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
 
 // Both rows of a stamp inside the clip rectangle as one vector (no other thread's pixel read).
 // Element types may differ in sign only (colour words are read as int32 lanes): memcpy.
@@ -92,34 +92,36 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         havePlanes = true;
         const VertexVaryings* va[3] = {&a0, &a1, &a2};
         const ShadedVertex* v[3] = {&v0, &v1, &v2};
-        VF value[3];
+        FloatLanes value[3];
         for (int k = 0; k < 3; ++k) {
             const glm::vec4& c = *colors.c[k];
-            value[k] = VF{1.0f, c.r, c.g, c.b, c.a, va[k]->s, va[k]->t, va[k]->q} * v[k]->invW;
+            value[k] =
+                FloatLanes{1.0f, c.r, c.g, c.b, c.a, va[k]->s, va[k]->t, va[k]->q} * v[k]->invW;
         }
-        const VF d1 = value[1] - value[0], d2 = value[2] - value[0];
-        const VF ax = (d1 * setup.dy2 - d2 * setup.dy1) * setup.invDet;
-        const VF ay = (d2 * setup.dx1 - d1 * setup.dx2) * setup.invDet;
+        const FloatLanes d1 = value[1] - value[0], d2 = value[2] - value[0];
+        const FloatLanes ax = (d1 * setup.dy2 - d2 * setup.dy1) * setup.invDet;
+        const FloatLanes ay = (d2 * setup.dx1 - d1 * setup.dx2) * setup.invDet;
         for (int k = 0; k < 8; ++k) planes[k] = Plane{value[0][k], ax[k], ay[k]};
         planes[8] = setup.plane(a0.fog * v0.invW, a1.fog * v1.invW, a2.fog * v2.invW);
     };
     // Plane values at the stamp's pixel centres, in the scalar order (a0 + ay fy) + ax fx.
-    auto at = [](const Plane& p, VF fx, VF fy) __attribute__((always_inline)) {
+    auto at = [](const Plane& p, FloatLanes fx, FloatLanes fy) __attribute__((always_inline)) {
         return (p.a0 + p.ay * fy) + p.ax * fx;
     };
 
     // Exact 64-bit edge values: E at the stamp's first pixel centre plus the lane offsets
     // (a dx + b dy) * 256, which are exact integers too.
     const Edge* edges[3] = {&e0, &e1, &e2};
-    const VF laneFx = __builtin_convertvector(kLaneDx & 1, VF) * float(kSubpixelOne);
-    const VF laneFy = __builtin_convertvector(kLaneDy, VF) * float(kSubpixelOne);
+    const FloatLanes laneFx =
+        __builtin_convertvector(kLaneDx & 1, FloatLanes) * float(kSubpixelOne);
+    const FloatLanes laneFy = __builtin_convertvector(kLaneDy, FloatLanes) * float(kSubpixelOne);
     const int stride = target.stride;
     const CompareFunc depthFunc = fragment.depthFunc;
     const TextureFormat format = texturing ? pipeline.texture->format : TextureFormat::Rgba;
 
     // Texturing (3.8), then fog (3.10), then quantisation of the fragments of `mask`.
-    auto finishLanes = [&](ColorLanes color, VF s, VF t, VF lambda, VF fogCoordinate, VI mask)
-        __attribute__((always_inline)) {
+    auto finishLanes = [&](ColorLanes color, FloatLanes s, FloatLanes t, FloatLanes lambda,
+                           FloatLanes fogCoordinate, IntLanes mask) __attribute__((always_inline)) {
         if (texturing) {
             const TexelLanes texel =
                 sampleTextureLanes(pipeline.levels, format, pipeline.sampler, s, t, lambda, mask);
@@ -128,11 +130,11 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         }
         if (pipeline.fog) {
             // The factor per fragment (fogFactor() is scalar).
-            VF factor = {};
+            FloatLanes factor = {};
             for (int k = 0; k < kLanes; ++k)
                 if (mask[k]) factor[k] = fogFactor(pipeline.fogState, fogCoordinate[k]);
             const glm::vec4& fc = pipeline.fogState.color;
-            const VF keep = 1.0f - factor;
+            const FloatLanes keep = 1.0f - factor;
             color = {factor * color.r + keep * fc.r, factor * color.g + keep * fc.g,
                      factor * color.b + keep * fc.b, color.a};
         }
@@ -151,7 +153,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
     queue.count = 0;
     bool queueCleared = false;
     auto lanesOf = [](const float* v) {
-        VF r;
+        FloatLanes r;
         std::memcpy(&r, v, sizeof r);
         return r;
     };
@@ -172,8 +174,8 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
             std::memcpy(queue.a + queue.count, empty.a, sizeof(float) * (2 * kLanes - queue.count));
         }
         const int n = std::min(queue.count, kLanes);
-        const VI mask = kLaneIndex < n;
-        const VI out = finishLanes(
+        const IntLanes mask = kLaneIndex < n;
+        const IntLanes out = finishLanes(
             {lanesOf(queue.r), lanesOf(queue.g), lanesOf(queue.b), lanesOf(queue.a)},
             lanesOf(queue.s), lanesOf(queue.t), lanesOf(queue.lambda), lanesOf(queue.fog), mask);
         for (int k = 0; k < n; ++k) *queue.out[k] = std::uint32_t(out[k]);
@@ -195,26 +197,28 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
 
     // One stamp with coverage `mask` (rows sy, sy + 1; fy their offsets); b1, b2 are the micro
     // triangles' barycentrics of v1 and v2 (E / 2A from the unbiased exact edge values).
-    auto shadeStamp = [&](int sx, int sy, VF fy, bool rowsInClip, VI mask, VF b1, VF b2)
-        __attribute__((always_inline)) {
+    auto shadeStamp = [&](int sx, int sy, FloatLanes fy, bool rowsInClip, IntLanes mask,
+                          FloatLanes b1, FloatLanes b2) __attribute__((always_inline)) {
         const bool inClip = rowsInClip && sx >= clip.x0 && sx + 3 < clip.x1;
         const std::size_t offset = std::size_t(sy) * stride + sx;
         // fx per quad from its own exact integer offset, as the quads compute it.
         const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + half;
         const float fxA = float(cx - v0.x), fxB = float(cx + 2 * kSubpixelOne - v0.x);
-        const VF fx = (laneFx + VF{fxA, fxA, fxB, fxB, fxA, fxA, fxB, fxB}) * (1.0f / kSubpixelOne);
+        const FloatLanes fx =
+            (laneFx + FloatLanes{fxA, fxA, fxB, fxB, fxA, fxA, fxB, fxB}) * (1.0f / kSubpixelOne);
         // Depth first (no alpha test: GL's result, and hidden stamps skip texturing).
         if (fragment.depthTest) {
-            const VF z = micro ? v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z) : at(pz, fx, fy);
+            const FloatLanes z =
+                micro ? v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z) : at(pz, fx, fy);
             float* depthRow = target.depth + offset;
-            VF stored = {};
+            FloatLanes stored = {};
             if (inClip) {
-                stored = loadStamp<VF>(depthRow, stride);
+                stored = loadStamp<FloatLanes>(depthRow, stride);
             } else {
                 for (int k = 0; k < kLanes; ++k)
                     if (mask[k]) stored[k] = depthRow[(k >> 2) * stride + (k & 3)];
             }
-            mask &= depthCompare(depthFunc, z, stored, VI{}, VI{} - 1);
+            mask &= depthCompare(depthFunc, z, stored, IntLanes{}, IntLanes{} - 1);
             if (!anyLane(mask)) return;
             if (fragment.depthMask) {
                 if (inClip) {
@@ -228,25 +232,26 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         if (!havePlanes) buildPlanes();
         // Perspective-correct attributes at the eight centres (helpers included for the
         // texture coordinates' differences).
-        const VF w = 1.0f / at(planes[0], fx, fy);
+        const FloatLanes w = 1.0f / at(planes[0], fx, fy);
         ColorLanes color;
         if (uniformColor) {
-            color = {VF{} + flatColor.r, VF{} + flatColor.g, VF{} + flatColor.b,
-                     VF{} + flatColor.a};
+            color = {FloatLanes{} + flatColor.r, FloatLanes{} + flatColor.g,
+                     FloatLanes{} + flatColor.b, FloatLanes{} + flatColor.a};
         } else {
-            auto clamp01 = [](VF v) {
+            auto clamp01 = [](FloatLanes v) {
                 v = v > 0.0f ? v : 0.0f;
                 return v < 1.0f ? v : 1.0f;
             };
             color = {clamp01(at(planes[1], fx, fy) * w), clamp01(at(planes[2], fx, fy) * w),
                      clamp01(at(planes[3], fx, fy) * w), clamp01(at(planes[4], fx, fy) * w)};
         }
-        const VF fogCoordinate = pipeline.fog ? at(planes[8], fx, fy) * w : VF{};
+        const FloatLanes fogCoordinate = pipeline.fog ? at(planes[8], fx, fy) * w : FloatLanes{};
         std::uint32_t* colorRow = target.color + offset;
         if (!texturing) {
-            const VI out = finishLanes(color, VF{}, VF{}, VF{}, fogCoordinate, mask);
+            const IntLanes out =
+                finishLanes(color, FloatLanes{}, FloatLanes{}, FloatLanes{}, fogCoordinate, mask);
             if (inClip) {
-                const VI old = loadStamp<VI>(colorRow, stride);
+                const IntLanes old = loadStamp<IntLanes>(colorRow, stride);
                 storeStamp(mask ? out : old, colorRow, stride);
             } else {
                 for (int k = 0; k < kLanes; ++k)
@@ -255,18 +260,18 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
             return;
         }
         // (s/w) / (q/w) = s/q: w cancels, one division for the projective divide.
-        const VF invQ = 1.0f / at(planes[7], fx, fy);
-        const VF s = at(planes[5], fx, fy) * invQ;
-        const VF t = at(planes[6], fx, fy) * invQ;
+        const FloatLanes invQ = 1.0f / at(planes[7], fx, fy);
+        const FloatLanes s = at(planes[5], fx, fy) * invQ;
+        const FloatLanes t = at(planes[6], fx, fy) * invQ;
         // Per quad, from its upper-left pixel (quad pixel 2: x even, y odd):
         // ds/dx = s(3) - s(2), ds/dy = s(2) - s(0), broadcast to the quad's lanes.
-        const VF s3 = __builtin_shufflevector(s, s, 5, 5, 7, 7, 5, 5, 7, 7);
-        const VF s2 = __builtin_shufflevector(s, s, 4, 4, 6, 6, 4, 4, 6, 6);
-        const VF s0 = __builtin_shufflevector(s, s, 0, 0, 2, 2, 0, 0, 2, 2);
-        const VF t3 = __builtin_shufflevector(t, t, 5, 5, 7, 7, 5, 5, 7, 7);
-        const VF t2 = __builtin_shufflevector(t, t, 4, 4, 6, 6, 4, 4, 6, 6);
-        const VF t0 = __builtin_shufflevector(t, t, 0, 0, 2, 2, 0, 0, 2, 2);
-        const VF lambda = textureLambdaLanes(*base, s3 - s2, t3 - t2, s2 - s0, t2 - t0);
+        const FloatLanes s3 = __builtin_shufflevector(s, s, 5, 5, 7, 7, 5, 5, 7, 7);
+        const FloatLanes s2 = __builtin_shufflevector(s, s, 4, 4, 6, 6, 4, 4, 6, 6);
+        const FloatLanes s0 = __builtin_shufflevector(s, s, 0, 0, 2, 2, 0, 0, 2, 2);
+        const FloatLanes t3 = __builtin_shufflevector(t, t, 5, 5, 7, 7, 5, 5, 7, 7);
+        const FloatLanes t2 = __builtin_shufflevector(t, t, 4, 4, 6, 6, 4, 4, 6, 6);
+        const FloatLanes t0 = __builtin_shufflevector(t, t, 0, 0, 2, 2, 0, 0, 2, 2);
+        const FloatLanes lambda = textureLambdaLanes(*base, s3 - s2, t3 - t2, s2 - s0, t2 - t0);
         // Sampling is per fragment once lambda is known: queue the stamp's visible fragments
         // and sample full vectors of them (a small triangle's stamps have 3 of 8 on average).
         for (int k = 0; k < kLanes; ++k) {
@@ -294,7 +299,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         // same integers as the 64-bit ones (an edge function does not depend on the origin).
         // |a|, |b| <= 2^14 and lanes lie at most 4 pixels outside a box of 64: |E| < 2^31.
         std::int32_t ea[3], eb[3], ec[3];
-        VI laneStep[3];
+        IntLanes laneStep[3];
         for (int k = 0; k < 3; ++k) {
             ea[k] = std::int32_t(edges[k]->a);
             eb[k] = std::int32_t(edges[k]->b);
@@ -304,31 +309,31 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const std::int32_t ox0 = sx0 * kSubpixelOne + half - v0.x;
         for (int sy = py0 & ~1; sy <= py1; sy += 2) {
             const std::int32_t oy = sy * kSubpixelOne + half - v0.y;
-            VI rowMask = VI{} - 1;
+            IntLanes rowMask = IntLanes{} - 1;
             if (sy < py0 || sy + 1 > py1) {
-                const VI y = kLaneDy + sy;
+                const IntLanes y = kLaneDy + sy;
                 rowMask = (y >= py0) & (y <= py1);
             }
             const bool rowsInClip = sy >= clip.y0 && sy + 1 < clip.y1;
-            const VF fy = (laneFy + float(oy)) * (1.0f / kSubpixelOne);
-            VI w0 = (ea[0] * ox0 + eb[0] * oy + ec[0]) + laneStep[0];
-            VI w1 = (ea[1] * ox0 + eb[1] * oy + ec[1]) + laneStep[1];
-            VI w2 = (ea[2] * ox0 + eb[2] * oy + ec[2]) + laneStep[2];
+            const FloatLanes fy = (laneFy + float(oy)) * (1.0f / kSubpixelOne);
+            IntLanes w0 = (ea[0] * ox0 + eb[0] * oy + ec[0]) + laneStep[0];
+            IntLanes w1 = (ea[1] * ox0 + eb[1] * oy + ec[1]) + laneStep[1];
+            IntLanes w2 = (ea[2] * ox0 + eb[2] * oy + ec[2]) + laneStep[2];
             for (int sx = sx0; sx <= px1; sx += 4) {
-                VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
-                const VI edge1 = w1, edge2 = w2;
+                IntLanes mask = ((w0 | w1 | w2) >= 0) & rowMask;
+                const IntLanes edge1 = w1, edge2 = w2;
                 w0 += ea[0] * 4 * kSubpixelOne;
                 w1 += ea[1] * 4 * kSubpixelOne;
                 w2 += ea[2] * 4 * kSubpixelOne;
                 if (sx < px0 || sx + 3 > px1) {
-                    const VI x = kLaneDx + sx;
+                    const IntLanes x = kLaneDx + sx;
                     mask &= (x >= px0) & (x <= px1);
                 }
                 if (!anyLane(mask)) continue;
-                VF b1 = {}, b2 = {};
+                FloatLanes b1 = {}, b2 = {};
                 if (micro) {
-                    b1 = __builtin_convertvector(edge1 + std::int32_t(bias1), VF) * invArea;
-                    b2 = __builtin_convertvector(edge2 + std::int32_t(bias2), VF) * invArea;
+                    b1 = __builtin_convertvector(edge1 + std::int32_t(bias1), FloatLanes) * invArea;
+                    b2 = __builtin_convertvector(edge2 + std::int32_t(bias2), FloatLanes) * invArea;
                 }
                 shadeStamp(sx, sy, fy, rowsInClip, mask, b1, b2);
             }
@@ -336,31 +341,31 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         if (queue.count > 0) flushQueue();
         return;
     }
-    VL laneEdge[3];
+    Int64Lanes laneEdge[3];
     for (int k = 0; k < 3; ++k)
-        laneEdge[k] = __builtin_convertvector(kLaneDx, VL) * (edges[k]->a * kSubpixelOne) +
-                      __builtin_convertvector(kLaneDy, VL) * (edges[k]->b * kSubpixelOne);
+        laneEdge[k] = __builtin_convertvector(kLaneDx, Int64Lanes) * (edges[k]->a * kSubpixelOne) +
+                      __builtin_convertvector(kLaneDy, Int64Lanes) * (edges[k]->b * kSubpixelOne);
     // Large triangles: exact 64-bit edge values, E at the stamp's first pixel centre plus the
     // lane offsets.
     for (int sy = py0 & ~1; sy <= py1; sy += 2) {
         const std::int64_t cy = std::int64_t(sy) * kSubpixelOne + half;
-        const VI y = kLaneDy + sy;
-        const VI yMask = (y >= py0) & (y <= py1);
+        const IntLanes y = kLaneDy + sy;
+        const IntLanes yMask = (y >= py0) & (y <= py1);
         const bool rowsInClip = sy >= clip.y0 && sy + 1 < clip.y1;
         // fy = (y * 256 + 128 - y0) / 256 from the exact integers, as the per-quad walk computes
         // it: the lane offset adds an exact small integer.
-        const VF fy = (laneFy + float(cy - v0.y)) * (1.0f / kSubpixelOne);
+        const FloatLanes fy = (laneFy + float(cy - v0.y)) * (1.0f / kSubpixelOne);
         for (int sx = sx0; sx <= px1; sx += 4) {
             const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + half;
-            const VL w0 = (e0.a * cx + e0.b * cy + e0.c) + laneEdge[0];
-            const VL w1 = (e1.a * cx + e1.b * cy + e1.c) + laneEdge[1];
-            const VL w2 = (e2.a * cx + e2.b * cy + e2.c) + laneEdge[2];
-            const VI x = kLaneDx + sx;
-            const VI mask =
-                __builtin_convertvector((w0 | w1 | w2) >= 0, VI) & yMask & (x >= px0) & (x <= px1);
+            const Int64Lanes w0 = (e0.a * cx + e0.b * cy + e0.c) + laneEdge[0];
+            const Int64Lanes w1 = (e1.a * cx + e1.b * cy + e1.c) + laneEdge[1];
+            const Int64Lanes w2 = (e2.a * cx + e2.b * cy + e2.c) + laneEdge[2];
+            const IntLanes x = kLaneDx + sx;
+            const IntLanes mask = __builtin_convertvector((w0 | w1 | w2) >= 0, IntLanes) & yMask &
+                                  (x >= px0) & (x <= px1);
             if (!anyLane(mask)) continue;
             // A large triangle is never micro.
-            shadeStamp(sx, sy, fy, rowsInClip, mask, VF{}, VF{});
+            shadeStamp(sx, sy, fy, rowsInClip, mask, FloatLanes{}, FloatLanes{});
         }
     }
     if (queue.count > 0) flushQueue();

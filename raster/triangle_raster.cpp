@@ -38,7 +38,8 @@ SmallEdges makeSmallEdges(std::int32_t rx1, std::int32_t ry1, std::int32_t rx2, 
     return e;
 }
 
-const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
+const FloatLanes kScale255 = {1,   255, 255, 255,
+                              255, 0,   0,   0}; // the 1/w plane, then the c/w planes scaled
 
 // A stamp's rows of 4 pixels as one vector (8 lanes: 2 rows, 16 lanes: 4 rows). The rows are
 // combined in registers (shuffles), not through memory: a wide load of narrower stores stalls
@@ -71,50 +72,60 @@ inline void storeRows4(V16 v, T* row, int stride) {
 
 // Twice kLanes, for the 4x4 stamps of large triangles.
 constexpr int kWideLanes = 2 * kLanes;
-typedef float SF __attribute__((vector_size(kWideLanes * sizeof(float))));
-typedef std::int32_t SI __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
-typedef std::int64_t SL __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
+typedef float WideFloatLanes __attribute__((vector_size(kWideLanes * sizeof(float))));
+typedef std::int32_t WideIntLanes __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
+typedef std::int64_t WideInt64Lanes __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
 
 using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
-inline bool anyLane(SI m) {
-    return anyLane(VI(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
-                      __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
+inline bool anyLane(WideIntLanes m) {
+    return anyLane(IntLanes(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
+                            __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
 }
 
 // The two stamp shapes: 4x2 (8 lanes) for small triangles, 4x4 (16 lanes) for large ones, where
 // whole stamps are the rule and a wider stamp halves the per-stamp work. Lane k is pixel
 // (k % 4, k / 4) of the stamp.
 struct Stamp4x2 {
-    using F = VF;
-    using I = VI;
-    using L = VL;
+    using F = FloatLanes;
+    using I = IntLanes;
+    using L = Int64Lanes;
     static constexpr int W = 4, H = 2, N = 8;
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1};
     template <typename T>
     static I loadI(const T* row, int stride) {
-        return loadRows2<VI, VI4>(row, stride);
+        return loadRows2<IntLanes, Int4>(row, stride);
     }
-    static F loadF(const float* row, int stride) { return loadRows2<VF, VF4>(row, stride); }
-    static void store(I v, std::uint32_t* row, int stride) { storeRows2<VI, VI4>(v, row, stride); }
-    static void store(F v, float* row, int stride) { storeRows2<VF, VF4>(v, row, stride); }
+    static F loadF(const float* row, int stride) {
+        return loadRows2<FloatLanes, Float4>(row, stride);
+    }
+    static void store(I v, std::uint32_t* row, int stride) {
+        storeRows2<IntLanes, Int4>(v, row, stride);
+    }
+    static void store(F v, float* row, int stride) {
+        storeRows2<FloatLanes, Float4>(v, row, stride);
+    }
 };
 struct Stamp4x4 {
-    using F = SF;
-    using I = SI;
-    using L = SL;
+    using F = WideFloatLanes;
+    using I = WideIntLanes;
+    using L = WideInt64Lanes;
     static constexpr int W = 4, H = 4, N = 16;
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
     template <typename T>
     static I loadI(const T* row, int stride) {
-        return loadRows4<SI, VI, VI4>(row, stride);
+        return loadRows4<WideIntLanes, IntLanes, Int4>(row, stride);
     }
-    static F loadF(const float* row, int stride) { return loadRows4<SF, VF, VF4>(row, stride); }
+    static F loadF(const float* row, int stride) {
+        return loadRows4<WideFloatLanes, FloatLanes, Float4>(row, stride);
+    }
     static void store(I v, std::uint32_t* row, int stride) {
-        storeRows4<SI, VI, VI4>(v, row, stride);
+        storeRows4<WideIntLanes, IntLanes, Int4>(v, row, stride);
     }
-    static void store(F v, float* row, int stride) { storeRows4<SF, VF, VF4>(v, row, stride); }
+    static void store(F v, float* row, int stride) {
+        storeRows4<WideFloatLanes, FloatLanes, Float4>(v, row, stride);
+    }
 };
 
 template <typename F, typename I>
@@ -192,14 +203,14 @@ struct TriangleShading {
         // Perspective-correct (3.5.1, eq. 3.9): 1/w and c/w are linear in window space. The five
         // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does
         // exactly PlaneGeometry::plane()'s arithmetic.
-        const VF one = VF{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
-        const VF two = VF{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
-        const VF three = VF{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
-        const VF a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
-        const VF d1 = a1 - a0, d2 = a2 - a0;
+        const FloatLanes one = FloatLanes{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
+        const FloatLanes two = FloatLanes{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
+        const FloatLanes three = FloatLanes{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
+        const FloatLanes a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
+        const FloatLanes d1 = a1 - a0, d2 = a2 - a0;
         const PlaneGeometry& g = geometry;
-        const VF ax = (d1 * g.dy2 - d2 * g.dy1) * g.invDet;
-        const VF ay = (d2 * g.dx1 - d1 * g.dx2) * g.invDet;
+        const FloatLanes ax = (d1 * g.dy2 - d2 * g.dy1) * g.invDet;
+        const FloatLanes ay = (d2 * g.dx1 - d1 * g.dx2) * g.invDet;
         for (int k = 0; k < 5; ++k) colorPlanes[k] = Plane{a0[k], ax[k], ay[k]};
         // Alpha is usually the same at all three vertices (opaque CAD parts): then it is constant.
         uniformAlpha = c0.a == c1.a && c1.a == c2.a;
@@ -366,7 +377,7 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const int sy0 = t.py0 & ~(S::H - 1), syLast = t.py1 & ~(S::H - 1);
     const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
     const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
-    VI row0, row1, row2;
+    IntLanes row0, row1, row2;
     stampEdges<S>(e0, cx, cy, row0);
     stampEdges<S>(e1, cx, cy, row1);
     stampEdges<S>(e2, cx, cy, row2);
@@ -377,21 +388,21 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * S::H);
     const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * S::H);
     // Only the outer stamps can hold lanes outside [px0, px1] x [py0, py1].
-    const VI firstX = S::dx >= t.px0 - sx0, lastX = S::dx <= t.px1 - sxLast;
-    const VI firstY = S::dy >= t.py0 - sy0, lastY = S::dy <= t.py1 - syLast;
+    const IntLanes firstX = S::dx >= t.px0 - sx0, lastX = S::dx <= t.px1 - sxLast;
+    const IntLanes firstY = S::dy >= t.py0 - sy0, lastY = S::dy <= t.py1 - syLast;
 
     for (int sy = sy0; sy <= t.py1; sy += S::H) {
-        VI w0 = row0, w1 = row1, w2 = row2;
+        IntLanes w0 = row0, w1 = row1, w2 = row2;
         row0 += stepY0;
         row1 += stepY1;
         row2 += stepY2;
-        VI rowMask = VI{} - 1;
+        IntLanes rowMask = IntLanes{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
         StampRow<S> row; // filled at the first covered stamp of the row
         bool haveRow = false;
         for (int sx = sx0; sx <= t.px1; sx += S::W) {
-            VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
+            IntLanes mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
             w1 += stepX1;
             w2 += stepX2;
@@ -425,8 +436,8 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     TriangleShading& sh = t.shading;
     sh.needDepth();
     sh.needColor();
-    const VI lane = {0, 1, 2, 3, 4, 5, 6, 7};
-    const VF laneFx = __builtin_convertvector(lane * kSubpixelOne, VF);
+    const IntLanes lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const FloatLanes laneFx = __builtin_convertvector(lane * kSubpixelOne, FloatLanes);
     const int stride = t.target.stride;
     const bool depthTest = LessWrite || t.fragment.depthTest;
     const bool depthMask = LessWrite || t.fragment.depthMask;
@@ -439,62 +450,64 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
 
     for (int k = 0; k < spanCount; ++k) {
         int sx = t.px0 + k * kSpan;
-        VI spanMask = VI{} - 1;
+        IntLanes spanMask = IntLanes{} - 1;
         if (sx + kSpan > clip.x1) {
             // The last span moves left to stay in the clip rectangle; lanes the previous span
             // shaded are masked off.
             const int moved = clip.x1 - kSpan;
             spanMask = lane >= sx - moved;
-            if (k == 0) spanMask = VI{} - 1; // nothing shaded yet: lanes left of px0 are outside
+            if (k == 0)
+                spanMask = IntLanes{} - 1; // nothing shaded yet: lanes left of px0 are outside
             sx = moved;
         }
         // Exact 32-bit edge values along the row (lanes lie at most 8 pixels outside the box).
         const std::int32_t ox = sx * kSubpixelOne + half - sh.v0.x;
-        VI w0 = (e.a[0] * ox + e.b[0] * oy + e.c[0]) + lane * (e.a[0] * kSubpixelOne);
-        VI w1 = (e.a[1] * ox + e.b[1] * oy + e.c[1]) + lane * (e.a[1] * kSubpixelOne);
-        VI w2 = (e.a[2] * ox + e.b[2] * oy + e.c[2]) + lane * (e.a[2] * kSubpixelOne);
+        IntLanes w0 = (e.a[0] * ox + e.b[0] * oy + e.c[0]) + lane * (e.a[0] * kSubpixelOne);
+        IntLanes w1 = (e.a[1] * ox + e.b[1] * oy + e.c[1]) + lane * (e.a[1] * kSubpixelOne);
+        IntLanes w2 = (e.a[2] * ox + e.b[2] * oy + e.c[2]) + lane * (e.a[2] * kSubpixelOne);
         // fx of each lane from the exact integer offset, as in shadeStamp.
-        const VF fx = (laneFx + float(ox)) * inv256;
-        const VF zx = sh.pz.ax * fx;
+        const FloatLanes fx = (laneFx + float(ox)) * inv256;
+        const FloatLanes zx = sh.pz.ax * fx;
         std::size_t offset = std::size_t(t.py0) * stride + sx;
         for (int py = t.py0; py <= t.py1;
              ++py, offset += stride, w0 += stepY0, w1 += stepY1, w2 += stepY2) {
-            VI mask = ((w0 | w1 | w2) >= 0) & spanMask;
+            IntLanes mask = ((w0 | w1 | w2) >= 0) & spanMask;
             if (!anyLane(mask)) continue;
             const float fy = float(py * kSubpixelOne + half - sh.v0.y) * inv256;
             float* depthRow = t.target.depth + offset;
             if (depthTest) {
-                const VF z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
-                VF stored;
+                const FloatLanes z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
+                FloatLanes stored;
                 std::memcpy(&stored, depthRow, sizeof stored);
                 if (LessWrite)
                     mask &= z < stored;
                 else
-                    mask &= depthPassMask<VF, VI>(depthFunc, z, stored);
+                    mask &= depthPassMask<FloatLanes, IntLanes>(depthFunc, z, stored);
                 if (!anyLane(mask)) continue;
                 if (depthMask) {
-                    const VF merged = mask ? z : stored;
+                    const FloatLanes merged = mask ? z : stored;
                     std::memcpy(depthRow, &merged, sizeof merged);
                 }
             }
-            VI out;
+            IntLanes out;
             if (sh.uniformColor) {
-                out = VI{} + static_cast<std::int32_t>(sh.flatColor);
+                out = IntLanes{} + static_cast<std::int32_t>(sh.flatColor);
             } else {
                 const Plane* cp = sh.colorPlanes;
                 auto at = [&](int c) { return (cp[c].a0 + cp[c].ay * fy) + cp[c].ax * fx; };
-                const VF w = 1.0f / at(0);
-                out = quantizeLanes<VF, VI>(at(1) * w) | quantizeLanes<VF, VI>(at(2) * w) << 8 |
-                      quantizeLanes<VF, VI>(at(3) * w) << 16;
+                const FloatLanes w = 1.0f / at(0);
+                out = quantizeLanes<FloatLanes, IntLanes>(at(1) * w) |
+                      quantizeLanes<FloatLanes, IntLanes>(at(2) * w) << 8 |
+                      quantizeLanes<FloatLanes, IntLanes>(at(3) * w) << 16;
                 if (sh.uniformAlpha)
                     out |= static_cast<std::int32_t>(sh.alphaBits);
                 else
-                    out |= quantizeLanes<VF, VI>(at(4) * w) << 24;
+                    out |= quantizeLanes<FloatLanes, IntLanes>(at(4) * w) << 24;
             }
             std::uint32_t* colorRow = t.target.color + offset;
-            VI old;
+            IntLanes old;
             std::memcpy(&old, colorRow, sizeof old);
-            const VI merged = mask ? out : old;
+            const IntLanes merged = mask ? out : old;
             std::memcpy(colorRow, &merged, sizeof merged);
         }
     }

@@ -146,10 +146,10 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
     // boxes are below 128 pixels (CAD meshes at screen size): the same tests as emit(), lane by
     // lane in exact 32-bit integers, then the survivors are binned in order.
     std::size_t t = begin;
-    const VI allOnes = VI{} - 1;
+    const IntLanes allOnes = IntLanes{} - 1;
     for (; t + kLanes <= end; t += kLanes) {
         std::uint32_t ia[kLanes], ib[kLanes], ic[kLanes];
-        VI ax, ay, bx, by, cx, cy;
+        IntLanes ax, ay, bx, by, cx, cy;
         std::uint16_t codes = 0;
         for (int k = 0; k < kLanes; ++k) {
             const std::size_t base = 3 * (t + k);
@@ -165,28 +165,29 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
         }
         // Inside the clip volume the window coordinates are within the guard band (< 2^23), so
         // the differences fit 32 bits; below 2^15 their products do too.
-        const VI rbx = bx - ax, rby = by - ay, rcx = cx - ax, rcy = cy - ay;
-        const VI limit = VI{} + (1 << 15);
-        const VI big = (rbx >= limit) | (rbx <= -limit) | (rby >= limit) | (rby <= -limit) |
-                       (rcx >= limit) | (rcx <= -limit) | (rcy >= limit) | (rcy <= -limit);
+        const IntLanes rbx = bx - ax, rby = by - ay, rcx = cx - ax, rcy = cy - ay;
+        const IntLanes limit = IntLanes{} + (1 << 15);
+        const IntLanes big = (rbx >= limit) | (rbx <= -limit) | (rby >= limit) | (rby <= -limit) |
+                             (rcx >= limit) | (rcx <= -limit) | (rcy >= limit) | (rcy <= -limit);
         if (anyLane(big)) {
             for (int k = 0; k < kLanes; ++k) binTriangle(t + k);
             continue;
         }
         stats.trianglesSubmitted += kLanes;
-        const VI area2 = rbx * rcy - rcx * rby;
-        const VI positive = area2 > 0;
-        const VI front = ccwFront ? positive : ~positive; // 3.5.1: the sign of the window area
-        VI culled = area2 == 0;
+        const IntLanes area2 = rbx * rcy - rcx * rby;
+        const IntLanes positive = area2 > 0;
+        const IntLanes front =
+            ccwFront ? positive : ~positive; // 3.5.1: the sign of the window area
+        IntLanes culled = area2 == 0;
         if (cull == CullMode::FrontAndBack) culled = allOnes;
         if (cull == CullMode::Back) culled |= ~front;
         if (cull == CullMode::Front) culled |= front;
-        const VI minX = ax < bx ? (ax < cx ? ax : cx) : (bx < cx ? bx : cx);
-        const VI maxX = ax > bx ? (ax > cx ? ax : cx) : (bx > cx ? bx : cx);
-        const VI minY = ay < by ? (ay < cy ? ay : cy) : (by < cy ? by : cy);
-        const VI maxY = ay > by ? (ay > cy ? ay : cy) : (by > cy ? by : cy);
-        VI px0 = firstPixelCentre(minX), px1 = lastPixelCentre(maxX);
-        VI py0 = firstPixelCentre(minY), py1 = lastPixelCentre(maxY);
+        const IntLanes minX = ax < bx ? (ax < cx ? ax : cx) : (bx < cx ? bx : cx);
+        const IntLanes maxX = ax > bx ? (ax > cx ? ax : cx) : (bx > cx ? bx : cx);
+        const IntLanes minY = ay < by ? (ay < cy ? ay : cy) : (by < cy ? by : cy);
+        const IntLanes maxY = ay > by ? (ay > cy ? ay : cy) : (by > cy ? by : cy);
+        IntLanes px0 = firstPixelCentre(minX), px1 = lastPixelCentre(maxX);
+        IntLanes py0 = firstPixelCentre(minY), py1 = lastPixelCentre(maxY);
         px0 = px0 > scissor.x0 ? px0 : scissor.x0;
         px1 = px1 < scissor.x1 - 1 ? px1 : scissor.x1 - 1;
         py0 = py0 > scissor.y0 ? py0 : scissor.y0;
@@ -194,24 +195,26 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
         culled |= (px0 > px1) | (py0 > py1);
         // A box of at most 4 candidate pixel centres: coversPixelCentre() lane by lane, on the
         // 8 candidates such a box can have ((0..3, 0), (0, 1..3), (1, 1)).
-        const VI columns = px1 - px0 + 1, rows = py1 - py0 + 1;
-        const VI micro = ~culled & (columns * rows <= 4);
+        const IntLanes columns = px1 - px0 + 1, rows = py1 - py0 + 1;
+        const IntLanes micro = ~culled & (columns * rows <= 4);
         if (anyLane(micro)) {
             // Counter-clockwise b, c relative to a; zero in the other lanes (no overflow there).
-            const VI ubx = micro & (positive ? rbx : rcx), uby = micro & (positive ? rby : rcy);
-            const VI ucx = micro & (positive ? rcx : rbx), ucy = micro & (positive ? rcy : rby);
-            const VI A0 = uby - ucy, A1 = ucy, A2 = -uby;
-            const VI B0 = ucx - ubx, B1 = -ucx, B2 = ubx;
-            const VI C0 = -(A0 * ubx + B0 * uby) - fillRuleBias(A0, B0);
-            const VI C1 = -fillRuleBias(A1, B1), C2 = -fillRuleBias(A2, B2);
-            const VI ox = micro & (px0 * kSubpixelOne + kPixelCentre - ax);
-            const VI oy = micro & (py0 * kSubpixelOne + kPixelCentre - ay);
-            VI covered{};
+            const IntLanes ubx = micro & (positive ? rbx : rcx),
+                           uby = micro & (positive ? rby : rcy);
+            const IntLanes ucx = micro & (positive ? rcx : rbx),
+                           ucy = micro & (positive ? rcy : rby);
+            const IntLanes A0 = uby - ucy, A1 = ucy, A2 = -uby;
+            const IntLanes B0 = ucx - ubx, B1 = -ucx, B2 = ubx;
+            const IntLanes C0 = -(A0 * ubx + B0 * uby) - fillRuleBias(A0, B0);
+            const IntLanes C1 = -fillRuleBias(A1, B1), C2 = -fillRuleBias(A2, B2);
+            const IntLanes ox = micro & (px0 * kSubpixelOne + kPixelCentre - ax);
+            const IntLanes oy = micro & (py0 * kSubpixelOne + kPixelCentre - ay);
+            IntLanes covered{};
             constexpr int kCandidates[8][2] = {{0, 0}, {1, 0}, {2, 0}, {3, 0},
                                                {0, 1}, {0, 2}, {0, 3}, {1, 1}};
             for (const auto& c : kCandidates) {
-                const VI x = ox + c[0] * kSubpixelOne, y = oy + c[1] * kSubpixelOne;
-                const VI inside =
+                const IntLanes x = ox + c[0] * kSubpixelOne, y = oy + c[1] * kSubpixelOne;
+                const IntLanes inside =
                     ((A0 * x + B0 * y + C0) | (A1 * x + B1 * y + C1) | (A2 * x + B2 * y + C2)) >= 0;
                 covered |= inside & (columns > c[0]) & (rows > c[1]);
             }

@@ -50,12 +50,13 @@ glm::dvec4 referenceColor(const PipelineState& s, const Material& m, dvec3 V, dv
 // `back` the back side's (two-sided: lit with -n and the back material).
 glm::vec4 litVertex(const LightingSetup& setup, glm::vec3 V, glm::vec3 n, glm::vec4 vc,
                     bool back = false) {
-    const Lanes3 position{VF{} + V.x, VF{} + V.y, VF{} + V.z};
-    const Lanes3 normal{VF{} + n.x, VF{} + n.y, VF{} + n.z};
-    const Lanes4 color{VF{} + vc.r, VF{} + vc.g, VF{} + vc.b, VF{} + vc.a};
-    Lanes4 front, backSide;
+    const Vec3Lanes position{FloatLanes{} + V.x, FloatLanes{} + V.y, FloatLanes{} + V.z};
+    const Vec3Lanes normal{FloatLanes{} + n.x, FloatLanes{} + n.y, FloatLanes{} + n.z};
+    const Vec4Lanes color{FloatLanes{} + vc.r, FloatLanes{} + vc.g, FloatLanes{} + vc.b,
+                          FloatLanes{} + vc.a};
+    Vec4Lanes front, backSide;
     litColorsLanes(setup, position, normal, color, back, front, backSide);
-    const Lanes4& c = back ? backSide : front;
+    const Vec4Lanes& c = back ? backSide : front;
     return {c.r[0], c.g[0], c.b[0], c.a[0]};
 }
 
@@ -231,14 +232,14 @@ TEST(Lighting, LanesMatchTheReference) {
         s.lightModel.localViewer = local;
         LightingSetup setup = prepareLighting(s);
         for (int block = 0; block < 300; ++block) {
-            Lanes3 V, n;
-            Lanes4 vc{VF{} + 1, VF{} + 1, VF{} + 1, VF{} + 1};
+            Vec3Lanes V, n;
+            Vec4Lanes vc{FloatLanes{} + 1, FloatLanes{} + 1, FloatLanes{} + 1, FloatLanes{} + 1};
             for (int k = 0; k < kLanes; ++k) {
                 glm::vec3 nn = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
                 n.x[k] = nn.x, n.y[k] = nn.y, n.z[k] = nn.z;
                 V.x[k] = u(rng) * 2, V.y[k] = u(rng) * 2, V.z[k] = -3 + u(rng);
             }
-            Lanes4 front, back;
+            Vec4Lanes front, back;
             litColorsLanes(setup, V, n, vc, true, front, back);
             for (int k = 0; k < kLanes; ++k) {
                 glm::dvec3 Vk(V.x[k], V.y[k], V.z[k]), nk(n.x[k], n.y[k], n.z[k]);
@@ -261,15 +262,15 @@ TEST(Lighting, PowLanesIsAccurate) {
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> ux(0, 1), uy(0, 128);
     for (int i = 0; i < 20000; ++i) {
-        VF x, y;
+        FloatLanes x, y;
         for (int k = 0; k < kLanes; ++k) x[k] = ux(rng), y[k] = (k % 2) ? uy(rng) : ux(rng) * 3;
-        VF p = powLanes(x, y);
+        FloatLanes p = powLanes(x, y);
         for (int k = 0; k < kLanes; ++k) {
             double want = std::pow(double(x[k]), double(y[k]));
             ASSERT_NEAR(p[k], want, 1e-7 + want * 4e-6) << x[k] << "^" << y[k];
         }
     }
-    VF zero{}, one = zero + 1.0f;
+    FloatLanes zero{}, one = zero + 1.0f;
     EXPECT_EQ(powLanes(zero, zero)[0], 1.0f);
     EXPECT_EQ(powLanes(zero, one)[0], 0.0f);
     EXPECT_EQ(powLanes(one, one * 77.0f)[0], 1.0f);

@@ -37,9 +37,9 @@ TEST(TextureLanes, Log2MatchesLog2Deterministic) {
     for (int i = 0; i < 2000; ++i) xs.push_back(std::exp2(exponent(rng)));
     while (xs.size() % kLanes) xs.push_back(1.0f);
     for (std::size_t i = 0; i < xs.size(); i += kLanes) {
-        VF x;
+        FloatLanes x;
         for (int k = 0; k < kLanes; ++k) x[k] = xs[i + k];
-        const VF got = log2Lanes(x);
+        const FloatLanes got = log2Lanes(x);
         for (int k = 0; k < kLanes; ++k)
             ASSERT_EQ(bitsOf(got[k]), bitsOf(log2Deterministic(x[k]))) << x[k];
     }
@@ -54,7 +54,7 @@ TEST(TextureLanes, LambdaMatchesTextureLambda) {
     base.width = 256;
     base.height = 64;
     for (int i = 0; i < 500; ++i) {
-        VF v[4];
+        FloatLanes v[4];
         for (auto& lane : v)
             for (int k = 0; k < kLanes; ++k) lane[k] = d(rng);
         // Zero (magnification), infinite and NaN derivatives in some lanes.
@@ -62,7 +62,7 @@ TEST(TextureLanes, LambdaMatchesTextureLambda) {
         v[0][1] = inf;
         v[2][2] = nan;
         v[1][3] = 1.0e30f;
-        const VF got = textureLambdaLanes(base, v[0], v[1], v[2], v[3]);
+        const FloatLanes got = textureLambdaLanes(base, v[0], v[1], v[2], v[3]);
         for (int k = 0; k < kLanes; ++k)
             ASSERT_EQ(bitsOf(got[k]),
                       bitsOf(textureLambda(base, {v[0][k], v[1][k]}, {v[2][k], v[3][k]})));
@@ -90,7 +90,7 @@ TEST(TextureLanes, SamplingMatchesSampleTextureForEveryFilterWrapAndFormat) {
                     sampler.wrapT = TextureWrap(wrap / 3);
                     sampler.borderColor = {unit(rng), unit(rng), 1.5f, unit(rng)};
                     for (int i = 0; i < 40; ++i) {
-                        VF s, t, lambda;
+                        FloatLanes s, t, lambda;
                         for (int k = 0; k < kLanes; ++k) {
                             s[k] = coordinate(rng);
                             t[k] = coordinate(rng);
@@ -101,7 +101,7 @@ TEST(TextureLanes, SamplingMatchesSampleTextureForEveryFilterWrapAndFormat) {
                         s[6] = 1.0f;
                         t[6] = 0.0f;
                         const TexelLanes got = sampleTextureLanes(table, texture.format, sampler, s,
-                                                                  t, lambda, VI{} - 1);
+                                                                  t, lambda, IntLanes{} - 1);
                         for (int k = 0; k < kLanes; ++k) {
                             const glm::vec4 want =
                                 sampleTexture(texture, sampler, s[k], t[k], lambda[k]);
@@ -125,14 +125,14 @@ TEST(TextureLanes, InactiveAndNonFiniteLanesStayInsideTheTexture) {
     sampler.minFilter = TextureFilter::LinearMipmapLinear;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
-    const VF s = {nan, inf, -inf, 1.0e30f, 0.5f, 0.5f, 0.5f, 0.5f};
-    const VF t = {0.5f, 0.5f, 0.5f, 0.5f, nan, inf, -inf, -1.0e30f};
-    const VF lambda = {0.5f, 1.5f, -1.0f, 2.0f, 0.0f, 3.5f, 1.0f, 2.5f};
+    const FloatLanes s = {nan, inf, -inf, 1.0e30f, 0.5f, 0.5f, 0.5f, 0.5f};
+    const FloatLanes t = {0.5f, 0.5f, 0.5f, 0.5f, nan, inf, -inf, -1.0e30f};
+    const FloatLanes lambda = {0.5f, 1.5f, -1.0f, 2.0f, 0.0f, 3.5f, 1.0f, 2.5f};
     // Lane 7 inactive with a level beyond the chain: it must read level 0, not out of bounds.
-    const TexelLanes got = sampleTextureLanes(
-        table, texture.format, sampler, s, t,
-        VF{lambda[0], lambda[1], lambda[2], lambda[3], lambda[4], lambda[5], lambda[6], 1.0e9f},
-        VI{-1, -1, -1, -1, -1, -1, -1, 0});
+    const TexelLanes got = sampleTextureLanes(table, texture.format, sampler, s, t,
+                                              FloatLanes{lambda[0], lambda[1], lambda[2], lambda[3],
+                                                         lambda[4], lambda[5], lambda[6], 1.0e9f},
+                                              IntLanes{-1, -1, -1, -1, -1, -1, -1, 0});
     // The reads are what this pins (the sanitizer build sees one out of bounds); the values are
     // NaN where a weight is.
     for (int k = 0; k < kLanes; ++k)
@@ -147,7 +147,7 @@ TEST(TextureLanes, EnvironmentMatchesTextureEnvironment) {
             for (int i = 0; i < 20; ++i) {
                 ColorLanes f;
                 TexelLanes tex;
-                for (VF* v : {&f.r, &f.g, &f.b, &f.a, &tex.r, &tex.g, &tex.b, &tex.a})
+                for (FloatLanes* v : {&f.r, &f.g, &f.b, &f.a, &tex.r, &tex.g, &tex.b, &tex.a})
                     for (int k = 0; k < kLanes; ++k) (*v)[k] = unit(rng);
                 const glm::vec4 env{unit(rng), unit(rng), unit(rng), unit(rng)};
                 const ColorLanes got = textureEnvironmentLanes(TextureEnvMode(mode),
@@ -168,14 +168,14 @@ TEST(TextureLanes, EnvironmentMatchesTextureEnvironment) {
 TEST(TextureLanes, PackMatchesPackRgba8) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
-    const VF edge = {nan, -inf, -0.0f, 0.5f / 255.0f, 0.001960784f, 0.999f, 1.0f, inf};
+    const FloatLanes edge = {nan, -inf, -0.0f, 0.5f / 255.0f, 0.001960784f, 0.999f, 1.0f, inf};
     std::mt19937 rng(12);
     std::uniform_real_distribution<float> wide(-0.2f, 1.2f);
     for (int i = 0; i < 200; ++i) {
         ColorLanes c;
-        for (VF* v : {&c.r, &c.g, &c.b, &c.a})
+        for (FloatLanes* v : {&c.r, &c.g, &c.b, &c.a})
             for (int k = 0; k < kLanes; ++k) (*v)[k] = i == 0 ? edge[k] : wide(rng);
-        const VI got = packRgba8Lanes(c);
+        const IntLanes got = packRgba8Lanes(c);
         for (int k = 0; k < kLanes; ++k)
             ASSERT_EQ(std::uint32_t(got[k]), packRgba8({c.r[k], c.g[k], c.b[k], c.a[k]}));
     }

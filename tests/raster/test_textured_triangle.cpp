@@ -408,20 +408,21 @@ void referenceRasterizeTriangleVaryings(const TileTarget& target, const PixelRec
         havePlanes = true;
         const VertexVaryings* va[3] = {&a0, &a1, &a2};
         const ShadedVertex* v[3] = {&v0, &v1, &v2};
-        VF value[3];
+        FloatLanes value[3];
         for (int k = 0; k < 3; ++k) {
             const glm::vec4& c = *colors.c[k];
-            value[k] = VF{1.0f, c.r, c.g, c.b, c.a, va[k]->s, va[k]->t, va[k]->q} * v[k]->invW;
+            value[k] =
+                FloatLanes{1.0f, c.r, c.g, c.b, c.a, va[k]->s, va[k]->t, va[k]->q} * v[k]->invW;
         }
-        const VF d1 = value[1] - value[0], d2 = value[2] - value[0];
-        const VF ax = (d1 * setup.dy2 - d2 * setup.dy1) * setup.invDet;
-        const VF ay = (d2 * setup.dx1 - d1 * setup.dx2) * setup.invDet;
+        const FloatLanes d1 = value[1] - value[0], d2 = value[2] - value[0];
+        const FloatLanes ax = (d1 * setup.dy2 - d2 * setup.dy1) * setup.invDet;
+        const FloatLanes ay = (d2 * setup.dx1 - d1 * setup.dx2) * setup.invDet;
         for (int k = 0; k < 8; ++k) planes[k] = Plane{value[0][k], ax[k], ay[k]};
         planes[8] = setup.plane(a0.fog * v0.invW, a1.fog * v1.invW, a2.fog * v2.invW);
     };
     // Plane values at the quad's four pixel centres, in the scalar order (a0 + ay fy) + ax fx.
-    auto at = [](const Plane& p, VF4 fx, VF4 fy) { return (p.a0 + p.ay * fy) + p.ax * fx; };
-    const VF4 laneX = {0, 1, 0, 1}, laneY = {0, 0, 1, 1};
+    auto at = [](const Plane& p, Float4 fx, Float4 fy) { return (p.a0 + p.ay * fy) + p.ax * fx; };
+    const Float4 laneX = {0, 1, 0, 1}, laneY = {0, 0, 1, 1};
 
     // Quads of 2x2 pixels aligned to even coordinates; quad pixel k is (x + (k & 1), y + (k >> 1)).
     for (int qy = py0 & ~1; qy <= py1; qy += 2) {
@@ -440,16 +441,16 @@ void referenceRasterizeTriangleVaryings(const TileTarget& target, const PixelRec
             if (!any) continue;
             // fx = (x * 256 + 128 - x0) / 256 from the exact integers (as triangle_raster.cpp):
             // the lane offsets add exact small integers.
-            const VF4 fx = (laneX * float(kSubpixelOne) +
-                            float(std::int64_t(qx) * kSubpixelOne + half - v0.x)) *
-                           (1.0f / kSubpixelOne);
-            const VF4 fy = (laneY * float(kSubpixelOne) +
-                            float(std::int64_t(qy) * kSubpixelOne + half - v0.y)) *
-                           (1.0f / kSubpixelOne);
+            const Float4 fx = (laneX * float(kSubpixelOne) +
+                               float(std::int64_t(qx) * kSubpixelOne + half - v0.x)) *
+                              (1.0f / kSubpixelOne);
+            const Float4 fy = (laneY * float(kSubpixelOne) +
+                               float(std::int64_t(qy) * kSubpixelOne + half - v0.y)) *
+                              (1.0f / kSubpixelOne);
             // Depth first (no alpha test: GL's result, and hidden quads skip texturing).
             if (fragment.depthTest) {
                 any = false;
-                const VF4 zPlane = at(pz, fx, fy);
+                const Float4 zPlane = at(pz, fx, fy);
                 for (int k = 0; k < 4; ++k) {
                     if (!covered[k]) continue;
                     const int x = qx + (k & 1), y = qy + (k >> 1);
@@ -471,21 +472,21 @@ void referenceRasterizeTriangleVaryings(const TileTarget& target, const PixelRec
             if (!havePlanes) buildPlanes();
             // Perspective-correct attributes at the four centres (helpers included for the
             // texture coordinates' differences).
-            const VF4 w = 1.0f / at(planes[0], fx, fy);
-            VF4 s = {}, t = {};
+            const Float4 w = 1.0f / at(planes[0], fx, fy);
+            Float4 s = {}, t = {};
             float lambda = 0.0f;
             if (texturing) {
                 // (s/w) / (q/w) = s/q: w cancels, one division for the projective divide.
-                const VF4 invQ = 1.0f / at(planes[7], fx, fy);
+                const Float4 invQ = 1.0f / at(planes[7], fx, fy);
                 s = at(planes[5], fx, fy) * invQ;
                 t = at(planes[6], fx, fy) * invQ;
                 // The upper-left pixel is k = 2 (x even, y odd).
                 lambda =
                     textureLambda(*base, {s[3] - s[2], t[3] - t[2]}, {s[2] - s[0], t[2] - t[0]});
             }
-            VF4 r = {}, g = {}, b = {}, a = {}, fog = {};
+            Float4 r = {}, g = {}, b = {}, a = {}, fog = {};
             if (!uniformColor) {
-                auto clamp01 = [](VF4 x) {
+                auto clamp01 = [](Float4 x) {
                     x = x > 0.0f ? x : 0.0f;
                     return x < 1.0f ? x : 1.0f;
                 };
