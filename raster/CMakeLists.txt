@@ -1,4 +1,6 @@
 # raster/: the fixed pipeline. No file formats, no SDL.
+# raster/detail/: the renderer's private stages (vertex stage, binning); their headers are included
+# only by raster/*.cpp and raster/detail/*.cpp, never by users of raster/ or by other modules.
 add_library(facet_raster
   framebuffer.cpp
   state.cpp

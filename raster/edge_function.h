@@ -50,7 +50,10 @@ inline T lastPixelCentre(T maxCoordinate) {
 // int64 or lanes (then a lane mask, -1 where true).
 template <typename T>
 inline auto isTopLeft(T a, T b) {
-    return (a > 0) | ((a == 0) & (b < 0));
+    if constexpr (std::is_arithmetic_v<T>)
+        return a > 0 || (a == 0 && b < 0);
+    else
+        return (a > 0) | ((a == 0) & (b < 0));
 }
 // What the edge function is lowered by: 0 on top and left edges, 1 on the others.
 template <typename T>

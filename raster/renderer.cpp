@@ -111,7 +111,7 @@ struct Renderer::Impl {
     std::vector<std::vector<VertexVaryings>> varyingBuffers;
     std::vector<std::vector<VertexVaryings>> extraVaryings; // [range]
     RenderStats last;
-    RenderStats pending; // timings of the draws not yet flushed
+    RenderStats pending; // of the draws not yet flushed: timings, and the counts of skipped ones
     struct PendingClear {
         unsigned bits = 0;
         std::uint32_t color = 0;

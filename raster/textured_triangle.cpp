@@ -54,7 +54,6 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
                                const ShadedVertex& v2, const TriangleColors& colors,
                                const VertexVaryings& a0, const VertexVaryings& a1,
                                const VertexVaryings& a2) {
-    const int half = kSubpixelOne / 2;
     const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
     const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
     const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
@@ -202,7 +201,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const bool inClip = rowsInClip && sx >= clip.x0 && sx + 3 < clip.x1;
         const std::size_t offset = std::size_t(sy) * stride + sx;
         // fx per quad from its own exact integer offset, as the quads compute it.
-        const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + half;
+        const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + kPixelCentre;
         const float fxA = float(cx - v0.x), fxB = float(cx + 2 * kSubpixelOne - v0.x);
         const FloatLanes fx =
             (laneFx + FloatLanes{fxA, fxA, fxB, fxB, fxA, fxA, fxB, fxB}) * (1.0f / kSubpixelOne);
@@ -306,9 +305,9 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
             ec[k] = std::int32_t(edges[k]->a * v0.x + edges[k]->b * v0.y + edges[k]->c);
             laneStep[k] = kLaneDx * (ea[k] * kSubpixelOne) + kLaneDy * (eb[k] * kSubpixelOne);
         }
-        const std::int32_t ox0 = sx0 * kSubpixelOne + half - v0.x;
+        const std::int32_t ox0 = sx0 * kSubpixelOne + kPixelCentre - v0.x;
         for (int sy = py0 & ~1; sy <= py1; sy += 2) {
-            const std::int32_t oy = sy * kSubpixelOne + half - v0.y;
+            const std::int32_t oy = sy * kSubpixelOne + kPixelCentre - v0.y;
             IntLanes rowMask = IntLanes{} - 1;
             if (sy < py0 || sy + 1 > py1) {
                 const IntLanes y = kLaneDy + sy;
@@ -348,7 +347,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
     // Large triangles: exact 64-bit edge values, E at the stamp's first pixel centre plus the
     // lane offsets.
     for (int sy = py0 & ~1; sy <= py1; sy += 2) {
-        const std::int64_t cy = std::int64_t(sy) * kSubpixelOne + half;
+        const std::int64_t cy = std::int64_t(sy) * kSubpixelOne + kPixelCentre;
         const IntLanes y = kLaneDy + sy;
         const IntLanes yMask = (y >= py0) & (y <= py1);
         const bool rowsInClip = sy >= clip.y0 && sy + 1 < clip.y1;
@@ -356,7 +355,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         // it: the lane offset adds an exact small integer.
         const FloatLanes fy = (laneFy + float(cy - v0.y)) * (1.0f / kSubpixelOne);
         for (int sx = sx0; sx <= px1; sx += 4) {
-            const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + half;
+            const std::int64_t cx = std::int64_t(sx) * kSubpixelOne + kPixelCentre;
             const Int64Lanes w0 = (e0.a * cx + e0.b * cy + e0.c) + laneEdge[0];
             const Int64Lanes w1 = (e1.a * cx + e1.b * cy + e1.c) + laneEdge[1];
             const Int64Lanes w2 = (e2.a * cx + e2.b * cy + e2.c) + laneEdge[2];

@@ -16,10 +16,10 @@ namespace {
 
 // The three edge functions of a small triangle (vertex box <= 64 pixels) with vertex 0 as the
 // origin, in exact 32-bit integers: E_k(p) = a[k] * (p.x - x0) + b[k] * (p.y - y0) + c[k], the
-// same integers as makeEdge()'s (an edge function does not depend on where the origin is). The
-// edges v2->v0 and v0->v1 pass through the origin, so only edge 0 has a constant: twice the
-// area. Bounds: |a|, |b| <= 2^14 and offsets within 8 pixels of the box stay below 2^14.2, so
-// |E| < 2^30.
+// same integers as makeEdge()'s of raster/edge_function.h (an edge function does not depend on
+// where the origin is). The edges v2->v0 and v0->v1 pass through the origin, so only edge 0 has a
+// constant: twice the area. Bounds: |a|, |b| <= 2^14 and offsets within 8 pixels of the box stay
+// below 2^14.2, so |E| < 2^30.
 struct SmallEdges {
     std::int32_t a[3], b[3], c[3]; // c includes the fill-rule bias
     std::int32_t bias[3];          // 1 on edges that are neither top nor left, else 0
@@ -229,7 +229,7 @@ struct StampWalk {
 void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
     TriangleShading& sh = t.shading;
     const float fx =
-        float(std::int64_t(px) * kSubpixelOne + kSubpixelOne / 2 - sh.v0.x) * (1.0f / kSubpixelOne);
+        float(std::int64_t(px) * kSubpixelOne + kPixelCentre - sh.v0.x) * (1.0f / kSubpixelOne);
     if (t.fragment.depthTest) {
         sh.needDepth();
         const float z = sh.pz.at(fx, fy);
@@ -265,7 +265,7 @@ __attribute__((noinline)) void shadeStampByPixel(const StampWalk& t, int sx, int
         if (mask[k]) {
             const int py = sy + k / S::W;
             const float fy =
-                float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
+                float(std::int64_t(py) * kSubpixelOne + kPixelCentre - t.shading.v0.y) *
                 (1.0f / kSubpixelOne);
             shadePixel(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
                        t.target.depth + std::size_t(py) * stride, fy);
@@ -284,7 +284,7 @@ template <typename S>
 inline typename S::F stampRowFy(const TriangleShading& sh, int sy) {
     // fy = (py * 256 + 128 - y0) / 256 from the exact integers, as in the scalar path.
     const typename S::F fyLane = __builtin_convertvector(S::dy * kSubpixelOne, typename S::F);
-    return (fyLane + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
+    return (fyLane + float(sy * kSubpixelOne + kPixelCentre - sh.v0.y)) * (1.0f / kSubpixelOne);
 }
 template <typename F>
 inline F rowBase(const Plane& p, F fy) {
@@ -308,7 +308,6 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     using F = typename S::F;
     using I = typename S::I;
     TriangleShading& sh = t.shading;
-    const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     const int stride = t.target.stride;
     if (sy + S::H > t.target.height || sx + S::W > stride) {
@@ -319,7 +318,7 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is
     // exact.
     const F fxLane = __builtin_convertvector(S::dx * kSubpixelOne, F);
-    const F fx = (fxLane + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
+    const F fx = (fxLane + float(sx * kSubpixelOne + kPixelCentre - sh.v0.x)) * inv256;
     F fy{};
     if (!Eager) fy = stampRowFy<S>(sh, sy);
     const std::size_t offset = std::size_t(sy) * stride + sx;
@@ -367,7 +366,6 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
 void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x2;
-    const int half = kSubpixelOne / 2;
     TriangleShading& sh = t.shading;
     // Past the micro path a triangle nearly always writes pixels: build its planes up front, so the
     // stamps use per-row bases (as walkLarge does) instead of lazy checks.
@@ -375,8 +373,8 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     sh.needColor();
     const int sx0 = t.px0 & ~(S::W - 1), sxLast = t.px1 & ~(S::W - 1);
     const int sy0 = t.py0 & ~(S::H - 1), syLast = t.py1 & ~(S::H - 1);
-    const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
-    const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
+    const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + kPixelCentre;
+    const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + kPixelCentre;
     IntLanes row0, row1, row2;
     stampEdges<S>(e0, cx, cy, row0);
     stampEdges<S>(e1, cx, cy, row1);
@@ -431,7 +429,6 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 template <bool LessWrite>
 void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     constexpr int kSpan = 8;
-    const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     TriangleShading& sh = t.shading;
     sh.needDepth();
@@ -446,7 +443,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     const std::int32_t stepY0 = e.b[0] * kSubpixelOne;
     const std::int32_t stepY1 = e.b[1] * kSubpixelOne;
     const std::int32_t stepY2 = e.b[2] * kSubpixelOne;
-    const std::int32_t oy = t.py0 * kSubpixelOne + half - sh.v0.y;
+    const std::int32_t oy = t.py0 * kSubpixelOne + kPixelCentre - sh.v0.y;
 
     for (int k = 0; k < spanCount; ++k) {
         int sx = t.px0 + k * kSpan;
@@ -461,7 +458,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
             sx = moved;
         }
         // Exact 32-bit edge values along the row (lanes lie at most 8 pixels outside the box).
-        const std::int32_t ox = sx * kSubpixelOne + half - sh.v0.x;
+        const std::int32_t ox = sx * kSubpixelOne + kPixelCentre - sh.v0.x;
         IntLanes w0 = (e.a[0] * ox + e.b[0] * oy + e.c[0]) + lane * (e.a[0] * kSubpixelOne);
         IntLanes w1 = (e.a[1] * ox + e.b[1] * oy + e.c[1]) + lane * (e.a[1] * kSubpixelOne);
         IntLanes w2 = (e.a[2] * ox + e.b[2] * oy + e.c[2]) + lane * (e.a[2] * kSubpixelOne);
@@ -473,7 +470,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
              ++py, offset += stride, w0 += stepY0, w1 += stepY1, w2 += stepY2) {
             IntLanes mask = ((w0 | w1 | w2) >= 0) & spanMask;
             if (!anyLane(mask)) continue;
-            const float fy = float(py * kSubpixelOne + half - sh.v0.y) * inv256;
+            const float fy = float(py * kSubpixelOne + kPixelCentre - sh.v0.y) * inv256;
             float* depthRow = t.target.depth + offset;
             if (depthTest) {
                 const FloatLanes z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
@@ -522,7 +519,6 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     using I = S::I;
     constexpr int kBlock = 8;
     constexpr int kMaxBlocks = 64 / kBlock; // per tile row
-    const int half = kSubpixelOne / 2;
     const Edge* edges[3] = {&e0, &e1, &e2};
     // Per edge: the offset from a block's (x0, y0) corner value to its minimum and maximum.
     std::int64_t toMin[3], toMax[3];
@@ -543,9 +539,9 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
         // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
         std::uint8_t kind[kMaxBlocks];
         bool any = false;
-        const std::int64_t cy = std::int64_t(by) * kSubpixelOne + half;
+        const std::int64_t cy = std::int64_t(by) * kSubpixelOne + kPixelCentre;
         for (int i = 0; i < blockCount; ++i) {
-            const std::int64_t cx = std::int64_t(bx0 + i * kBlock) * kSubpixelOne + half;
+            const std::int64_t cx = std::int64_t(bx0 + i * kBlock) * kSubpixelOne + kPixelCentre;
             bool outside = false, inside = true;
             for (int k = 0; k < 3; ++k) {
                 const std::int64_t corner = edges[k]->a * cx + edges[k]->b * cy + edges[k]->c;
@@ -573,8 +569,8 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                         mask &= (x >= t.px0) & (x <= t.px1);
                     }
                     if (kind[i] == 1) {
-                        const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + half;
-                        const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + half;
+                        const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + kPixelCentre;
+                        const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + kPixelCentre;
                         S::L w0, w1, w2;
                         stampEdges<S>(e0, scx, scy, w0);
                         stampEdges<S>(e1, scx, scy, w1);
@@ -588,22 +584,22 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     }
 }
 
-// A micro triangle's pixels, interpolated from the exact integer edge values (RASTERIZER.md
-// rule 7): barycentrics b_i = E_i / (2 * area), perspective-corrected with 1/w (3.5.1, eq. 3.9),
-// so no plane equations are set up for a triangle that writes one or two pixels.
+// A micro triangle's pixels, interpolated from the exact integer edge values (docs/ARCHITECTURE.md,
+// "Fixed point and the fill rule"): barycentrics b_i = E_i / (2 * area), perspective-corrected with
+// 1/w (3.5.1, eq. 3.9), so no plane equations are set up for a triangle that writes one or two
+// pixels.
 void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
                     const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors,
                     const SmallEdges& e, std::int32_t area2, int px0, int px1, int py0, int py1) {
-    const int half = kSubpixelOne / 2;
     // The biased edge decides coverage; the unbiased value (E + bias) gives the weight.
     const float invArea = 1.0f / float(area2);
     bool haveColor = false, uniform = false;
     std::uint32_t flat = 0;
     for (int py = py0; py <= py1; ++py) {
-        const std::int32_t oy = py * kSubpixelOne + half - v0.y;
+        const std::int32_t oy = py * kSubpixelOne + kPixelCentre - v0.y;
         const std::size_t row = std::size_t(py) * target.stride;
         for (int px = px0; px <= px1; ++px) {
-            const std::int32_t ox = px * kSubpixelOne + half - v0.x;
+            const std::int32_t ox = px * kSubpixelOne + kPixelCentre - v0.x;
             const std::int32_t w0 = e.a[0] * ox + e.b[0] * oy + e.c[0];
             const std::int32_t w1 = e.a[1] * ox + e.b[1] * oy + e.c[1];
             const std::int32_t w2 = e.a[2] * ox + e.b[2] * oy + e.c[2];

@@ -147,7 +147,8 @@ void shadeVertices(const VertexSetup& vs, const VertexArrays& va, const VertexOu
         for (int k = 0; k < kMaxClipPlanes; ++k)
             if (vs.enabledPlanes >> (6 + k) & 1u) {
                 const glm::vec4& q = vs.userPlanes[k];
-                const FloatLanes d = q.x * ex + q.y * ey + q.z * ez + q.w * ew; // = planeDistance()
+                const FloatLanes d =
+                    q.x * ex + q.y * ey + q.z * ez + q.w * ew; // as makeClipVertex()
                 code |= (d < 0.0f) & static_cast<std::int32_t>(kClipUser0 << k);
             }
 

@@ -320,9 +320,10 @@ TEST(TexturedTriangle, RejectsTexCoordsOfTheWrongLength) {
 // rectangles, depth states, colours, texture sizes, formats, filters, wraps, environment modes
 // and fog must give the same colour and depth bits.
 
-// The edge function and top-left rule of raster/triangle_raster.cpp (makeEdge), which this path
-// must reproduce exactly: E(p) = A p.x + B p.y + C, C biased by -1 on edges that are neither top
-// nor left. test_texture's coverage test pins the two paths to the same pixels.
+// The oracle's own copy of the edge function and top-left rule of raster/edge_function.h
+// (makeEdge(), fillRuleBias()), written out so that it does not share a defect with the code under
+// test: E(p) = A p.x + B p.y + C, C biased by -1 on edges that are neither top nor left.
+// test_texture's coverage test pins the textured and untextured paths to the same pixels.
 struct Edge {
     std::int64_t a, b, c;
     bool topLeft;
@@ -343,8 +344,8 @@ struct Plane {
     float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
 };
 
-// Plane set-up of triangle_raster.cpp's TriangleShading (same expressions, so depth agrees bit for
-// bit with the untextured stamp paths).
+// The oracle's copy of planeGeometry() and PlaneGeometry::plane() of raster/plane_equation.h (same
+// expressions, so depth agrees bit for bit with the untextured stamp paths).
 struct PlaneSetup {
     float dx1, dy1, dx2, dy2, invDet;
     PlaneSetup(const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2) {
