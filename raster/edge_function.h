@@ -59,7 +59,7 @@ inline auto isTopLeft(T a, T b) {
 template <typename T>
 inline T fillRuleBias(T a, T b) {
     if constexpr (std::is_arithmetic_v<T>)
-        return isTopLeft(a, b) ? T(0) : T(1);
+        return T(!isTopLeft(a, b)); // not a ?: select, which costs GCC more instructions here
     else
         return isTopLeft(a, b) + 1; // a lane mask is -1 where true
 }
