@@ -315,27 +315,42 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
 
 namespace {
 
-// A line or point entry of a tile's bin (see kLineSlot).
+// A line or point entry of a tile's bin (see kLineSlot). drawVaryings / extraVaryings: the
+// varyings parallel to drawVertices / extraVertices when draw.pipeline is active, else null.
 void rasterizeLineEntry(const TileTarget& tt, const PixelRect& clip, const DrawRecord& draw,
                         const BinEntry& e, const ShadedVertex* drawVertices,
-                        const ShadedVertex* extraVertices) {
+                        const ShadedVertex* extraVertices, const VertexVaryings* drawVaryings,
+                        const VertexVaryings* extraVaryings) {
     auto vertex = [&](std::uint32_t ref) -> const ShadedVertex& {
         return (ref & kExtraVertexBit) ? extraVertices[ref & ~kExtraVertexBit] : drawVertices[ref];
     };
+    auto varyings = [&](std::uint32_t ref) -> const VertexVaryings& {
+        return (ref & kExtraVertexBit) ? extraVaryings[ref & ~kExtraVertexBit] : drawVaryings[ref];
+    };
     const bool back = draw.twoSide && (e.flags & kBackFacingBit);
     auto color = [&](const ShadedVertex& v) -> const glm::vec4& { return back ? v.back : v.front; };
+    const bool shaded = drawVaryings != nullptr; // 3.8, 3.10: textured and fogged fragments
     const ShadedVertex& a = vertex(e.v[0]);
     if (e.v[1] == kPointEntry) {
-        rasterizePoint(tt, clip, draw.fragment, a, color(vertex(e.v[2])), draw.pointSize);
+        // The colour may be the provoking vertex's (flat); texture and fog coordinates are always
+        // the point's own.
+        const glm::vec4& c = color(vertex(e.v[2]));
+        if (shaded)
+            rasterizePointVaryings(tt, clip, draw.fragment, draw.pipeline, a, c, draw.pointSize,
+                                   varyings(e.v[0]));
+        else
+            rasterizePoint(tt, clip, draw.fragment, a, c, draw.pointSize);
         return;
     }
     const ShadedVertex& b = vertex(e.v[1]);
-    if (e.v[2] != kNoColorVertex) {
-        const glm::vec4& c = color(vertex(e.v[2]));
-        rasterizeLine(tt, clip, draw.fragment, a, b, c, c, draw.lineWidth);
-    } else {
-        rasterizeLine(tt, clip, draw.fragment, a, b, color(a), color(b), draw.lineWidth);
-    }
+    const bool flatColor = e.v[2] != kNoColorVertex;
+    const glm::vec4& colorA = flatColor ? color(vertex(e.v[2])) : color(a);
+    const glm::vec4& colorB = flatColor ? colorA : color(b);
+    if (shaded)
+        rasterizeLineVaryings(tt, clip, draw.fragment, draw.pipeline, a, b, colorA, colorB,
+                              draw.lineWidth, varyings(e.v[0]), varyings(e.v[1]));
+    else
+        rasterizeLine(tt, clip, draw.fragment, a, b, colorA, colorB, draw.lineWidth);
 }
 
 } // namespace
@@ -400,7 +415,10 @@ void Renderer::Impl::rasterizeTile(int tile) {
             for (; i < bin.size() && (bin[i].flags & kDrawIndexMask) == bestDraw; ++i) {
                 const BinEntry& e = bin[i];
                 if (draw.mixed && (e.flags >> kProvokingShift & 3u) == kLineSlot) {
-                    rasterizeLineEntry(tt, clip, draw, e, drawVertices, extraVertices);
+                    rasterizeLineEntry(tt, clip, draw, e, drawVertices, extraVertices,
+                                       withVaryings ? varyingBuffers[draw.vertexBuffer].data()
+                                                    : nullptr,
+                                       withVaryings ? extraVaryings[best].data() : nullptr);
                     continue;
                 }
                 const ShadedVertex* v[3];

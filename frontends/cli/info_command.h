@@ -1,16 +1,13 @@
 // frontends/cli/info_command.h: `facet info MODEL...`, what a model file holds, as text or JSON.
 //
 // Contract
-// - Per file, in the order given: the detected format (Scene::format: stl-ascii, stl-binary,
-//   vrml1, vrml2) with the VRML header line and whether it was gzip-compressed; shapes (drawn
-//   instances) and meshes; triangles drawn (per shape instance) and unique (in memory, per
-//   mesh); line segments and points (IndexedLineSet / PointSet, per instance); vertices welded
-//   (distinct positions per mesh, summed over meshes) and display vertices (Mesh::positions,
-//   split where normals, colours or texture coordinates differ); the world bounding box of the
-//   shapes; materials, textures (texture nodes drawn, and each image decoded: size, components,
-//   source), lights, viewpoints (with their descriptions); the bytes not needed for display
-//   (formats/model_usage.h defines them exactly: "measured" is the file, or its inflated text for
-//   gzip); the reader's warnings, counted and listed.
+// - Per file, in the order given: its format, counts (shapes, meshes, triangles, lines,
+//   vertices), bounds, materials, textures, lights, viewpoints, the bytes not needed for
+//   display, and the reader's warnings (ModelInfo below says what each count counts).
+// - Warnings: the text lists each distinct one once with its count and first place
+//   (frontends/viewer/warning_summary.h), every one with --verbose. JSON always has them all
+//   ("warnings", "warningCount": for programs, --verbose or not) and the grouped lines the
+//   text prints without --verbose ("warningSummary").
 // - Text: one block per file (format below, see runInfo). --json: one JSON object per file,
 //   or an array of them for several files, with the same fields (keys in infoJson()).
 // - Exit codes: 0 all read, 1 any file failed to read (its error on stderr; the others are
@@ -33,8 +30,19 @@ struct InfoCommandLine {
     std::vector<std::string> models;
     bool json = false;
     bool noInline = false;
+    bool verbose = false;
 };
 
+// What `facet info` reports for one file: the detected format (Scene::format: stl-ascii,
+// stl-binary, vrml1, vrml2) with the VRML header line and whether it was gzip-compressed; shapes
+// (drawn instances) and meshes; triangles drawn (per shape instance) and unique (in memory, per
+// mesh); line segments and points (IndexedLineSet / PointSet, per instance); vertices welded
+// (distinct positions per mesh, summed over meshes) and display vertices (Mesh::positions,
+// split where normals, colours or texture coordinates differ); the world bounding box of the
+// shapes; materials, textures (texture nodes drawn, and each image decoded: size, components,
+// source), lights, viewpoints (with their descriptions); the bytes not needed for display
+// (formats/model_usage.h defines them exactly: "measured" is the file, or its inflated text for
+// gzip); the reader's warnings, counted and listed.
 struct ModelInfo {
     std::string file;
     std::string format; // Scene::format
@@ -59,7 +67,8 @@ CLI::App* addInfoCommand(CLI::App& app, InfoCommandLine& line);
 // Reads and measures one file; throws what the readers throw.
 ModelInfo modelInfo(const std::string& path, const ModelOptions& options);
 
-std::string infoText(const ModelInfo& info);
+// verbose: every warning, else grouped.
+std::string infoText(const ModelInfo& info, bool verbose = false);
 std::string infoJson(const ModelInfo& info);
 
 int runInfo(const InfoCommandLine& line, std::ostream& out, std::ostream& err);

@@ -10,6 +10,23 @@ namespace facet {
 
 namespace {
 
+// The varyings of a clipped segment's ends, put at index `base` of `out`, where its vertices are
+// in the range's clipped vertices: a second clipLine() of the same clip coordinates with the
+// varyings in the colour slot, as clipVaryings() does for triangles.
+__attribute__((noinline)) void clipLineVaryings(ClipVertex a, ClipVertex b, std::uint32_t planeMask,
+                                                const GuardBand& band,
+                                                const VertexVaryings& varyingsA,
+                                                const VertexVaryings& varyingsB, std::size_t base,
+                                                std::vector<VertexVaryings>& out) {
+    a.colorFront = toVec4(varyingsA);
+    b.colorFront = toVec4(varyingsB);
+    ClipVertex clippedA, clippedB;
+    clipLine(a, b, planeMask, band, clippedA, clippedB);
+    out.resize(base);
+    out.push_back(fromVec4(clippedA.colorFront));
+    out.push_back(fromVec4(clippedB.colorFront));
+}
+
 void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint32_t colorVertex,
              bool back) {
     ++ctx.stats.linesSubmitted;
@@ -22,9 +39,10 @@ void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint3
     entry.flags = ctx.drawIndex | (kLineSlot << kProvokingShift) | (back ? kBackFacingBit : 0u);
     glm::ivec2 a = ctx.windowXY[ia], b = ctx.windowXY[ib];
     if (ca | cb) {
+        const ClipVertex endA = makeClipVertex(ctx, ia);
+        const ClipVertex endB = makeClipVertex(ctx, ib);
         ClipVertex clippedA, clippedB;
-        if (!clipLine(makeClipVertex(ctx, ia), makeClipVertex(ctx, ib), ca | cb, ctx.vs.band,
-                      clippedA, clippedB) ||
+        if (!clipLine(endA, endB, ca | cb, ctx.vs.band, clippedA, clippedB) ||
             !(clippedA.clip.w > 0.0f && clippedB.clip.w > 0.0f))
             return;
         std::vector<ShadedVertex>& extraVertices = ctx.extraVertices;
@@ -33,6 +51,9 @@ void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint3
         extraVertices.push_back(windowVertex(ctx.vs, clippedB));
         entry.v[0] = base | kExtraVertexBit;
         entry.v[1] = (base + 1) | kExtraVertexBit;
+        if (ctx.varyings)
+            clipLineVaryings(endA, endB, ca | cb, ctx.vs.band, ctx.varyings[ia], ctx.varyings[ib],
+                             base, ctx.extraVaryings);
         a = {extraVertices[base].x, extraVertices[base].y};
         b = {extraVertices[base + 1].x, extraVertices[base + 1].y};
     }

@@ -133,8 +133,12 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
             return;
         }
         for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
-        if (ctx.varyings)
+        if (ctx.varyings) {
+            // At the index of their vertices: earlier draws of the frame without varyings added
+            // vertices to `extra` only.
+            ctx.extraVaryings.resize(base);
             clipVaryings(in, c0 | c1 | c2, vs.band, ctx.varyings, i0, i1, i2, ctx.extraVaryings);
+        }
         for (int k = 1; k + 1 < n; ++k)
             emit(base | kExtraVertexBit, (base + k) | kExtraVertexBit,
                  (base + k + 1) | kExtraVertexBit, windowPosition(extraVertices[base]),
