@@ -16,7 +16,7 @@
 
 #include "raster/fragment_texture.h"
 #include "raster/shaded_vertex.h"
-#include "raster/triangle_raster.h"
+#include "raster/tile_target.h"
 #include "raster/varyings.h"
 
 namespace facet {

@@ -1,7 +1,9 @@
 #include "raster/triangle_raster.h"
 
 #include "raster/depth_test.h"
+#include "raster/edge_function.h"
 #include "raster/framebuffer.h"
+#include "raster/plane_equation.h"
 #include "raster/simd.h"
 
 #include <algorithm>
@@ -12,36 +14,12 @@ namespace facet {
 
 namespace {
 
-// Edge function of the directed edge a -> b (3.5.1, equation 3.6 in integer form):
-// E(p) = (b - a) x (p - a) = A * p.x + B * p.y + C, positive to the left, i.e. inside a
-// counter-clockwise triangle.
-struct Edge {
-    std::int64_t a, b, c; // c includes the fill-rule bias
-    bool topLeft;
-};
-
-Edge makeEdge(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
-    Edge e;
-    e.a = std::int64_t(ay) - by;
-    e.b = std::int64_t(bx) - ax;
-    e.c = -(e.a * ax + e.b * ay);
-    // Top-left rule in GL window coordinates (y up): for a counter-clockwise triangle a "left"
-    // edge runs downwards (a > 0) and a "top" edge is horizontal running in -x (a == 0, b < 0).
-    // Pixel centres exactly on other edges are not ours: E - 1 >= 0 makes the test strict.
-    e.topLeft = e.a > 0 || (e.a == 0 && e.b < 0);
-    if (!e.topLeft) e.c -= 1;
-    return e;
-}
-Edge makeEdge(const ShadedVertex& va, const ShadedVertex& vb) {
-    return makeEdge(va.x, va.y, vb.x, vb.y);
-}
-
 // The three edge functions of a small triangle (vertex box <= 64 pixels) with vertex 0 as the
 // origin, in exact 32-bit integers: E_k(p) = a[k] * (p.x - x0) + b[k] * (p.y - y0) + c[k], the
-// same integers as makeEdge's (an edge function does not depend on where the origin is). The
-// edges v2->v0 and v0->v1 pass through the origin, so only edge 0 has a constant: twice the
-// area. Bounds: |a|, |b| <= 2^14 and offsets within 8 pixels of the box stay below 2^14.2, so
-// |E| < 2^30.
+// same integers as makeEdge()'s of raster/edge_function.h (an edge function does not depend on
+// where the origin is). The edges v2->v0 and v0->v1 pass through the origin, so only edge 0 has a
+// constant: twice the area. Bounds: |a|, |b| <= 2^14 and offsets within 8 pixels of the box stay
+// below 2^14.2, so |E| < 2^30.
 struct SmallEdges {
     std::int32_t a[3], b[3], c[3]; // c includes the fill-rule bias
     std::int32_t bias[3];          // 1 on edges that are neither top nor left, else 0
@@ -54,21 +32,14 @@ SmallEdges makeSmallEdges(std::int32_t rx1, std::int32_t ry1, std::int32_t rx2, 
     e.a[1] = ry2, e.b[1] = -rx2;            // v2 -> v0
     e.a[2] = -ry1, e.b[2] = rx1;            // v0 -> v1
     for (int k = 0; k < 3; ++k) {
-        // The top-left rule as in makeEdge.
-        e.bias[k] = (e.a[k] > 0 || (e.a[k] == 0 && e.b[k] < 0)) ? 0 : 1;
+        e.bias[k] = fillRuleBias(e.a[k], e.b[k]);
         e.c[k] = (k == 0 ? area2 : 0) - e.bias[k];
     }
     return e;
 }
 
-struct Plane {
-    float a0, ax, ay; // value at vertex 0, gradient per pixel
-    // One evaluation order everywhere (scalar and lanes, every walker): (a0 + ay*fy) + ax*fx, so
-    // the per-row part can be computed once per stamp row without changing a single bit.
-    float at(float fx, float fy) const { return (a0 + ay * fy) + ax * fx; }
-};
-
-const VF kScale255 = {1, 255, 255, 255, 255, 0, 0, 0}; // the 1/w plane, then the c/w planes scaled
+const FloatLanes kScale255 = {1,   255, 255, 255,
+                              255, 0,   0,   0}; // the 1/w plane, then the c/w planes scaled
 
 // A stamp's rows of 4 pixels as one vector (8 lanes: 2 rows, 16 lanes: 4 rows). The rows are
 // combined in registers (shuffles), not through memory: a wide load of narrower stores stalls
@@ -99,50 +70,62 @@ inline void storeRows4(V16 v, T* row, int stride) {
                        row + 2 * stride, stride);
 }
 
-typedef float SF __attribute__((vector_size(64))); // 16 lanes, for 4x4 stamps
-typedef std::int32_t SI __attribute__((vector_size(64)));
-typedef std::int64_t SL __attribute__((vector_size(128)));
+// Twice kLanes, for the 4x4 stamps of large triangles.
+constexpr int kWideLanes = 2 * kLanes;
+typedef float WideFloatLanes __attribute__((vector_size(kWideLanes * sizeof(float))));
+typedef std::int32_t WideIntLanes __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
+typedef std::int64_t WideInt64Lanes __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
 
 using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
-inline bool anyLane(SI m) {
-    return anyLane(VI(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
-                      __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
+inline bool anyLane(WideIntLanes m) {
+    return anyLane(IntLanes(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
+                            __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
 }
 
 // The two stamp shapes: 4x2 (8 lanes) for small triangles, 4x4 (16 lanes) for large ones, where
 // whole stamps are the rule and a wider stamp halves the per-stamp work. Lane k is pixel
 // (k % 4, k / 4) of the stamp.
 struct Stamp4x2 {
-    using F = VF;
-    using I = VI;
-    using L = VL;
+    using F = FloatLanes;
+    using I = IntLanes;
+    using L = Int64Lanes;
     static constexpr int W = 4, H = 2, N = 8;
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1};
     template <typename T>
     static I loadI(const T* row, int stride) {
-        return loadRows2<VI, VI4>(row, stride);
+        return loadRows2<IntLanes, Int4>(row, stride);
     }
-    static F loadF(const float* row, int stride) { return loadRows2<VF, VF4>(row, stride); }
-    static void store(I v, std::uint32_t* row, int stride) { storeRows2<VI, VI4>(v, row, stride); }
-    static void store(F v, float* row, int stride) { storeRows2<VF, VF4>(v, row, stride); }
+    static F loadF(const float* row, int stride) {
+        return loadRows2<FloatLanes, Float4>(row, stride);
+    }
+    static void store(I v, std::uint32_t* row, int stride) {
+        storeRows2<IntLanes, Int4>(v, row, stride);
+    }
+    static void store(F v, float* row, int stride) {
+        storeRows2<FloatLanes, Float4>(v, row, stride);
+    }
 };
 struct Stamp4x4 {
-    using F = SF;
-    using I = SI;
-    using L = SL;
+    using F = WideFloatLanes;
+    using I = WideIntLanes;
+    using L = WideInt64Lanes;
     static constexpr int W = 4, H = 4, N = 16;
     static inline const I dx = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
     static inline const I dy = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
     template <typename T>
     static I loadI(const T* row, int stride) {
-        return loadRows4<SI, VI, VI4>(row, stride);
+        return loadRows4<WideIntLanes, IntLanes, Int4>(row, stride);
     }
-    static F loadF(const float* row, int stride) { return loadRows4<SF, VF, VF4>(row, stride); }
+    static F loadF(const float* row, int stride) {
+        return loadRows4<WideFloatLanes, FloatLanes, Float4>(row, stride);
+    }
     static void store(I v, std::uint32_t* row, int stride) {
-        storeRows4<SI, VI, VI4>(v, row, stride);
+        storeRows4<WideIntLanes, IntLanes, Int4>(v, row, stride);
     }
-    static void store(F v, float* row, int stride) { storeRows4<SF, VF, VF4>(v, row, stride); }
+    static void store(F v, float* row, int stride) {
+        storeRows4<WideFloatLanes, FloatLanes, Float4>(v, row, stride);
+    }
 };
 
 template <typename F, typename I>
@@ -179,46 +162,31 @@ struct TriangleShading {
     bool haveGeometry, haveDepth, haveColor;
     // Filled by the need*() functions below before any use (left uninitialised on purpose: this
     // struct is built for every triangle in every tile).
-    float dx1, dy1, dx2, dy2, invDet;
+    PlaneGeometry geometry;
     Plane pz;
     Plane colorPlanes[5]; // 1/w, then r/w, g/w, b/w, a/w
     bool uniformColor, uniformAlpha;
     std::uint32_t alphaBits;
     std::uint32_t flatColor;
 
-    Plane plane(float a0, float a1, float a2) const {
-        const float d1 = a1 - a0, d2 = a2 - a0;
-        return Plane{a0, (d1 * dy2 - d2 * dy1) * invDet, (d2 * dx1 - d1 * dx2) * invDet};
-    }
     // The small path has the integer differences and the area already.
     void setGeometry(std::int32_t rx1, std::int32_t ry1, std::int32_t rx2, std::int32_t ry2,
                      std::int32_t area2) {
         haveGeometry = true;
-        const float inv256 = 1.0f / kSubpixelOne;
-        dx1 = float(rx1) * inv256;
-        dy1 = float(ry1) * inv256;
-        dx2 = float(rx2) * inv256;
-        dy2 = float(ry2) * inv256;
-        invDet = 1.0f / (float(area2) * (inv256 * inv256));
+        geometry = planeGeometry(rx1, ry1, rx2, ry2, area2);
     }
     void needGeometry() {
         if (haveGeometry) return;
         haveGeometry = true;
-        const float inv256 = 1.0f / kSubpixelOne;
-        // det = twice the area in pixels, from the exact integer area.
-        const std::int64_t area2 = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                   (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
-        dx1 = float(v1.x - v0.x) * inv256;
-        dy1 = float(v1.y - v0.y) * inv256;
-        dx2 = float(v2.x - v0.x) * inv256;
-        dy2 = float(v2.y - v0.y) * inv256;
-        invDet = 1.0f / (float(area2) * (inv256 * inv256));
+        geometry = planeGeometry(
+            v1.x - v0.x, v1.y - v0.y, v2.x - v0.x, v2.y - v0.y,
+            twiceSignedArea(windowPosition(v0), windowPosition(v1), windowPosition(v2)));
     }
     void needDepth() {
         if (haveDepth) return;
         needGeometry();
         haveDepth = true;
-        pz = plane(v0.z, v1.z, v2.z); // window z is linear in window space (3.5.1)
+        pz = geometry.plane(v0.z, v1.z, v2.z); // window z is linear in window space (3.5.1)
     }
     void needColor() {
         if (haveColor) return;
@@ -234,14 +202,15 @@ struct TriangleShading {
         }
         // Perspective-correct (3.5.1, eq. 3.9): 1/w and c/w are linear in window space. The five
         // planes (1/w, r/w, g/w, b/w, a/w) are set up together, one per lane; each lane does
-        // exactly the scalar plane() arithmetic.
-        const VF one = VF{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
-        const VF two = VF{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
-        const VF three = VF{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
-        const VF a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
-        const VF d1 = a1 - a0, d2 = a2 - a0;
-        const VF ax = (d1 * dy2 - d2 * dy1) * invDet;
-        const VF ay = (d2 * dx1 - d1 * dx2) * invDet;
+        // exactly PlaneGeometry::plane()'s arithmetic.
+        const FloatLanes one = FloatLanes{1, c0.r, c0.g, c0.b, c0.a, 0, 0, 0} * kScale255;
+        const FloatLanes two = FloatLanes{1, c1.r, c1.g, c1.b, c1.a, 0, 0, 0} * kScale255;
+        const FloatLanes three = FloatLanes{1, c2.r, c2.g, c2.b, c2.a, 0, 0, 0} * kScale255;
+        const FloatLanes a0 = one * v0.invW, a1 = two * v1.invW, a2 = three * v2.invW;
+        const FloatLanes d1 = a1 - a0, d2 = a2 - a0;
+        const PlaneGeometry& g = geometry;
+        const FloatLanes ax = (d1 * g.dy2 - d2 * g.dy1) * g.invDet;
+        const FloatLanes ay = (d2 * g.dx1 - d1 * g.dx2) * g.invDet;
         for (int k = 0; k < 5; ++k) colorPlanes[k] = Plane{a0[k], ax[k], ay[k]};
         // Alpha is usually the same at all three vertices (opaque CAD parts): then it is constant.
         uniformAlpha = c0.a == c1.a && c1.a == c2.a;
@@ -260,7 +229,7 @@ struct StampWalk {
 void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
     TriangleShading& sh = t.shading;
     const float fx =
-        float(std::int64_t(px) * kSubpixelOne + kSubpixelOne / 2 - sh.v0.x) * (1.0f / kSubpixelOne);
+        float(std::int64_t(px) * kSubpixelOne + kPixelCentre - sh.v0.x) * (1.0f / kSubpixelOne);
     if (t.fragment.depthTest) {
         sh.needDepth();
         const float z = sh.pz.at(fx, fy);
@@ -296,7 +265,7 @@ __attribute__((noinline)) void shadeStampByPixel(const StampWalk& t, int sx, int
         if (mask[k]) {
             const int py = sy + k / S::W;
             const float fy =
-                float(std::int64_t(py) * kSubpixelOne + kSubpixelOne / 2 - t.shading.v0.y) *
+                float(std::int64_t(py) * kSubpixelOne + kPixelCentre - t.shading.v0.y) *
                 (1.0f / kSubpixelOne);
             shadePixel(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
                        t.target.depth + std::size_t(py) * stride, fy);
@@ -315,7 +284,7 @@ template <typename S>
 inline typename S::F stampRowFy(const TriangleShading& sh, int sy) {
     // fy = (py * 256 + 128 - y0) / 256 from the exact integers, as in the scalar path.
     const typename S::F fyLane = __builtin_convertvector(S::dy * kSubpixelOne, typename S::F);
-    return (fyLane + float(sy * kSubpixelOne + kSubpixelOne / 2 - sh.v0.y)) * (1.0f / kSubpixelOne);
+    return (fyLane + float(sy * kSubpixelOne + kPixelCentre - sh.v0.y)) * (1.0f / kSubpixelOne);
 }
 template <typename F>
 inline F rowBase(const Plane& p, F fy) {
@@ -339,7 +308,6 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     using F = typename S::F;
     using I = typename S::I;
     TriangleShading& sh = t.shading;
-    const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     const int stride = t.target.stride;
     if (sy + S::H > t.target.height || sx + S::W > stride) {
@@ -350,7 +318,7 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     // sx * 256 and x0 are within the guard band (< 2^23 in magnitude): the int32 difference is
     // exact.
     const F fxLane = __builtin_convertvector(S::dx * kSubpixelOne, F);
-    const F fx = (fxLane + float(sx * kSubpixelOne + half - sh.v0.x)) * inv256;
+    const F fx = (fxLane + float(sx * kSubpixelOne + kPixelCentre - sh.v0.x)) * inv256;
     F fy{};
     if (!Eager) fy = stampRowFy<S>(sh, sy);
     const std::size_t offset = std::size_t(sy) * stride + sx;
@@ -398,7 +366,6 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
 void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x2;
-    const int half = kSubpixelOne / 2;
     TriangleShading& sh = t.shading;
     // Past the micro path a triangle nearly always writes pixels: build its planes up front, so the
     // stamps use per-row bases (as walkLarge does) instead of lazy checks.
@@ -406,9 +373,9 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     sh.needColor();
     const int sx0 = t.px0 & ~(S::W - 1), sxLast = t.px1 & ~(S::W - 1);
     const int sy0 = t.py0 & ~(S::H - 1), syLast = t.py1 & ~(S::H - 1);
-    const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + half;
-    const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + half;
-    VI row0, row1, row2;
+    const std::int64_t cx = std::int64_t(sx0) * kSubpixelOne + kPixelCentre;
+    const std::int64_t cy = std::int64_t(sy0) * kSubpixelOne + kPixelCentre;
+    IntLanes row0, row1, row2;
     stampEdges<S>(e0, cx, cy, row0);
     stampEdges<S>(e1, cx, cy, row1);
     stampEdges<S>(e2, cx, cy, row2);
@@ -419,21 +386,21 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     const std::int32_t stepY1 = std::int32_t(e1.b * kSubpixelOne * S::H);
     const std::int32_t stepY2 = std::int32_t(e2.b * kSubpixelOne * S::H);
     // Only the outer stamps can hold lanes outside [px0, px1] x [py0, py1].
-    const VI firstX = S::dx >= t.px0 - sx0, lastX = S::dx <= t.px1 - sxLast;
-    const VI firstY = S::dy >= t.py0 - sy0, lastY = S::dy <= t.py1 - syLast;
+    const IntLanes firstX = S::dx >= t.px0 - sx0, lastX = S::dx <= t.px1 - sxLast;
+    const IntLanes firstY = S::dy >= t.py0 - sy0, lastY = S::dy <= t.py1 - syLast;
 
     for (int sy = sy0; sy <= t.py1; sy += S::H) {
-        VI w0 = row0, w1 = row1, w2 = row2;
+        IntLanes w0 = row0, w1 = row1, w2 = row2;
         row0 += stepY0;
         row1 += stepY1;
         row2 += stepY2;
-        VI rowMask = VI{} - 1;
+        IntLanes rowMask = IntLanes{} - 1;
         if (sy == sy0) rowMask &= firstY;
         if (sy == syLast) rowMask &= lastY;
         StampRow<S> row; // filled at the first covered stamp of the row
         bool haveRow = false;
         for (int sx = sx0; sx <= t.px1; sx += S::W) {
-            VI mask = ((w0 | w1 | w2) >= 0) & rowMask;
+            IntLanes mask = ((w0 | w1 | w2) >= 0) & rowMask;
             w0 += stepX0;
             w1 += stepX1;
             w2 += stepX2;
@@ -462,13 +429,12 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 template <bool LessWrite>
 void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     constexpr int kSpan = 8;
-    const int half = kSubpixelOne / 2;
     const float inv256 = 1.0f / kSubpixelOne;
     TriangleShading& sh = t.shading;
     sh.needDepth();
     sh.needColor();
-    const VI lane = {0, 1, 2, 3, 4, 5, 6, 7};
-    const VF laneFx = __builtin_convertvector(lane * kSubpixelOne, VF);
+    const IntLanes lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const FloatLanes laneFx = __builtin_convertvector(lane * kSubpixelOne, FloatLanes);
     const int stride = t.target.stride;
     const bool depthTest = LessWrite || t.fragment.depthTest;
     const bool depthMask = LessWrite || t.fragment.depthMask;
@@ -477,66 +443,68 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     const std::int32_t stepY0 = e.b[0] * kSubpixelOne;
     const std::int32_t stepY1 = e.b[1] * kSubpixelOne;
     const std::int32_t stepY2 = e.b[2] * kSubpixelOne;
-    const std::int32_t oy = t.py0 * kSubpixelOne + half - sh.v0.y;
+    const std::int32_t oy = t.py0 * kSubpixelOne + kPixelCentre - sh.v0.y;
 
     for (int k = 0; k < spanCount; ++k) {
         int sx = t.px0 + k * kSpan;
-        VI spanMask = VI{} - 1;
+        IntLanes spanMask = IntLanes{} - 1;
         if (sx + kSpan > clip.x1) {
             // The last span moves left to stay in the clip rectangle; lanes the previous span
             // shaded are masked off.
             const int moved = clip.x1 - kSpan;
             spanMask = lane >= sx - moved;
-            if (k == 0) spanMask = VI{} - 1; // nothing shaded yet: lanes left of px0 are outside
+            if (k == 0)
+                spanMask = IntLanes{} - 1; // nothing shaded yet: lanes left of px0 are outside
             sx = moved;
         }
         // Exact 32-bit edge values along the row (lanes lie at most 8 pixels outside the box).
-        const std::int32_t ox = sx * kSubpixelOne + half - sh.v0.x;
-        VI w0 = (e.a[0] * ox + e.b[0] * oy + e.c[0]) + lane * (e.a[0] * kSubpixelOne);
-        VI w1 = (e.a[1] * ox + e.b[1] * oy + e.c[1]) + lane * (e.a[1] * kSubpixelOne);
-        VI w2 = (e.a[2] * ox + e.b[2] * oy + e.c[2]) + lane * (e.a[2] * kSubpixelOne);
+        const std::int32_t ox = sx * kSubpixelOne + kPixelCentre - sh.v0.x;
+        IntLanes w0 = (e.a[0] * ox + e.b[0] * oy + e.c[0]) + lane * (e.a[0] * kSubpixelOne);
+        IntLanes w1 = (e.a[1] * ox + e.b[1] * oy + e.c[1]) + lane * (e.a[1] * kSubpixelOne);
+        IntLanes w2 = (e.a[2] * ox + e.b[2] * oy + e.c[2]) + lane * (e.a[2] * kSubpixelOne);
         // fx of each lane from the exact integer offset, as in shadeStamp.
-        const VF fx = (laneFx + float(ox)) * inv256;
-        const VF zx = sh.pz.ax * fx;
+        const FloatLanes fx = (laneFx + float(ox)) * inv256;
+        const FloatLanes zx = sh.pz.ax * fx;
         std::size_t offset = std::size_t(t.py0) * stride + sx;
         for (int py = t.py0; py <= t.py1;
              ++py, offset += stride, w0 += stepY0, w1 += stepY1, w2 += stepY2) {
-            VI mask = ((w0 | w1 | w2) >= 0) & spanMask;
+            IntLanes mask = ((w0 | w1 | w2) >= 0) & spanMask;
             if (!anyLane(mask)) continue;
-            const float fy = float(py * kSubpixelOne + half - sh.v0.y) * inv256;
+            const float fy = float(py * kSubpixelOne + kPixelCentre - sh.v0.y) * inv256;
             float* depthRow = t.target.depth + offset;
             if (depthTest) {
-                const VF z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
-                VF stored;
+                const FloatLanes z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
+                FloatLanes stored;
                 std::memcpy(&stored, depthRow, sizeof stored);
                 if (LessWrite)
                     mask &= z < stored;
                 else
-                    mask &= depthPassMask<VF, VI>(depthFunc, z, stored);
+                    mask &= depthPassMask<FloatLanes, IntLanes>(depthFunc, z, stored);
                 if (!anyLane(mask)) continue;
                 if (depthMask) {
-                    const VF merged = mask ? z : stored;
+                    const FloatLanes merged = mask ? z : stored;
                     std::memcpy(depthRow, &merged, sizeof merged);
                 }
             }
-            VI out;
+            IntLanes out;
             if (sh.uniformColor) {
-                out = VI{} + static_cast<std::int32_t>(sh.flatColor);
+                out = IntLanes{} + static_cast<std::int32_t>(sh.flatColor);
             } else {
                 const Plane* cp = sh.colorPlanes;
                 auto at = [&](int c) { return (cp[c].a0 + cp[c].ay * fy) + cp[c].ax * fx; };
-                const VF w = 1.0f / at(0);
-                out = quantizeLanes<VF, VI>(at(1) * w) | quantizeLanes<VF, VI>(at(2) * w) << 8 |
-                      quantizeLanes<VF, VI>(at(3) * w) << 16;
+                const FloatLanes w = 1.0f / at(0);
+                out = quantizeLanes<FloatLanes, IntLanes>(at(1) * w) |
+                      quantizeLanes<FloatLanes, IntLanes>(at(2) * w) << 8 |
+                      quantizeLanes<FloatLanes, IntLanes>(at(3) * w) << 16;
                 if (sh.uniformAlpha)
                     out |= static_cast<std::int32_t>(sh.alphaBits);
                 else
-                    out |= quantizeLanes<VF, VI>(at(4) * w) << 24;
+                    out |= quantizeLanes<FloatLanes, IntLanes>(at(4) * w) << 24;
             }
             std::uint32_t* colorRow = t.target.color + offset;
-            VI old;
+            IntLanes old;
             std::memcpy(&old, colorRow, sizeof old);
-            const VI merged = mask ? out : old;
+            const IntLanes merged = mask ? out : old;
             std::memcpy(colorRow, &merged, sizeof merged);
         }
     }
@@ -551,7 +519,6 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     using I = S::I;
     constexpr int kBlock = 8;
     constexpr int kMaxBlocks = 64 / kBlock; // per tile row
-    const int half = kSubpixelOne / 2;
     const Edge* edges[3] = {&e0, &e1, &e2};
     // Per edge: the offset from a block's (x0, y0) corner value to its minimum and maximum.
     std::int64_t toMin[3], toMax[3];
@@ -567,16 +534,14 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     sh.needColor();
     const int bx0 = t.px0 & ~(kBlock - 1), by0 = t.py0 & ~(kBlock - 1);
     const int blockCount = ((t.px1 & ~(kBlock - 1)) - bx0) / kBlock + 1;
-    // The lanes of [px0, px1] x [py0, py1] within an 8-aligned column or row of stamps.
-    const I xMask = I{} - 1;
 
     for (int by = by0; by <= t.py1; by += kBlock) {
         // Classify the blocks of this block row: 0 outside, 1 partial, 2 inside all edges.
         std::uint8_t kind[kMaxBlocks];
         bool any = false;
-        const std::int64_t cy = std::int64_t(by) * kSubpixelOne + half;
+        const std::int64_t cy = std::int64_t(by) * kSubpixelOne + kPixelCentre;
         for (int i = 0; i < blockCount; ++i) {
-            const std::int64_t cx = std::int64_t(bx0 + i * kBlock) * kSubpixelOne + half;
+            const std::int64_t cx = std::int64_t(bx0 + i * kBlock) * kSubpixelOne + kPixelCentre;
             bool outside = false, inside = true;
             for (int k = 0; k < 3; ++k) {
                 const std::int64_t corner = edges[k]->a * cx + edges[k]->b * cy + edges[k]->c;
@@ -598,14 +563,14 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                 const int bx = bx0 + i * kBlock;
                 for (int sx = std::max(bx, t.px0 & ~(S::W - 1)); sx < bx + kBlock && sx <= t.px1;
                      sx += S::W) {
-                    I mask = yMask & xMask;
+                    I mask = yMask;
                     if (sx < t.px0 || sx + S::W - 1 > t.px1) {
                         const I x = S::dx + sx;
                         mask &= (x >= t.px0) & (x <= t.px1);
                     }
                     if (kind[i] == 1) {
-                        const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + half;
-                        const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + half;
+                        const std::int64_t scx = std::int64_t(sx) * kSubpixelOne + kPixelCentre;
+                        const std::int64_t scy = std::int64_t(sy) * kSubpixelOne + kPixelCentre;
                         S::L w0, w1, w2;
                         stampEdges<S>(e0, scx, scy, w0);
                         stampEdges<S>(e1, scx, scy, w1);
@@ -619,22 +584,22 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
     }
 }
 
-// A micro triangle's pixels, interpolated from the exact integer edge values (RASTERIZER.md
-// rule 7): barycentrics b_i = E_i / (2 * area), perspective-corrected with 1/w (3.5.1, eq. 3.9),
-// so no plane equations are set up for a triangle that writes one or two pixels.
+// A micro triangle's pixels, interpolated from the exact integer edge values (docs/ARCHITECTURE.md,
+// "Fixed point and the fill rule"): barycentrics b_i = E_i / (2 * area), perspective-corrected with
+// 1/w (3.5.1, eq. 3.9), so no plane equations are set up for a triangle that writes one or two
+// pixels.
 void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
                     const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors,
                     const SmallEdges& e, std::int32_t area2, int px0, int px1, int py0, int py1) {
-    const int half = kSubpixelOne / 2;
     // The biased edge decides coverage; the unbiased value (E + bias) gives the weight.
     const float invArea = 1.0f / float(area2);
     bool haveColor = false, uniform = false;
     std::uint32_t flat = 0;
     for (int py = py0; py <= py1; ++py) {
-        const std::int32_t oy = py * kSubpixelOne + half - v0.y;
+        const std::int32_t oy = py * kSubpixelOne + kPixelCentre - v0.y;
         const std::size_t row = std::size_t(py) * target.stride;
         for (int px = px0; px <= px1; ++px) {
-            const std::int32_t ox = px * kSubpixelOne + half - v0.x;
+            const std::int32_t ox = px * kSubpixelOne + kPixelCentre - v0.x;
             const std::int32_t w0 = e.a[0] * ox + e.b[0] * oy + e.c[0];
             const std::int32_t w1 = e.a[1] * ox + e.b[1] * oy + e.c[1];
             const std::int32_t w2 = e.a[2] * ox + e.b[2] * oy + e.c[2];
@@ -670,14 +635,11 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
                        const FragmentState& fragment, const ShadedVertex& v0,
                        const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors) {
-    // Bounding box of pixel centres: centre of pixel p is p * 256 + 128 on the fixed grid.
+    // Bounding box of the pixel centres in the vertex box.
     const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
     const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
-    const int half = kSubpixelOne / 2;
-    const int fullX0 = (minX - half + kSubpixelOne - 1) >> kSubpixelBits,
-              fullX1 = (maxX - half) >> kSubpixelBits;
-    const int fullY0 = (minY - half + kSubpixelOne - 1) >> kSubpixelBits,
-              fullY1 = (maxY - half) >> kSubpixelBits;
+    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
+    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
     const int px0 = std::max(clip.x0, fullX0), px1 = std::min(clip.x1 - 1, fullX1);
     const int py0 = std::max(clip.y0, fullY0), py1 = std::min(clip.y1 - 1, fullY1);
     if (px0 > px1 || py0 > py1) return;
@@ -705,9 +667,10 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
             return;
         }
     }
-    const Edge e0 = makeEdge(v1, v2); // weight of v0
-    const Edge e1 = makeEdge(v2, v0); // weight of v1
-    const Edge e2 = makeEdge(v0, v1); // weight of v2
+    const glm::ivec2 p0 = windowPosition(v0), p1 = windowPosition(v1), p2 = windowPosition(v2);
+    const Edge e0 = makeEdge(p1, p2); // weight of v0
+    const Edge e1 = makeEdge(p2, p0); // weight of v1
+    const Edge e2 = makeEdge(p0, p1); // weight of v2
     if (small)
         walkSmall(walk, e0, e1, e2);
     else
