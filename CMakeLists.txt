@@ -20,7 +20,7 @@ option(FACET_BENCH "Build the Google Benchmark binaries" ON)
 set(FACET_ARCH "native" CACHE STRING "Value for -march")
 
 # Warnings are errors; floating point is IEEE without contraction so every build gives the
-# same pixels (see ../shared/docs/RASTERIZER.md, rule 8).
+# same pixels (docs/ARCHITECTURE.md, "Floating point").
 add_library(facet_options INTERFACE)
 target_compile_options(facet_options INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align

@@ -1,5 +1,6 @@
 #include "formats/model_usage.h"
 
+#include "formats/io/ascii_case.h"
 #include "formats/io/gzip.h"
 #include "formats/vrml/vrml_parser.h"
 
@@ -267,8 +268,7 @@ std::uint64_t asciiStlNumberBytes(std::string_view text) {
             --numbersToCount;
             continue;
         }
-        std::string lower(word);
-        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const std::string lower = asciiLowercase(word);
         if (lower == "vertex" || lower == "normal") numbersToCount = 3;
     }
     return needed;

@@ -7,6 +7,9 @@
 //   once per vertex. The centre of pixel p is p * kSubpixelOne + kPixelCentre on that grid.
 // - firstPixelCentre(min) / lastPixelCentre(max): the inclusive range of pixels whose centres lie
 //   in [min, max] of a vertex box (one axis). Work on int32 and on IntLanes alike.
+// - triangleCandidates(): the pixels a triangle may cover inside a clip rectangle, and whether it
+//   is a micro triangle (at most 4 candidate centres in its whole box, decided before clipping so
+//   that the path a triangle takes does not depend on the tile) or a small one (32-bit walkers).
 // - Edge function of the directed edge a -> b (3.5.1, eq. 3.6 in integer form):
 //   E(p) = (b - a) x (p - a) = A p.x + B p.y + C, positive to the left, i.e. inside a
 //   counter-clockwise triangle. twiceSignedArea() is E_ab(c): positive for counter-clockwise.
@@ -18,6 +21,9 @@
 // - Pure functions: usable from any thread.
 #pragma once
 
+#include "raster/tile_target.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -44,6 +50,30 @@ inline T firstPixelCentre(T minCoordinate) {
 template <typename T>
 inline T lastPixelCentre(T maxCoordinate) {
     return (maxCoordinate - kPixelCentre) >> kSubpixelBits;
+}
+
+// The inclusive pixel range [x0, x1] x [y0, y1] whose centres lie in the vertex box of a, b, c and
+// in `clip` (empty when x0 > x1 or y0 > y1); micro: the whole box holds at most 4 centres;
+// small: the vertex box is at most 64 pixels each way, so edge values relative to a vertex fit
+// in 32 bits exactly on the small-triangle walkers.
+struct TriangleCandidates {
+    int x0, x1, y0, y1;
+    bool micro, small;
+    bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+inline TriangleCandidates triangleCandidates(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c,
+                                             const PixelRect& clip) {
+    const std::int32_t minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
+    const std::int32_t minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
+    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
+    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
+    return {std::max(clip.x0, fullX0),
+            std::min(clip.x1 - 1, fullX1),
+            std::max(clip.y0, fullY0),
+            std::min(clip.y1 - 1, fullY1),
+            (fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4,
+            (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne};
 }
 
 // The top-left rule for the edge coefficients (A, B) of a counter-clockwise triangle; for int32,

@@ -54,15 +54,12 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
                                const ShadedVertex& v2, const TriangleColors& colors,
                                const VertexVaryings& a0, const VertexVaryings& a1,
                                const VertexVaryings& a2) {
-    const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
-    const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
-    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
-    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
-    const int px0 = std::max(clip.x0, fullX0), px1 = std::min(clip.x1 - 1, fullX1);
-    const int py0 = std::max(clip.y0, fullY0), py1 = std::min(clip.y1 - 1, fullY1);
-    if (px0 > px1 || py0 > py1) return;
-    // The micro-triangle rule of rasterizeTriangle(), decided from the whole triangle.
-    const bool micro = (fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4;
+    // The candidate pixels and the micro-triangle rule of rasterizeTriangle().
+    const TriangleCandidates box =
+        triangleCandidates({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, clip);
+    if (box.empty()) return;
+    const int px0 = box.x0, px1 = box.x1, py0 = box.y0, py1 = box.y1;
+    const bool micro = box.micro;
 
     // The edges, fill rule and planes of rasterizeTriangle() (raster/edge_function.h,
     // raster/plane_equation.h), so a triangle covers the same pixels with the same depth textured
@@ -291,7 +288,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
 
     // The rows of stamps; x and y masks only where a stamp sticks out of [px0, px1] x [py0, py1]
     // (lanes outside the vertex box are outside every triangle anyway, but not outside the clip).
-    const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;
+    const bool small = box.small;
     const int sx0 = px0 & ~3;
     if (small) {
         // Exact 32-bit edge values relative to v0, as triangle_raster.cpp's small walkers: the

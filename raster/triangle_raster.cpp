@@ -635,18 +635,14 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
                        const FragmentState& fragment, const ShadedVertex& v0,
                        const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors) {
-    // Bounding box of the pixel centres in the vertex box.
-    const std::int32_t minX = std::min({v0.x, v1.x, v2.x}), maxX = std::max({v0.x, v1.x, v2.x});
-    const std::int32_t minY = std::min({v0.y, v1.y, v2.y}), maxY = std::max({v0.y, v1.y, v2.y});
-    const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
-    const int fullY0 = firstPixelCentre(minY), fullY1 = lastPixelCentre(maxY);
-    const int px0 = std::max(clip.x0, fullX0), px1 = std::min(clip.x1 - 1, fullX1);
-    const int py0 = std::max(clip.y0, fullY0), py1 = std::min(clip.y1 - 1, fullY1);
-    if (px0 > px1 || py0 > py1) return;
+    const TriangleCandidates box =
+        triangleCandidates({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, clip);
+    if (box.empty()) return;
+    const int px0 = box.x0, px1 = box.x1, py0 = box.y0, py1 = box.y1;
 
     TriangleShading shading(v0, v1, v2, colors);
     const StampWalk walk{target, fragment, shading, px0, px1, py0, py1};
-    const bool small = (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne;
+    const bool small = box.small;
     if (small) {
         const std::int32_t rx1 = v1.x - v0.x, ry1 = v1.y - v0.y;
         const std::int32_t rx2 = v2.x - v0.x, ry2 = v2.y - v0.y;
@@ -654,7 +650,7 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
         const SmallEdges edges = makeSmallEdges(rx1, ry1, rx2, ry2, area2);
         // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
         // triangle's box (so the choice does not depend on the tile), tested one by one.
-        if ((fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4) {
+        if (box.micro) {
             rasterizeMicro(target, fragment, v0, v1, v2, colors, edges, area2, px0, px1, py0, py1);
             return;
         }

@@ -1,5 +1,7 @@
 #include "formats/vrml/vrml_url.h"
 
+#include "formats/io/ascii_case.h"
+
 #include <cctype>
 #include <filesystem>
 #include <system_error>
@@ -49,8 +51,7 @@ LocalUrlPath localUrlPath(const std::string& url, const std::string& baseDirecto
     std::string path = url;
     if (auto hash = path.find('#'); hash != std::string::npos) path.erase(hash);
     if (std::size_t scheme = schemeLength(path); scheme > 0) {
-        std::string name = path.substr(0, scheme);
-        for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+        const std::string name = asciiLowercase(path.substr(0, scheme));
         if (name != "file") return {"", "not fetched: Facet reads local files only"};
         path = percentDecoded(path.substr(scheme + 1));
         if (path.starts_with("//localhost/"))

@@ -1,5 +1,6 @@
 #include "frontends/cli/convert_command.h"
 
+#include "formats/io/ascii_case.h"
 #include "formats/load_error.h"
 #include "formats/stl/stl_writer.h"
 #include "formats/vrml/vrml_writer.h"
@@ -12,15 +13,6 @@
 #include <ostream>
 
 namespace facet {
-
-namespace {
-
-std::string lowercase(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-} // namespace
 
 std::optional<OutputFormat> parseOutputFormat(const std::string& name) {
     if (name == "stl-binary") return OutputFormat::StlBinary;
@@ -86,7 +78,7 @@ ConvertRequest makeConvertRequest(const ConvertCommandLine& line) {
         r.format = *parseOutputFormat(line.format);
         return r;
     }
-    std::string ext = lowercase(std::filesystem::path(line.output).extension().string());
+    std::string ext = asciiLowercase(std::filesystem::path(line.output).extension().string());
     if (ext == ".stl")
         r.format = OutputFormat::StlBinary;
     else if (ext == ".wrl" || ext == ".vrml")

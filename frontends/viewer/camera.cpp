@@ -1,5 +1,7 @@
 #include "frontends/viewer/camera.h"
 
+#include "formats/io/ascii_case.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -10,12 +12,6 @@
 namespace facet {
 
 namespace {
-
-std::string lowercase(std::string_view text) {
-    std::string s(text);
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
 
 // Each value with the name upAxisName / viewNameString give it; parsing ignores case.
 template <class Enum, std::size_t N>
@@ -39,7 +35,7 @@ constexpr NameTable<ViewName, 7> kViewNames{{{ViewName::Front, "front"},
 template <class Enum, std::size_t N>
 std::optional<Enum> valueNamed(const NameTable<Enum, N>& table, const std::string& lowercaseName) {
     for (const auto& [value, name] : table)
-        if (lowercase(name) == lowercaseName) return value;
+        if (asciiLowercase(name) == lowercaseName) return value;
     return std::nullopt;
 }
 
@@ -68,7 +64,7 @@ glm::vec3 perpendicularUp(glm::vec3 direction, glm::vec3 wanted, glm::vec3 fallb
 } // namespace
 
 std::optional<UpAxis> parseUpAxis(std::string_view text) {
-    std::string s = lowercase(text);
+    std::string s = asciiLowercase(text);
     if (s.size() == 1) s = "+" + s;
     return valueNamed(kUpAxisNames, s);
 }
@@ -78,7 +74,7 @@ std::string upAxisName(UpAxis up) {
 }
 
 std::optional<ViewName> parseViewName(std::string_view text) {
-    std::string s = lowercase(text);
+    std::string s = asciiLowercase(text);
     if (s == "isometric") return ViewName::Iso;
     return valueNamed(kViewNames, s);
 }

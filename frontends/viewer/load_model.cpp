@@ -1,5 +1,6 @@
 #include "frontends/viewer/load_model.h"
 
+#include "formats/io/ascii_case.h"
 #include "formats/load_error.h"
 
 #include <cctype>
@@ -10,20 +11,11 @@
 
 namespace facet {
 
-namespace {
-
-std::string lowercase(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-} // namespace
-
 Scene loadModel(const std::string& path, const ModelOptions& options) {
     try {
         return readModelFile(path, options);
     } catch (const LoadError& e) {
-        std::string ext = lowercase(std::filesystem::path(path).extension().string());
+        std::string ext = asciiLowercase(std::filesystem::path(path).extension().string());
         std::error_code ec;
         if (ext == ".stl" || !std::filesystem::is_regular_file(path, ec)) throw;
         // Not VRML, not gzip, not STL: say what the file is not rather than an STL parse error.

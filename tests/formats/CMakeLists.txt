@@ -1,6 +1,6 @@
 # tests/formats: the readers (STL now, VRML later), the scene model, welding and normals, PNG I/O.
 facet_add_gtest(test_formats unit
-  SOURCES test_stl.cpp test_mesh_build.cpp test_position_welder.cpp test_load_error.cpp
+  SOURCES test_stl.cpp test_mesh_build.cpp test_position_welder.cpp test_load_error.cpp test_ascii_case.cpp
           test_scene.cpp test_image_io.cpp
   LIBS facet_formats)
 facet_add_gtest(test_writers unit

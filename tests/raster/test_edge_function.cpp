@@ -66,5 +66,38 @@ TEST(EdgeFunction, SharedEdgeThroughAPixelCentreCoversItOnce) {
     EXPECT_FALSE(coversPixelCentre(d, e, f, 0, 0, 0, 0));
 }
 
+// The candidate pixels are the centres in the vertex box, cut to the clip rectangle; the micro
+// decision is taken from the whole box, so a tile that cuts the triangle does not change it.
+TEST(EdgeFunction, TriangleCandidatesClipTheBoxButNotTheMicroRule) {
+    const int one = kSubpixelOne;
+    // Vertex box from pixel corner (2, 3) to (4, 5): centres of pixels 2..3 x 3..4, 4 in all.
+    const glm::ivec2 a{2 * one, 3 * one}, b{4 * one, 3 * one}, c{2 * one, 5 * one};
+    const TriangleCandidates whole = triangleCandidates(a, b, c, PixelRect{0, 0, 64, 64});
+    EXPECT_EQ(whole.x0, 2);
+    EXPECT_EQ(whole.x1, 3);
+    EXPECT_EQ(whole.y0, 3);
+    EXPECT_EQ(whole.y1, 4);
+    EXPECT_TRUE(whole.micro);
+    EXPECT_FALSE(whole.empty());
+
+    const TriangleCandidates cut = triangleCandidates(a, b, c, PixelRect{3, 0, 64, 4});
+    EXPECT_EQ(cut.x0, 3);
+    EXPECT_EQ(cut.x1, 3);
+    EXPECT_EQ(cut.y0, 3);
+    EXPECT_EQ(cut.y1, 3);
+    EXPECT_TRUE(cut.micro);
+
+    EXPECT_TRUE(triangleCandidates(a, b, c, PixelRect{10, 10, 20, 20}).empty());
+    // One more column of centres: 6 candidates, not micro.
+    const TriangleCandidates wider =
+        triangleCandidates(a, {5 * one, 3 * one}, c, PixelRect{0, 0, 64, 64});
+    EXPECT_EQ(wider.x1, 4);
+    EXPECT_FALSE(wider.micro);
+    EXPECT_TRUE(wider.small);
+    // A vertex box 65 pixels wide (x from 2 to 67) is not small; 64 wide (to 66) still is.
+    EXPECT_TRUE(triangleCandidates(a, {66 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small);
+    EXPECT_FALSE(triangleCandidates(a, {67 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small);
+}
+
 } // namespace
 } // namespace facet::test
