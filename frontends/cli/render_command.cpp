@@ -283,8 +283,11 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
         return 1;
     }
     printWarnings(scene.warnings, request.verbose, err);
-    if (scene.triangleCount() == 0)
-        err << request.model << ": warning: the model has no triangles; the picture is empty\n";
+    const bool drawsLines = std::any_of(scene.lines.begin(), scene.lines.end(),
+                                        [](const SceneLines& l) { return !l.positions.empty(); });
+    if (scene.triangleCount() == 0 && !drawsLines)
+        err << request.model
+            << ": warning: the model has no triangles, lines or points; the picture is empty\n";
 
     const ViewSettings& view = request.view;
     if (view.viewpoint && !findViewpoint(scene, *view.viewpoint)) {

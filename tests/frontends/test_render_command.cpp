@@ -280,6 +280,29 @@ TEST(RenderCommand, WritesThePngAndSaysSo) {
     EXPECT_EQ(image.height, 48);
 }
 
+// A VRML97 IndexedLineSet and PointSet in Fog: GL fogs every fragment (3.10), so the white lines
+// turn towards the red fog colour with distance (they stayed white before lines were fogged), and
+// a file of lines only is not reported as empty.
+TEST(RenderCommand, LinesAndPointsInFogAreFogged) {
+    std::string out = scratch("fog_lines.png");
+    RunResult r = run({"render", std::string(FACET_TEST_DATA_DIR) + "/vrml/fog_lines_v2.wrl", "-o",
+                       out, "--resolution", "160,120"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err.find("picture is empty"), std::string::npos) << r.err;
+    const Image image = readImage(out);
+    // Line pixels are f * white + (1 - f) * red: red 255, green and blue 255 f.
+    int linePixels = 0, minGreen = 255, maxGreen = 0;
+    for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
+        if (image.rgba[i] != 255) continue;
+        ++linePixels;
+        minGreen = std::min<int>(minGreen, image.rgba[i + 1]);
+        maxGreen = std::max<int>(maxGreen, image.rgba[i + 1]);
+    }
+    EXPECT_GT(linePixels, 100);
+    EXPECT_LT(minGreen, 64) << "the far ends are not fogged";
+    EXPECT_GT(maxGreen - minGreen, 100) << "no fog gradient along the receding lines";
+}
+
 TEST(RenderCommand, BenchmarkPrintsOneTimingLine) {
     RunResult r = run({"render", kSample, "--resolution", "64,48", "--benchmark", "3"});
     ASSERT_EQ(r.code, 0) << r.err;
