@@ -163,11 +163,14 @@ struct LineShading {
     }
 
     // The width-1 fragment at pixel (x, y) and its replicas in the minor direction (3.4.2).
+    // kVaryings: texturing and fog (pipeline set); a template so that the plain path has no
+    // per-fragment test of it (wireframe frames are line-bound).
+    template <bool kVaryings>
     void emit(int x, int y) const {
         const float t = lineParameter(segment, inverseLength2, x, y);
         const float z = (1.0f - t) * a.z + t * b.z;
         std::uint32_t color = uniformColor;
-        if (pipeline) {
+        if constexpr (kVaryings) {
             color = shadedColor(t);
         } else if (!uniform) {
             // 3.4.1 eq. 3.5 with the 1/w weights: perspective-correct.
@@ -233,6 +236,7 @@ void lineMinorRange(glm::ivec2 a, glm::ivec2 b, int width, int majorLo, int majo
 
 namespace {
 
+template <bool kVaryings>
 void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
               const FragmentPipeline* pipeline, const ShadedVertex& a, const ShadedVertex& b,
               const glm::vec4& colorA, const glm::vec4& colorB, int width,
@@ -261,7 +265,8 @@ void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentSta
         return s.xMajor ? glm::ivec2(int(i), int(j)) : glm::ivec2(int(j), int(i));
     };
     auto produce = [&](glm::ivec2 pixel) {
-        if (!(inB && pixel == pixelB)) shade.emit(pixel.x, pixel.y); // b' must not be inside
+        if (!(inB && pixel == pixelB))
+            shade.template emit<kVaryings>(pixel.x, pixel.y); // b' must not be inside
     };
 
     // Major pixels whose centre the perturbed segment spans: min <= centre < max.
@@ -314,7 +319,7 @@ void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentSta
 void rasterizeLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                    const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
                    const glm::vec4& colorB, int width) {
-    scanLine(target, clip, fragment, nullptr, a, b, colorA, colorB, width, nullptr, nullptr);
+    scanLine<false>(target, clip, fragment, nullptr, a, b, colorA, colorB, width, nullptr, nullptr);
 }
 
 void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
@@ -322,8 +327,8 @@ void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
                            const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
                            const glm::vec4& colorB, int width, const VertexVaryings& varyingsA,
                            const VertexVaryings& varyingsB) {
-    scanLine(target, clip, fragment, &pipeline, a, b, colorA, colorB, width, &varyingsA,
-             &varyingsB);
+    scanLine<true>(target, clip, fragment, &pipeline, a, b, colorA, colorB, width, &varyingsA,
+                   &varyingsB);
 }
 
 } // namespace facet
