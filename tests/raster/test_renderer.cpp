@@ -490,5 +490,48 @@ TEST(Renderer, FrameStatsCountSkippedDraws) {
     }
 }
 
+// A fogged triangle cut by the far plane keeps the fog coordinates of its new vertices after an
+// untextured, unfogged draw in the same frame that was clipped too: the clipped vertices of the
+// two draws share one list, and each one's varyings must sit at its own index (they were looked
+// up at the index of the earlier draw's vertices, or past the end of the list).
+TEST(Renderer, ClippedFoggedTriangleAfterAClippedPlainDraw) {
+    const int w = 24, h = 12;
+    // Window z = (1 - z) / 2: object z in [-1, 1] is kept; these triangles reach z = 3.
+    TriangleSoup plain, fogged;
+    plain.positions = {{1, 1, -3}, {10, 1, 3}, {1, 11, 0}};
+    plain.indices = {0, 1, 2};
+    fogged.positions = {{13, 1, -1}, {23, 1, 3}, {13, 11, 1}};
+    fogged.indices = {0, 1, 2};
+    PipelineState s = windowState(w, h);
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::Linear;
+    s.fog.start = 0.0f;
+    s.fog.end = 4.0f;
+    s.fog.color = {0, 0, 1, 1};
+    s.currentColor = {1, 1, 1, 1};
+    auto render = [&](bool withPlainDraw) {
+        Renderer r(1);
+        Framebuffer fb;
+        fb.resize(w, h);
+        r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+        if (withPlainDraw)
+            r.drawTriangles(fb, windowState(w, h), {plain.positions, {}, {}}, plain.indices);
+        r.drawTriangles(fb, s, {fogged.positions, {}, {}}, fogged.indices);
+        r.finish();
+        return fb;
+    };
+    const Framebuffer alone = render(false), after = render(true);
+    int foggedPixels = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 12; x < w; ++x) {
+            EXPECT_EQ(after.colorAt(x, y), alone.colorAt(x, y)) << x << ", " << y;
+            const std::uint32_t c = alone.colorAt(x, y);
+            if (c != 0 && (c & 0xffu) != 0xffu) ++foggedPixels; // red below 255: fogged
+        }
+    EXPECT_GT(foggedPixels, 10);
+    // The clipped plain triangle is there too.
+    EXPECT_NE(after.colorAt(3, 3), 0u);
+}
+
 } // namespace
 } // namespace facet::test
