@@ -61,6 +61,16 @@ glm::vec3 perpendicularUp(glm::vec3 direction, glm::vec3 wanted, glm::vec3 fallb
     return glm::vec3(0, 1, 0); // unreachable for a unit direction
 }
 
+// --camera-clipping-range when given, else near and far fitted to the box corners.
+void applyClippingRange(Camera& camera, const CameraOverrides& o, const Bounds& bounds) {
+    if (o.clippingRange) {
+        camera.nearPlane = o.clippingRange->x;
+        camera.farPlane = o.clippingRange->y;
+    } else {
+        fitClippingRange(camera, bounds);
+    }
+}
+
 } // namespace
 
 std::optional<UpAxis> parseUpAxis(std::string_view text) {
@@ -265,12 +275,7 @@ Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const Camer
                                 : viewDirection(ViewName::Top, up).viewUp;
     camera.viewUp = perpendicularUp(viewDir, wantedUp, alternative);
 
-    if (o.clippingRange) {
-        camera.nearPlane = o.clippingRange->x;
-        camera.farPlane = o.clippingRange->y;
-    } else {
-        fitClippingRange(camera, bounds);
-    }
+    applyClippingRange(camera, o, bounds);
     return camera;
 }
 
@@ -314,12 +319,7 @@ Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOve
     glm::vec3 viewDir = glm::normalize(camera.focalPoint - camera.position);
     camera.viewUp = perpendicularUp(viewDir, o.viewUp.value_or(start.viewUp), start.viewUp);
     if (o.viewAngle) camera.viewAngle = *o.viewAngle;
-    if (o.clippingRange) {
-        camera.nearPlane = o.clippingRange->x;
-        camera.farPlane = o.clippingRange->y;
-    } else {
-        fitClippingRange(camera, bounds);
-    }
+    applyClippingRange(camera, o, bounds);
     return camera;
 }
 
