@@ -53,17 +53,23 @@ inline T lastPixelCentre(T maxCoordinate) {
 }
 
 // The inclusive pixel range [x0, x1] x [y0, y1] whose centres lie in the vertex box of a, b, c and
-// in `clip` (empty when x0 > x1 or y0 > y1); micro: the whole box holds at most 4 centres;
-// small: the vertex box is at most 64 pixels each way, so edge values relative to a vertex fit
-// in 32 bits exactly on the small-triangle walkers.
+// in `clip` (empty when x0 > x1 or y0 > y1); micro(): the whole box holds at most 4 centres;
+// small(): the vertex box is at most 64 pixels each way, so edge values relative to a vertex fit
+// in 32 bits exactly on the small-triangle walkers. (Functions, not fields: most calls end at
+// empty(), and computing both rules first costs the 100k-sphere frame 1 % of its instructions.)
 struct TriangleCandidates {
     int x0, x1, y0, y1;
-    bool micro, small;
+    int fullX0, fullX1, fullY0, fullY1;     // the centres in the whole vertex box
+    std::int32_t vertexWidth, vertexHeight; // of the vertex box, 24.8
     bool empty() const { return x0 > x1 || y0 > y1; }
+    bool micro() const { return (fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4; }
+    bool small() const {
+        return vertexWidth <= 64 * kSubpixelOne && vertexHeight <= 64 * kSubpixelOne;
+    }
 };
 
-inline TriangleCandidates triangleCandidates(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c,
-                                             const PixelRect& clip) {
+[[gnu::always_inline]] inline TriangleCandidates
+triangleCandidates(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c, const PixelRect& clip) {
     const std::int32_t minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
     const std::int32_t minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
     const int fullX0 = firstPixelCentre(minX), fullX1 = lastPixelCentre(maxX);
@@ -72,8 +78,12 @@ inline TriangleCandidates triangleCandidates(glm::ivec2 a, glm::ivec2 b, glm::iv
             std::min(clip.x1 - 1, fullX1),
             std::max(clip.y0, fullY0),
             std::min(clip.y1 - 1, fullY1),
-            (fullX1 - fullX0 + 1) * (fullY1 - fullY0 + 1) <= 4,
-            (maxX - minX) <= 64 * kSubpixelOne && (maxY - minY) <= 64 * kSubpixelOne};
+            fullX0,
+            fullX1,
+            fullY0,
+            fullY1,
+            maxX - minX,
+            maxY - minY};
 }
 
 // The top-left rule for the edge coefficients (A, B) of a counter-clockwise triangle; for int32,

@@ -59,7 +59,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         triangleCandidates({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, clip);
     if (box.empty()) return;
     const int px0 = box.x0, px1 = box.x1, py0 = box.y0, py1 = box.y1;
-    const bool micro = box.micro;
+    const bool micro = box.micro();
 
     // The edges, fill rule and planes of rasterizeTriangle() (raster/edge_function.h,
     // raster/plane_equation.h), so a triangle covers the same pixels with the same depth textured
@@ -288,7 +288,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
 
     // The rows of stamps; x and y masks only where a stamp sticks out of [px0, px1] x [py0, py1]
     // (lanes outside the vertex box are outside every triangle anyway, but not outside the clip).
-    const bool small = box.small;
+    const bool small = box.small();
     const int sx0 = px0 & ~3;
     if (small) {
         // Exact 32-bit edge values relative to v0, as triangle_raster.cpp's small walkers: the

@@ -642,7 +642,7 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
 
     TriangleShading shading(v0, v1, v2, colors);
     const StampWalk walk{target, fragment, shading, px0, px1, py0, py1};
-    const bool small = box.small;
+    const bool small = box.small();
     if (small) {
         const std::int32_t rx1 = v1.x - v0.x, ry1 = v1.y - v0.y;
         const std::int32_t rx2 = v2.x - v0.x, ry2 = v2.y - v0.y;
@@ -650,7 +650,7 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
         const SmallEdges edges = makeSmallEdges(rx1, ry1, rx2, ry2, area2);
         // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
         // triangle's box (so the choice does not depend on the tile), tested one by one.
-        if (box.micro) {
+        if (box.micro()) {
             rasterizeMicro(target, fragment, v0, v1, v2, colors, edges, area2, px0, px1, py0, py1);
             return;
         }

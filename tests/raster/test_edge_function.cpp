@@ -77,7 +77,7 @@ TEST(EdgeFunction, TriangleCandidatesClipTheBoxButNotTheMicroRule) {
     EXPECT_EQ(whole.x1, 3);
     EXPECT_EQ(whole.y0, 3);
     EXPECT_EQ(whole.y1, 4);
-    EXPECT_TRUE(whole.micro);
+    EXPECT_TRUE(whole.micro());
     EXPECT_FALSE(whole.empty());
 
     const TriangleCandidates cut = triangleCandidates(a, b, c, PixelRect{3, 0, 64, 4});
@@ -85,18 +85,18 @@ TEST(EdgeFunction, TriangleCandidatesClipTheBoxButNotTheMicroRule) {
     EXPECT_EQ(cut.x1, 3);
     EXPECT_EQ(cut.y0, 3);
     EXPECT_EQ(cut.y1, 3);
-    EXPECT_TRUE(cut.micro);
+    EXPECT_TRUE(cut.micro());
 
     EXPECT_TRUE(triangleCandidates(a, b, c, PixelRect{10, 10, 20, 20}).empty());
     // One more column of centres: 6 candidates, not micro.
     const TriangleCandidates wider =
         triangleCandidates(a, {5 * one, 3 * one}, c, PixelRect{0, 0, 64, 64});
     EXPECT_EQ(wider.x1, 4);
-    EXPECT_FALSE(wider.micro);
-    EXPECT_TRUE(wider.small);
+    EXPECT_FALSE(wider.micro());
+    EXPECT_TRUE(wider.small());
     // A vertex box 65 pixels wide (x from 2 to 67) is not small; 64 wide (to 66) still is.
-    EXPECT_TRUE(triangleCandidates(a, {66 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small);
-    EXPECT_FALSE(triangleCandidates(a, {67 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small);
+    EXPECT_TRUE(triangleCandidates(a, {66 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small());
+    EXPECT_FALSE(triangleCandidates(a, {67 * one, 3 * one}, c, PixelRect{0, 0, 64, 64}).small());
 }
 
 } // namespace
