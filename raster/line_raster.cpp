@@ -131,7 +131,10 @@ struct LineShading {
             if (!depthPasses(fragment.depthFunc, z, stored)) return;
             if (fragment.depthMask) stored = z;
         }
-        target.color[offset] = color;
+        std::uint32_t& stored = target.color[offset];
+        stored = fragment.colorBits == kAllChannels
+                     ? color
+                     : maskedColor(color, stored, fragment.colorBits);
     }
 
     // The colour of the fragment at parameter t after texturing and fog (3.8, 3.10).

@@ -35,7 +35,8 @@ void fillPoint(const TileTarget& target, const PixelRect& clip, const FragmentSt
                 if (!depthPasses(fragment.depthFunc, v.z, stored)) continue;
                 if (fragment.depthMask) stored = v.z;
             }
-            target.color[row + std::size_t(x)] = packed;
+            std::uint32_t& stored = target.color[row + std::size_t(x)];
+            stored = maskedColor(packed, stored, fragment.colorBits); // 4.2.2
         }
     }
 }

@@ -115,6 +115,7 @@ struct Renderer::Impl {
     struct PendingClear {
         unsigned bits = 0;
         std::uint32_t color = 0;
+        std::uint32_t colorBits = kAllChannels; // colorWriteBits(mask): which bytes it writes
         float depth = 1;
     } clear;
 
@@ -160,12 +161,15 @@ void Renderer::Impl::bindTarget(Framebuffer& fb) {
     bins.assign(static_cast<std::size_t>(rangeCount) * tileCount(), {});
 }
 
-void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth) {
+void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth,
+                     ColorMask colorMask) {
     // glClear (4.2.3) is deferred into the tiles, like llvmpipe's: each tile clears itself just
     // before its primitives, while it is in cache, instead of one pass over the whole buffer.
     Impl& im = *impl_;
     im.bindTarget(fb);
     if (!im.draws.empty() || im.clear.bits != 0) im.flush(); // keep the order of clears and draws
+    im.clear.colorBits = colorWriteBits(colorMask);
+    if (im.clear.colorBits == 0) bits &= ~kClearColor; // 4.2.3: every channel masked
     im.clear.bits = bits & (kClearColor | kClearDepth);
     im.clear.color = packRgba8(color);
     im.clear.depth = std::clamp(depth, 0.0f, 1.0f);
@@ -301,6 +305,7 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     rec.fragment.depthTest = state.depthTest;
     rec.fragment.depthFunc = state.depthFunc;
     rec.fragment.depthMask = state.depthMask;
+    rec.fragment.colorBits = colorWriteBits(state.colorMask);
     rec.flat = state.shadeModel == ShadeModel::Flat;
     rec.twoSide = vs.twoSide;
     rec.scissor = scissor;
@@ -372,9 +377,12 @@ void Renderer::Impl::rasterizeTile(int tile) {
         std::memcpy(&depthBits, &depthValue, sizeof depthBits);
         for (int y = tileRect.y0; y < tileRect.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * target->width;
-            if (clear.bits & kClearColor)
-                fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color,
-                        empty);
+            std::uint32_t* colorRow = tt.color + row + tileRect.x0;
+            if ((clear.bits & kClearColor) && clear.colorBits == kAllChannels)
+                fillRow(colorRow, tileRect.x1 - tileRect.x0, clear.color, empty);
+            else if (clear.bits & kClearColor) // some channels masked (4.2.2): read, merge, write
+                for (int x = 0; x < tileRect.x1 - tileRect.x0; ++x)
+                    colorRow[x] = maskedColor(clear.color, colorRow[x], clear.colorBits);
             if (clear.bits & kClearDepth)
                 fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0),
                         tileRect.x1 - tileRect.x0, depthBits, empty);
@@ -482,6 +490,7 @@ void Renderer::Impl::flush() {
     for (auto& e : extraVaryings) e.clear();
     draws.clear();
     clear.bits = 0;
+    clear.colorBits = kAllChannels;
 }
 
 void Renderer::finish() {

@@ -92,8 +92,12 @@ public:
     int threadCount() const;
 
     // glClear (4.2.3) of the whole framebuffer; bits is a mask of ClearBits. Takes effect in
-    // order with the draws, by finish() at the latest.
-    void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f);
+    // order with the draws, by finish() at the latest. The colour is written through colorMask
+    // (glColorMask, 4.2.2: masked channels keep their bytes; all masked clears no colour), as
+    // GL's Clear does; the mask is an argument, not a PipelineState, because a clear reads no
+    // other pipeline state. Depth is cleared whatever the colour mask.
+    void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
+               ColorMask colorMask = {});
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
     // Throws std::out_of_range if an index is not below positions.size().

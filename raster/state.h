@@ -13,6 +13,7 @@
 //   Renderer::finish(); see raster/texture.h and raster/fog.h.
 #pragma once
 
+#include "raster/color_mask.h"
 #include "raster/fog.h"
 #include "raster/texture.h"
 
@@ -101,6 +102,7 @@ struct PipelineState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
+    ColorMask colorMask; // glColorMask (4.2.2): channels a fragment or a clear may write
 
     // Primitive assembly (3.5.1).
     CullMode cull = CullMode::None;

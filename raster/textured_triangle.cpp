@@ -113,6 +113,7 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
     const FloatLanes laneFy = __builtin_convertvector(kLaneDy, FloatLanes) * float(kSubpixelOne);
     const int stride = target.stride;
     const CompareFunc depthFunc = fragment.depthFunc;
+    const std::uint32_t colorBits = fragment.colorBits; // 4.2.2
     const TextureFormat format = texturing ? pipeline.texture->format : TextureFormat::Rgba;
 
     // Texturing (3.8), then fog (3.10), then quantisation of the fragments of `mask`.
@@ -174,7 +175,11 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const IntLanes out = finishLanes(
             {lanesOf(queue.r), lanesOf(queue.g), lanesOf(queue.b), lanesOf(queue.a)},
             lanesOf(queue.s), lanesOf(queue.t), lanesOf(queue.lambda), lanesOf(queue.fog), mask);
-        for (int k = 0; k < n; ++k) *queue.out[k] = std::uint32_t(out[k]);
+        if (colorBits == kAllChannels)
+            for (int k = 0; k < n; ++k) *queue.out[k] = std::uint32_t(out[k]);
+        else // the colour mask (4.2.2), read at the write: the queue holds fragments only
+            for (int k = 0; k < n; ++k)
+                *queue.out[k] = maskedColor(std::uint32_t(out[k]), *queue.out[k], colorBits);
         // Move the rest (at most 7) to the front.
         const int rest = queue.count - n;
         for (int k = 0; k < rest; ++k) {
@@ -244,14 +249,18 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const FloatLanes fogCoordinate = pipeline.fog ? at(planes[8], fx, fy) * w : FloatLanes{};
         std::uint32_t* colorRow = target.color + offset;
         if (!texturing) {
-            const IntLanes out =
+            IntLanes out =
                 finishLanes(color, FloatLanes{}, FloatLanes{}, FloatLanes{}, fogCoordinate, mask);
             if (inClip) {
                 const IntLanes old = loadStamp<IntLanes>(colorRow, stride);
+                if (colorBits != kAllChannels) out = maskedColorLanes(out, old, colorBits);
                 storeStamp(mask ? out : old, colorRow, stride);
             } else {
                 for (int k = 0; k < kLanes; ++k)
-                    if (mask[k]) colorRow[(k >> 2) * stride + (k & 3)] = std::uint32_t(out[k]);
+                    if (mask[k]) {
+                        std::uint32_t& c = colorRow[(k >> 2) * stride + (k & 3)];
+                        c = maskedColor(std::uint32_t(out[k]), c, colorBits);
+                    }
             }
             return;
         }

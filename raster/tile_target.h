@@ -9,7 +9,8 @@
 //   tile's rectangle intersected with the scissor as a rasteriser's `clip`, and a rasteriser
 //   writes only pixels inside it.
 // - FragmentState is the per-fragment state of one draw that the rasterisers apply themselves
-//   (the depth test of 4.1.5); texturing and fog are raster/fragment_texture.h.
+//   (the depth test of 4.1.5, the colour mask of 4.2.2 as colorWriteBits(), raster/color_mask.h);
+//   texturing and fog are raster/fragment_texture.h.
 // - Plain data: a TileTarget may be shared by threads as long as no two write the same tile.
 #pragma once
 
@@ -28,6 +29,7 @@ struct FragmentState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
+    std::uint32_t colorBits = kAllChannels; // colorWriteBits(PipelineState::colorMask)
 };
 
 struct TileTarget {

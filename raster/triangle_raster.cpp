@@ -247,7 +247,9 @@ void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* dept
             quantize255(sh.colorPlanes[3].at(fx, fy) * w) << 16 |
             (sh.uniformAlpha ? sh.alphaBits : quantize255(sh.colorPlanes[4].at(fx, fy) * w) << 24);
     }
-    colorRow[px] = out;
+    colorRow[px] = t.fragment.colorBits == kAllChannels
+                       ? out
+                       : maskedColor(out, colorRow[px], t.fragment.colorBits);
 }
 
 // Pixels are shaded in 4x2 stamps (8 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
@@ -302,7 +304,9 @@ inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
 // Depth test, colour and write of the covered lanes `mask` of the stamp at (sx, sy).
 // Eager: the caller built every plane and `row` already. Otherwise planes are built on first need
 // and the row part is computed here.
-template <typename S, bool Eager>
+// Masked: the draw's colour mask has a channel off (4.2.2); decided once per draw, so the all-on
+// mask costs nothing here.
+template <typename S, bool Eager, bool Masked>
 __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx, int sy,
                                                       typename S::I mask, const StampRow<S>* row) {
     using F = typename S::F;
@@ -350,6 +354,7 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     }
     std::uint32_t* colorRow = t.target.color + offset;
     const I old = S::loadI(colorRow, stride);
+    if (Masked) out = maskedColorLanes(out, old, t.fragment.colorBits);
     S::store(I(mask ? out : old), colorRow, stride);
 }
 
@@ -364,6 +369,7 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
+template <bool Masked>
 void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x2;
     TriangleShading& sh = t.shading;
@@ -413,7 +419,7 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                 haveRow = true;
                 fillStampRow(sh, sy, row);
             }
-            shadeStamp<S, true>(t, sx, sy, mask, &row);
+            shadeStamp<S, true, Masked>(t, sx, sy, mask, &row);
         }
     }
 }
@@ -426,7 +432,7 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // outside the box are outside the triangle, and the exact edge test drops them. Bit-identical to
 // the stamp walkers: same coverage test, same (a0 + ay*fy) + ax*fx per pixel.
 // LessWrite: the common depth state (test on, GL_LESS, mask on) compiled without its branches.
-template <bool LessWrite>
+template <bool LessWrite, bool Masked>
 void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     constexpr int kSpan = 8;
     const float inv256 = 1.0f / kSubpixelOne;
@@ -504,6 +510,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
             std::uint32_t* colorRow = t.target.color + offset;
             IntLanes old;
             std::memcpy(&old, colorRow, sizeof old);
+            if (Masked) out = maskedColorLanes(out, old, t.fragment.colorBits);
             const IntLanes merged = mask ? out : old;
             std::memcpy(colorRow, &merged, sizeof merged);
         }
@@ -514,6 +521,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
 // centres (an edge function is linear, so its extremes over a block are at corners). Blocks
 // outside an edge are skipped; blocks inside all three edges are shaded with no edge test; the
 // rest are tested stamp by stamp with 64-bit lanes.
+template <bool Masked>
 void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x4;
     using I = S::I;
@@ -577,7 +585,7 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                         stampEdges<S>(e2, scx, scy, w2);
                         mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, I);
                     }
-                    if (anyLane(mask)) shadeStamp<S, true>(t, sx, sy, mask, &row);
+                    if (anyLane(mask)) shadeStamp<S, true, Masked>(t, sx, sy, mask, &row);
                 }
             }
         }
@@ -588,6 +596,7 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // "Fixed point and the fill rule"): barycentrics b_i = E_i / (2 * area), perspective-corrected with
 // 1/w (3.5.1, eq. 3.9), so no plane equations are set up for a triangle that writes one or two
 // pixels.
+template <bool Masked>
 void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
                     const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors,
                     const SmallEdges& e, std::int32_t area2, int px0, int px1, int py0, int py1) {
@@ -624,17 +633,17 @@ void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, con
                 const float p1 = b1 * v1.invW * w, p2 = b2 * v2.invW * w;
                 out = packRgba8(c0 + p1 * (c1 - c0) + p2 * (c2 - c0));
             }
-            target.color[row + px] = out;
+            std::uint32_t& color = target.color[row + px];
+            color = Masked ? maskedColor(out, color, fragment.colorBits) : out;
         }
     }
 }
 
-} // namespace
-
-void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
-                       const FragmentState& fragment, const ShadedVertex& v0,
-                       const ShadedVertex& v1, const ShadedVertex& v2,
-                       const TriangleColors& colors) {
+template <bool Masked>
+void rasterizeTriangleMasked(const TileTarget& target, const PixelRect& clip,
+                             const FragmentState& fragment, const ShadedVertex& v0,
+                             const ShadedVertex& v1, const ShadedVertex& v2,
+                             const TriangleColors& colors) {
     const TriangleCandidates box =
         triangleCandidates({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, clip);
     if (box.empty()) return;
@@ -651,15 +660,16 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
         // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
         // triangle's box (so the choice does not depend on the tile), tested one by one.
         if (box.micro) {
-            rasterizeMicro(target, fragment, v0, v1, v2, colors, edges, area2, px0, px1, py0, py1);
+            rasterizeMicro<Masked>(target, fragment, v0, v1, v2, colors, edges, area2, px0, px1,
+                                   py0, py1);
             return;
         }
         shading.setGeometry(rx1, ry1, rx2, ry2, area2);
         if (clip.x1 - clip.x0 >= 8) {
             if (fragment.depthTest && fragment.depthMask && fragment.depthFunc == CompareFunc::Less)
-                walkRows<true>(walk, clip, edges);
+                walkRows<true, Masked>(walk, clip, edges);
             else
-                walkRows<false>(walk, clip, edges);
+                walkRows<false, Masked>(walk, clip, edges);
             return;
         }
     }
@@ -668,9 +678,23 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
     const Edge e1 = makeEdge(p2, p0); // weight of v1
     const Edge e2 = makeEdge(p0, p1); // weight of v2
     if (small)
-        walkSmall(walk, e0, e1, e2);
+        walkSmall<Masked>(walk, e0, e1, e2);
     else
-        walkLarge(walk, e0, e1, e2);
+        walkLarge<Masked>(walk, e0, e1, e2);
+}
+
+} // namespace
+
+void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
+                       const FragmentState& fragment, const ShadedVertex& v0,
+                       const ShadedVertex& v1, const ShadedVertex& v2,
+                       const TriangleColors& colors) {
+    // The colour mask (4.2.2) picks the code once per triangle: all channels on reads no old
+    // colour.
+    if (fragment.colorBits == kAllChannels)
+        rasterizeTriangleMasked<false>(target, clip, fragment, v0, v1, v2, colors);
+    else
+        rasterizeTriangleMasked<true>(target, clip, fragment, v0, v1, v2, colors);
 }
 
 } // namespace facet
