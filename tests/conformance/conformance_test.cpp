@@ -441,6 +441,29 @@ TEST(Conformance, LocalViewerSpecular) {
     expectMatchesMesa(b);
 }
 
+// A red/blue anaglyph frame (glColorMask, 4.2.2): two overlapping lit spheres seen by the left
+// eye with only red written, the depth buffer cleared (4.2.3: colour untouched), then seen by
+// the right eye with only blue written. Green and alpha keep the clear colour everywhere, and
+// where both eyes see a sphere the pixel mixes the two views.
+TEST(Conformance, AnaglyphColorMasks) {
+    Bundle b = newBundle("anaglyph_color_mask");
+    const Mesh& back = b.keep(makeSphere(5000, 1.0f, {-0.5f, 0.1f, -0.6f}));
+    const Mesh& front = b.keep(makeSphere(5000, 0.75f, {0.6f, -0.2f, 0.4f}));
+    for (int eye = 0; eye < 2; ++eye) {
+        const float x = eye == 0 ? -0.25f : 0.25f;
+        PipelineState state = cameraState({x, 0.3f, 6.5f}, {0, 0, 0}, 3.0f, 10.0f);
+        state.colorMask =
+            eye == 0 ? ColorMask{true, false, false, false} : ColorMask{false, false, true, false};
+        state.lights[1] = directionalLight({0.7f, 0.6f, 0.4f}, 0.5f, 0.7f);
+        state.frontMaterial = materialPreset("pearl");
+        b.draw(back, state);
+        if (eye == 1) b.scene.draws.back().clearBefore = kClearDepth;
+        state.frontMaterial = materialPreset("silver");
+        b.draw(front, state);
+    }
+    expectMatchesMesa(b);
+}
+
 // Unlit screen-covering quads, eight deep, back to front with the depth test on: the last
 // (nearest) layer must win everywhere; colours interpolated across each quad.
 TEST(Conformance, ScreenQuadsDepthComplexity) {

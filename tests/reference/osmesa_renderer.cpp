@@ -310,6 +310,21 @@ void applyState(const PipelineState& state) {
     enableIf(GL_DEPTH_TEST, state.depthTest);
     glDepthFunc(glCompare(state.depthFunc));
     glDepthMask(state.depthMask ? GL_TRUE : GL_FALSE);
+    const ColorMask& m = state.colorMask;
+    glColorMask(m.r ? GL_TRUE : GL_FALSE, m.g ? GL_TRUE : GL_FALSE, m.b ? GL_TRUE : GL_FALSE,
+                m.a ? GL_TRUE : GL_FALSE);
+}
+
+// glClear of `bits` (ClearBits) under the colour and depth masks applyState() set (4.2.3):
+// depth is written whatever depthMask says, as facet's Renderer::clear() does.
+void clearBetweenDraws(unsigned bits) {
+    if (bits == 0) return;
+    GLint depthMask = GL_TRUE;
+    glGetIntegerv(GL_DEPTH_WRITEMASK, &depthMask);
+    glDepthMask(GL_TRUE);
+    glClear(((bits & kClearColor) ? GL_COLOR_BUFFER_BIT : 0u) |
+            ((bits & kClearDepth) ? GL_DEPTH_BUFFER_BIT : 0u));
+    glDepthMask(static_cast<GLboolean>(depthMask));
 }
 
 struct UploadedDraw {
@@ -317,6 +332,7 @@ struct UploadedDraw {
     GLuint positions = 0, normals = 0, colors = 0, texCoords = 0, indices = 0;
     GLsizei indexCount = 0;
     GLenum mode = GL_TRIANGLES;
+    unsigned clearBefore = 0;
 };
 
 } // namespace
@@ -364,7 +380,8 @@ struct MesaContext::Impl {
 
     void clear() {
         glViewport(0, 0, width, height);
-        glDepthMask(GL_TRUE); // glClear honours the depth mask (4.2.3)
+        glDepthMask(GL_TRUE);                            // glClear honours the depth mask (4.2.3)
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); // and the colour mask
         glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);
         glClearDepth(clearDepth);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -432,6 +449,7 @@ void MesaContext::render(const ReferenceScene& scene, Framebuffer& fb) {
     impl_->textures.clear();
     for (const ReferenceDraw& draw : scene.draws) {
         applyState(draw.state);
+        clearBetweenDraws(draw.clearBefore);
         applyTextureAndFog(draw.state, impl_->textureName(draw.state.texture.texture));
         if (!draw.vertices.texCoords.empty()) {
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -502,6 +520,7 @@ void MesaContext::upload(const ReferenceScene& scene) {
             bufferOf(GL_ELEMENT_ARRAY_BUFFER, draw.indices.data(), draw.indices.size_bytes());
         up.indexCount = static_cast<GLsizei>(draw.indices.size());
         up.mode = glPrimitive(draw.primitive);
+        up.clearBefore = draw.clearBefore;
         impl_->uploaded.push_back(up);
     }
 }
@@ -512,6 +531,7 @@ void MesaContext::renderUploaded() {
     glDisableClientState(GL_EDGE_FLAG_ARRAY);
     for (const UploadedDraw& draw : impl_->uploaded) {
         applyState(draw.state);
+        clearBetweenDraws(draw.clearBefore);
         applyTextureAndFog(draw.state, impl_->textureName(draw.state.texture.texture));
         if (draw.texCoords) {
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);

@@ -8,6 +8,8 @@
 //   glDrawElements of its ReferencePrimitive. Light positions, spot directions and clip planes are
 //   given to GL with the modelview set to the identity, because facet stores them in eye space
 //   already.
+// - A draw's clearBefore is a glClear just before it, with the scene's clear values under the
+//   draw's glColorMask (4.2.3), as renderWithFacet() does it.
 // - The result is a facet::Framebuffer: RGBA8 with R in the lowest byte, row 0 at the bottom
 //   (OSMesa's default y-up layout), depth as float window z (24-bit in Mesa, read back with
 //   glReadPixels), so it compares directly with the Framebuffer facet::Renderer fills.

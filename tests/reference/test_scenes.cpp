@@ -264,6 +264,9 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
     if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
     renderer.clear(fb, kClearColor | kClearDepth, scene.clearColor, scene.clearDepth);
     for (const ReferenceDraw& draw : scene.draws) {
+        if (draw.clearBefore != 0)
+            renderer.clear(fb, draw.clearBefore, scene.clearColor, scene.clearDepth,
+                           draw.state.colorMask);
         switch (draw.primitive) {
         case ReferencePrimitive::Triangles:
             renderer.drawTriangles(fb, draw.state, draw.vertices, draw.indices);

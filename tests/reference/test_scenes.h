@@ -72,6 +72,9 @@ struct ReferenceDraw {
     VertexArrays vertices;
     std::span<const std::uint32_t> indices;
     ReferencePrimitive primitive = ReferencePrimitive::Triangles;
+    // ClearBits cleared just before this draw (glClear, 4.2.3), with the scene's clear colour and
+    // depth, through this draw's state.colorMask: e.g. kClearDepth between an anaglyph's eyes.
+    unsigned clearBefore = 0;
 };
 
 struct ReferenceScene {
