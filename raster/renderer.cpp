@@ -375,18 +375,26 @@ void Renderer::Impl::rasterizeTile(int tile) {
         float depthValue = clear.depth;
         std::uint32_t depthBits;
         std::memcpy(&depthBits, &depthValue, sizeof depthBits);
+        // Some colour channels masked (4.2.2): the colour is read, merged and written in a pass
+        // of its own, so the all-on clear keeps its rows of streaming fills.
+        const bool maskedColorClear = (clear.bits & kClearColor) && clear.colorBits != kAllChannels;
+        const unsigned fillBits = maskedColorClear ? clear.bits & ~kClearColor : clear.bits;
         for (int y = tileRect.y0; y < tileRect.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * target->width;
-            std::uint32_t* colorRow = tt.color + row + tileRect.x0;
-            if ((clear.bits & kClearColor) && clear.colorBits == kAllChannels)
-                fillRow(colorRow, tileRect.x1 - tileRect.x0, clear.color, empty);
-            else if (clear.bits & kClearColor) // some channels masked (4.2.2): read, merge, write
-                for (int x = 0; x < tileRect.x1 - tileRect.x0; ++x)
-                    colorRow[x] = maskedColor(clear.color, colorRow[x], clear.colorBits);
-            if (clear.bits & kClearDepth)
+            if (fillBits & kClearColor)
+                fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color,
+                        empty);
+            if (fillBits & kClearDepth)
                 fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0),
                         tileRect.x1 - tileRect.x0, depthBits, empty);
         }
+        if (maskedColorClear)
+            for (int y = tileRect.y0; y < tileRect.y1; ++y) {
+                std::uint32_t* colorRow =
+                    tt.color + static_cast<std::size_t>(y) * target->width + tileRect.x0;
+                for (int x = 0; x < tileRect.x1 - tileRect.x0; ++x)
+                    colorRow[x] = maskedColor(clear.color, colorRow[x], clear.colorBits);
+            }
 #if defined(__SSE2__)
         if (empty)
             _mm_sfence(); // streaming stores are weakly ordered: publish them before the tile is
