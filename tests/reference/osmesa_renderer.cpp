@@ -405,14 +405,14 @@ MesaContext::MesaContext() : impl_(std::make_unique<Impl>()) {
                               OSMESA_DEPTH_BITS,
                               24,
                               OSMESA_STENCIL_BITS,
-                              0,
+                              8,
                               OSMESA_ACCUM_BITS,
-                              0,
+                              16,
                               OSMESA_PROFILE,
                               OSMESA_COMPAT_PROFILE,
                               0};
     impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!impl_->context) impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!impl_->context) impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, nullptr);
     if (!impl_->context) throw std::runtime_error("OSMesaCreateContext failed");
     impl_->makeCurrent(16, 16);
     // GL defaults that PipelineState does not carry but that would change pixels; they are

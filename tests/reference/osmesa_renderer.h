@@ -41,8 +41,8 @@ bool configureMesa(const std::string& driver, int threads);
 
 class MesaContext {
 public:
-    // Creates an OSMesa RGBA context with a 24-bit depth buffer, no stencil, no accumulation
-    // buffer. Throws std::runtime_error if OSMesa cannot create it.
+    // Creates an OSMesa RGBA context with a 24-bit depth buffer, an 8-bit stencil buffer and a
+    // 16-bit-per-channel accumulation buffer (what facet's stencil and accumulation match). Throws std::runtime_error if OSMesa cannot create it.
     MesaContext();
     ~MesaContext();
     MesaContext(const MesaContext&) = delete;
