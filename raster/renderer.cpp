@@ -76,6 +76,25 @@ void fillRow(std::uint32_t* p, int n, std::uint32_t value, bool streaming) {
     std::fill(p, p + n, value);
 }
 
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// The pixels the scissor box lets through (4.1.2), within the framebuffer; may be empty. 64-bit
+// sums: x + width may exceed INT_MAX.
+PixelRect scissorRect(const Scissor& s, const Framebuffer& fb) {
+    const auto clampTo = [](std::int64_t v, int hi) {
+        return static_cast<int>(std::clamp<std::int64_t>(v, 0, hi));
+    };
+    return {clampTo(s.x, fb.width), clampTo(s.y, fb.height),
+            clampTo(std::int64_t(s.x) + std::max(0, s.width), fb.width),
+            clampTo(std::int64_t(s.y) + std::max(0, s.height), fb.height)};
+}
+
+bool isEmpty(const PixelRect& r) {
+    return r.x0 >= r.x1 || r.y0 >= r.y1;
+}
+
 // The counters of `part` added to `total` (timings are not counters).
 void addCounts(RenderStats& total, const RenderStats& part) {
     total.trianglesSubmitted += part.trianglesSubmitted;
@@ -117,6 +136,7 @@ struct Renderer::Impl {
         std::uint32_t color = 0;
         std::uint32_t colorBits = kAllChannels; // colorWriteBits(mask): which bytes it writes
         float depth = 1;
+        PixelRect rect{}; // the pixels it writes: the framebuffer, or its scissored part (4.1.2)
     } clear;
 
     int tileCount() const { return tilesX * tilesY; }
@@ -163,16 +183,26 @@ void Renderer::Impl::bindTarget(Framebuffer& fb) {
 
 void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth,
                      ColorMask colorMask) {
+    PipelineState state;
+    state.colorMask = colorMask;
+    clear(fb, bits, ClearValues{color, depth}, state);
+}
+
+void Renderer::clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
+                     const PipelineState& state) {
     // glClear (4.2.3) is deferred into the tiles, like llvmpipe's: each tile clears itself just
     // before its primitives, while it is in cache, instead of one pass over the whole buffer.
     Impl& im = *impl_;
     im.bindTarget(fb);
     if (!im.draws.empty() || im.clear.bits != 0) im.flush(); // keep the order of clears and draws
-    im.clear.colorBits = colorWriteBits(colorMask);
+    im.clear.rect = PixelRect{0, 0, fb.width, fb.height};
+    if (state.scissor.enabled) im.clear.rect = scissorRect(state.scissor, fb);
+    if (isEmpty(im.clear.rect)) return; // 4.1.2: nothing inside the box
+    im.clear.colorBits = colorWriteBits(state.colorMask);
     if (im.clear.colorBits == 0) bits &= ~kClearColor; // 4.2.3: every channel masked
     im.clear.bits = bits & (kClearColor | kClearDepth);
-    im.clear.color = packRgba8(color);
-    im.clear.depth = std::clamp(depth, 0.0f, 1.0f);
+    im.clear.color = packRgba8(values.color);
+    im.clear.depth = std::clamp(values.depth, 0.0f, 1.0f);
 }
 
 void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& va,
@@ -218,10 +248,11 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     if (im.draws.size() >= kDrawIndexMask) im.flush();
 
     // Viewport and scissor: GL clips to the frustum; we clip only to a guard band and scissor to
-    // the viewport, which gives the same pixels.
+    // the viewport, which gives the same pixels. The scissor test (4.1.2) narrows that rectangle.
     const Viewport& vp = state.viewport;
     PixelRect scissor{std::max(0, vp.x), std::max(0, vp.y), std::min(fb.width, vp.x + vp.width),
                       std::min(fb.height, vp.y + vp.height)};
+    if (state.scissor.enabled) scissor = intersect(scissor, scissorRect(state.scissor, fb));
     const std::size_t verticesPerPrimitive = kind == PrimitiveKind::Triangles ? 3
                                              : kind == PrimitiveKind::Lines   ? 2
                                                                               : 1;
@@ -366,7 +397,9 @@ void Renderer::Impl::rasterizeTile(int tile) {
                              std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
     const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
-    if (clear.bits) {
+    // The scissored part of a clear (4.1.2): the whole tile unless the box cuts it.
+    const PixelRect clearRect = intersect(tileRect, clear.rect);
+    if (clear.bits && !isEmpty(clearRect)) {
         // A tile no primitive touches is cleared with streaming stores: nothing will read it
         // again this frame, so it need not be fetched into the cache first.
         bool empty = true;
@@ -379,20 +412,20 @@ void Renderer::Impl::rasterizeTile(int tile) {
         // of its own, so the all-on clear keeps its rows of streaming fills.
         const bool maskedColorClear = (clear.bits & kClearColor) && clear.colorBits != kAllChannels;
         const unsigned fillBits = maskedColorClear ? clear.bits & ~kClearColor : clear.bits;
-        for (int y = tileRect.y0; y < tileRect.y1; ++y) {
+        for (int y = clearRect.y0; y < clearRect.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * target->width;
             if (fillBits & kClearColor)
-                fillRow(tt.color + row + tileRect.x0, tileRect.x1 - tileRect.x0, clear.color,
+                fillRow(tt.color + row + clearRect.x0, clearRect.x1 - clearRect.x0, clear.color,
                         empty);
             if (fillBits & kClearDepth)
-                fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + tileRect.x0),
-                        tileRect.x1 - tileRect.x0, depthBits, empty);
+                fillRow(reinterpret_cast<std::uint32_t*>(tt.depth + row + clearRect.x0),
+                        clearRect.x1 - clearRect.x0, depthBits, empty);
         }
         if (maskedColorClear)
-            for (int y = tileRect.y0; y < tileRect.y1; ++y) {
+            for (int y = clearRect.y0; y < clearRect.y1; ++y) {
                 std::uint32_t* colorRow =
-                    tt.color + static_cast<std::size_t>(y) * target->width + tileRect.x0;
-                for (int x = 0; x < tileRect.x1 - tileRect.x0; ++x)
+                    tt.color + static_cast<std::size_t>(y) * target->width + clearRect.x0;
+                for (int x = 0; x < clearRect.x1 - clearRect.x0; ++x)
                     colorRow[x] = maskedColor(clear.color, colorRow[x], clear.colorBits);
             }
 #if defined(__SSE2__)

@@ -64,6 +64,13 @@ struct VertexArrays {
 
 enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u };
 
+// glClearColor and glClearDepth (4.2.3): what Renderer::clear writes. The colour is quantised
+// like a fragment's (packRgba8), the depth clamped to [0, 1].
+struct ClearValues {
+    glm::vec4 color{0, 0, 0, 0};
+    float depth = 1.0f;
+};
+
 // Counters of the last frame (since the last finish()), for benchmarks and tests.
 struct RenderStats {
     std::uint64_t trianglesSubmitted = 0;
@@ -98,6 +105,12 @@ public:
     // other pipeline state. Depth is cleared whatever the colour mask.
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
                ColorMask colorMask = {});
+    // glClear (4.2.3) as GL does it under the current state: the colour through
+    // state.colorMask, and every buffer only inside state.scissor when it is enabled (4.1.2; an
+    // empty box clears nothing). No other member of `state` is read. A scissored or masked
+    // clear costs its own pass over the tiles it touches; the full clear stays the streaming fill.
+    void clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
+               const PipelineState& state);
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
     // Throws std::out_of_range if an index is not below positions.size().

@@ -81,6 +81,16 @@ struct Viewport {
     float depthNear = 0, depthFar = 1;
 };
 
+// glScissor + glEnable(GL_SCISSOR_TEST) (4.1.2): with `enabled`, only fragments with
+// x <= x_w < x + width and y <= y_w < y + height survive (window pixels, y up), for draws and for
+// glClear (4.2.3). GL's initial box is the whole window; here it is empty, so a caller that enables
+// the test sets the box. A negative width or height is GL's INVALID_VALUE: treated as 0 (nothing
+// passes).
+struct Scissor {
+    bool enabled = false;
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
 // glClipPlane (2.12): a point is kept where dot(eyePlane, eyePosition) >= 0.
 struct ClipPlane {
     bool enabled = false;
@@ -103,6 +113,7 @@ struct PipelineState {
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
     ColorMask colorMask; // glColorMask (4.2.2): channels a fragment or a clear may write
+    Scissor scissor;     // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
 
     // Primitive assembly (3.5.1).
     CullMode cull = CullMode::None;

@@ -1233,5 +1233,26 @@ TEST(Conformance, FoggedWireframePolygonModeLine) {
     expectLinesMatchMesa(b, 99.0);
 }
 
+// The scissor test (4.1.2) on draws and on glClear (4.2.3): a lit sphere over the whole view;
+// then, inside one box, colour and depth cleared and a second sphere drawn; then a third sphere
+// drawn only inside another box that overlaps the first, against the depth left by both.
+TEST(Conformance, ScissoredDrawsAndClears) {
+    Bundle b = newBundle("scissor");
+    const Mesh& big = b.keep(makeSphere(6000, 1.2f));
+    const Mesh& left = b.keep(makeSphere(4000, 0.8f, {-0.6f, 0.2f, 0.5f}));
+    const Mesh& right = b.keep(makeSphere(4000, 0.7f, {0.7f, -0.3f, 0.6f}));
+    PipelineState state = cameraState({0.4f, 0.6f, 6.0f}, {0, 0, 0}, 3.0f, 10.0f);
+    state.frontMaterial = materialPreset("pearl");
+    b.draw(big, state);
+    state.scissor = {true, 37, 21, 150, 170};
+    state.frontMaterial = materialPreset("ruby");
+    b.draw(left, state);
+    b.scene.draws.back().clearBefore = kClearColor | kClearDepth;
+    state.scissor = {true, 120, 60, 161, 250}; // beyond the top edge
+    state.frontMaterial = materialPreset("emerald");
+    b.draw(right, state);
+    expectMatchesMesa(b);
+}
+
 } // namespace
 } // namespace facet::test

@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -313,6 +314,9 @@ void applyState(const PipelineState& state) {
     const ColorMask& m = state.colorMask;
     glColorMask(m.r ? GL_TRUE : GL_FALSE, m.g ? GL_TRUE : GL_FALSE, m.b ? GL_TRUE : GL_FALSE,
                 m.a ? GL_TRUE : GL_FALSE);
+    enableIf(GL_SCISSOR_TEST, state.scissor.enabled);
+    glScissor(state.scissor.x, state.scissor.y, std::max(0, state.scissor.width),
+              std::max(0, state.scissor.height));
 }
 
 // glClear of `bits` (ClearBits) under the colour and depth masks applyState() set (4.2.3):
@@ -380,6 +384,7 @@ struct MesaContext::Impl {
 
     void clear() {
         glViewport(0, 0, width, height);
+        glDisable(GL_SCISSOR_TEST);                      // a scene's first clear is the whole
         glDepthMask(GL_TRUE);                            // glClear honours the depth mask (4.2.3)
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); // and the colour mask
         glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);

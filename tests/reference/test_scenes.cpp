@@ -265,8 +265,8 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
     renderer.clear(fb, kClearColor | kClearDepth, scene.clearColor, scene.clearDepth);
     for (const ReferenceDraw& draw : scene.draws) {
         if (draw.clearBefore != 0)
-            renderer.clear(fb, draw.clearBefore, scene.clearColor, scene.clearDepth,
-                           draw.state.colorMask);
+            renderer.clear(fb, draw.clearBefore, ClearValues{scene.clearColor, scene.clearDepth},
+                           draw.state);
         switch (draw.primitive) {
         case ReferencePrimitive::Triangles:
             renderer.drawTriangles(fb, draw.state, draw.vertices, draw.indices);

@@ -73,7 +73,8 @@ struct ReferenceDraw {
     std::span<const std::uint32_t> indices;
     ReferencePrimitive primitive = ReferencePrimitive::Triangles;
     // ClearBits cleared just before this draw (glClear, 4.2.3), with the scene's clear colour and
-    // depth, through this draw's state.colorMask: e.g. kClearDepth between an anaglyph's eyes.
+    // depth, through this draw's state.colorMask and inside its state.scissor when enabled: e.g.
+    // kClearDepth between an anaglyph's eyes.
     unsigned clearBefore = 0;
 };
 
