@@ -11,6 +11,12 @@ void Framebuffer::resize(int w, int h) {
     std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     color.resize(n);
     depth.resize(n);
+    if (!stencil.empty()) stencil.resize(n);
+}
+
+void Framebuffer::ensureStencil() {
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (stencil.size() != n) stencil.assign(n, 0);
 }
 
 glm::u8vec4 unpackRgba8(std::uint32_t p) {

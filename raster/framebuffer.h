@@ -2,6 +2,10 @@
 //
 // Contract
 // - Row 0 is the BOTTOM row (GL window coordinates, y up). Image writers flip once at output.
+// - The stencil plane (4.1.5, 8 bits) is allocated only when a frame first uses it:
+//   ensureStencil() (the Renderer calls it for a draw with the stencil test on or a stencil
+//   clear) zero-fills it once; frames that never use stencil never touch it. resize() keeps an
+//   allocated plane the size of the others (its contents are then undefined, as in GL).
 // - Colour is RGBA8, one std::uint32_t per pixel with R in the lowest byte (so the bytes in
 //   memory are R, G, B, A, as PNG writers want them). Depth is float window z in [0, 1].
 // - A Framebuffer is plain data: resize() allocates once, later frames reuse the memory.
@@ -37,19 +41,25 @@ struct CacheLineAllocator {
 
 using ColorBuffer = std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>>;
 using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
+using StencilBuffer = std::vector<std::uint8_t, CacheLineAllocator<std::uint8_t>>;
 
 struct Framebuffer {
     int width = 0;
     int height = 0;
-    ColorBuffer color; // width * height, row 0 at the bottom
-    DepthBuffer depth; // width * height
+    ColorBuffer color;     // width * height, row 0 at the bottom
+    DepthBuffer depth;     // width * height
+    StencilBuffer stencil; // width * height once ensureStencil() ran, else empty
 
     void resize(int w, int h);
+    void ensureStencil();
     std::uint32_t& colorAt(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }
     std::uint32_t colorAt(int x, int y) const {
         return color[static_cast<std::size_t>(y) * width + x];
     }
     float depthAt(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
+    std::uint8_t stencilAt(int x, int y) const {
+        return stencil[static_cast<std::size_t>(y) * width + x];
+    }
 };
 
 // GL's colour quantisation (2.14.9): round(c * 255) after clamping to [0, 1]; NaN gives 0.

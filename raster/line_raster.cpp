@@ -1,6 +1,7 @@
 #include "raster/line_raster.h"
 
 #include "raster/depth_test.h"
+#include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
 
 #include <algorithm>
@@ -123,9 +124,18 @@ struct LineShading {
     const VertexVaryings* varyingsB = nullptr;
     float inverseLengthPixels = 0; // 1 / |b - a| in window pixels, for the level of detail
 
+    // kOps: the stencil and blending path (raster/fragment_ops.h), chosen per draw.
+    template <bool kOps>
     void fragmentAt(int x, int y, std::uint32_t color, float z) const {
         if (x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1) return;
         const std::size_t offset = std::size_t(y) * std::size_t(target.stride) + std::size_t(x);
+        if constexpr (kOps) {
+            if (!fragmentTestPixel(fragment, z, target.depth[offset], target.stencil + offset))
+                return;
+            std::uint32_t& stored = target.color[offset];
+            stored = fragmentColorPixel(fragment, color, stored);
+            return;
+        }
         if (fragment.depthTest) {
             float& stored = target.depth[offset];
             if (!depthPasses(fragment.depthFunc, z, stored)) return;
@@ -168,7 +178,7 @@ struct LineShading {
     // The width-1 fragment at pixel (x, y) and its replicas in the minor direction (3.4.2).
     // kVaryings: texturing and fog (pipeline set); a template so that the plain path has no
     // per-fragment test of it (wireframe frames are line-bound).
-    template <bool kVaryings>
+    template <bool kVaryings, bool kOps>
     void emit(int x, int y) const {
         const float t = lineParameter(segment, inverseLength2, x, y);
         const float z = (1.0f - t) * a.z + t * b.z;
@@ -183,9 +193,9 @@ struct LineShading {
         }
         for (int k = 0; k < width; ++k) {
             if (segment.xMajor)
-                fragmentAt(x, y + k, color, z);
+                fragmentAt<kOps>(x, y + k, color, z);
             else
-                fragmentAt(x + k, y, color, z);
+                fragmentAt<kOps>(x + k, y, color, z);
         }
     }
 };
@@ -239,7 +249,7 @@ void lineMinorRange(glm::ivec2 a, glm::ivec2 b, int width, int majorLo, int majo
 
 namespace {
 
-template <bool kVaryings>
+template <bool kVaryings, bool kOps>
 void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
               const FragmentPipeline* pipeline, const ShadedVertex& a, const ShadedVertex& b,
               const glm::vec4& colorA, const glm::vec4& colorB, int width,
@@ -269,7 +279,7 @@ void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentSta
     };
     auto produce = [&](glm::ivec2 pixel) {
         if (!(inB && pixel == pixelB))
-            shade.template emit<kVaryings>(pixel.x, pixel.y); // b' must not be inside
+            shade.template emit<kVaryings, kOps>(pixel.x, pixel.y); // b' must not be inside
     };
 
     // Major pixels whose centre the perturbed segment spans: min <= centre < max.
@@ -322,7 +332,12 @@ void scanLine(const TileTarget& target, const PixelRect& clip, const FragmentSta
 void rasterizeLine(const TileTarget& target, const PixelRect& clip, const FragmentState& fragment,
                    const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
                    const glm::vec4& colorB, int width) {
-    scanLine<false>(target, clip, fragment, nullptr, a, b, colorA, colorB, width, nullptr, nullptr);
+    if (fragment.fragmentOps)
+        scanLine<false, true>(target, clip, fragment, nullptr, a, b, colorA, colorB, width, nullptr,
+                              nullptr);
+    else
+        scanLine<false, false>(target, clip, fragment, nullptr, a, b, colorA, colorB, width,
+                               nullptr, nullptr);
 }
 
 void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
@@ -330,8 +345,12 @@ void rasterizeLineVaryings(const TileTarget& target, const PixelRect& clip,
                            const ShadedVertex& a, const ShadedVertex& b, const glm::vec4& colorA,
                            const glm::vec4& colorB, int width, const VertexVaryings& varyingsA,
                            const VertexVaryings& varyingsB) {
-    scanLine<true>(target, clip, fragment, &pipeline, a, b, colorA, colorB, width, &varyingsA,
-                   &varyingsB);
+    if (fragment.fragmentOps)
+        scanLine<true, true>(target, clip, fragment, &pipeline, a, b, colorA, colorB, width,
+                             &varyingsA, &varyingsB);
+    else
+        scanLine<true, false>(target, clip, fragment, &pipeline, a, b, colorA, colorB, width,
+                              &varyingsA, &varyingsB);
 }
 
 } // namespace facet

@@ -1,6 +1,7 @@
 #include "raster/point_raster.h"
 
 #include "raster/depth_test.h"
+#include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
 
 #include <algorithm>
@@ -27,6 +28,18 @@ void fillPoint(const TileTarget& target, const PixelRect& clip, const FragmentSt
                const ShadedVertex& v, const PixelRect& square, std::uint32_t packed) {
     const int x0 = std::max(square.x0, clip.x0), x1 = std::min(square.x1, clip.x1);
     const int y0 = std::max(square.y0, clip.y0), y1 = std::min(square.y1, clip.y1);
+    if (fragment.fragmentOps) { // stencil and blending (raster/fragment_ops.h), per draw
+        for (int y = y0; y < y1; ++y) {
+            const std::size_t row = std::size_t(y) * std::size_t(target.stride);
+            for (int x = x0; x < x1; ++x) {
+                const std::size_t i = row + std::size_t(x);
+                if (!fragmentTestPixel(fragment, v.z, target.depth[i], target.stencil + i))
+                    continue;
+                target.color[i] = fragmentColorPixel(fragment, packed, target.color[i]);
+            }
+        }
+        return;
+    }
     for (int y = y0; y < y1; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(target.stride);
         for (int x = x0; x < x1; ++x) {

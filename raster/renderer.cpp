@@ -15,6 +15,7 @@
 #include "raster/line_raster.h"
 #include "raster/point_raster.h"
 #include "raster/shaded_vertex.h"
+#include "raster/stencil.h"
 #include "raster/textured_triangle.h"
 #include "raster/thread_pool.h"
 #include "raster/triangle_raster.h"
@@ -137,6 +138,8 @@ struct Renderer::Impl {
         std::uint32_t colorBits = kAllChannels; // colorWriteBits(mask): which bytes it writes
         float depth = 1;
         PixelRect rect{}; // the pixels it writes: the framebuffer, or its scissored part (4.1.2)
+        std::uint8_t stencil = 0;
+        std::uint8_t stencilWriteMask = 0xff; // glStencilMask
     } clear;
 
     int tileCount() const { return tilesX * tilesY; }
@@ -200,7 +203,11 @@ void Renderer::clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
     if (isEmpty(im.clear.rect)) return; // 4.1.2: nothing inside the box
     im.clear.colorBits = colorWriteBits(state.colorMask);
     if (im.clear.colorBits == 0) bits &= ~kClearColor; // 4.2.3: every channel masked
-    im.clear.bits = bits & (kClearColor | kClearDepth);
+    if ((bits & kClearStencil) && state.stencil.writeMask == 0) bits &= ~kClearStencil;
+    if (bits & kClearStencil) fb.ensureStencil();
+    im.clear.bits = bits & (kClearColor | kClearDepth | kClearStencil);
+    im.clear.stencil = static_cast<std::uint8_t>(values.stencil & 0xff);
+    im.clear.stencilWriteMask = state.stencil.writeMask;
     im.clear.color = packRgba8(values.color);
     im.clear.depth = std::clamp(values.depth, 0.0f, 1.0f);
 }
@@ -267,6 +274,7 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     }
 
     const VertexSetup vs = makeVertexSetup(state);
+    if (state.stencil.enabled) fb.ensureStencil(); // 4.1.5: the plane exists from its first use
 
     const std::uint32_t drawIndex = static_cast<std::uint32_t>(im.draws.size());
     if (im.vertexBuffers.size() <= drawIndex) im.vertexBuffers.resize(drawIndex + 1);
@@ -337,6 +345,8 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     rec.fragment.depthFunc = state.depthFunc;
     rec.fragment.depthMask = state.depthMask;
     rec.fragment.colorBits = colorWriteBits(state.colorMask);
+    rec.fragment.stencil = clampedStencil(state.stencil);
+    rec.fragment.fragmentOps = state.stencil.enabled;
     rec.flat = state.shadeModel == ShadeModel::Flat;
     rec.twoSide = vs.twoSide;
     rec.scissor = scissor;
@@ -396,7 +406,8 @@ void Renderer::Impl::rasterizeTile(int tile) {
     const PixelRect tileRect{tx * kTileSize, ty * kTileSize,
                              std::min(target->width, (tx + 1) * kTileSize),
                              std::min(target->height, (ty + 1) * kTileSize)};
-    const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height};
+    const TileTarget tt{target->color.data(), target->depth.data(), target->width, target->height,
+                        target->stencil.empty() ? nullptr : target->stencil.data()};
     // The scissored part of a clear (4.1.2): the whole tile unless the box cuts it.
     const PixelRect clearRect = intersect(tileRect, clear.rect);
     if (clear.bits && !isEmpty(clearRect)) {
@@ -427,6 +438,18 @@ void Renderer::Impl::rasterizeTile(int tile) {
                     tt.color + static_cast<std::size_t>(y) * target->width + clearRect.x0;
                 for (int x = 0; x < clearRect.x1 - clearRect.x0; ++x)
                     colorRow[x] = maskedColor(clear.color, colorRow[x], clear.colorBits);
+            }
+        if (clear.bits & kClearStencil)
+            for (int y = clearRect.y0; y < clearRect.y1; ++y) {
+                std::uint8_t* stencilRow =
+                    tt.stencil + static_cast<std::size_t>(y) * target->width + clearRect.x0;
+                const int n = clearRect.x1 - clearRect.x0;
+                if (clear.stencilWriteMask == 0xff)
+                    std::memset(stencilRow, clear.stencil, static_cast<std::size_t>(n));
+                else
+                    for (int x = 0; x < n; ++x)
+                        stencilRow[x] =
+                            stencilWrite(clear.stencil, stencilRow[x], clear.stencilWriteMask);
             }
 #if defined(__SSE2__)
         if (empty)

@@ -62,13 +62,15 @@ struct VertexArrays {
     std::span<const std::uint8_t> edgeFlags = {};
 };
 
-enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u };
+enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u, kClearStencil = 4u };
 
-// glClearColor and glClearDepth (4.2.3): what Renderer::clear writes. The colour is quantised
-// like a fragment's (packRgba8), the depth clamped to [0, 1].
+// glClearColor, glClearDepth and glClearStencil (4.2.3): what Renderer::clear writes. The colour
+// is quantised like a fragment's (packRgba8), the depth clamped to [0, 1], the stencil value
+// masked to its 8 bits.
 struct ClearValues {
     glm::vec4 color{0, 0, 0, 0};
     float depth = 1.0f;
+    int stencil = 0;
 };
 
 // Counters of the last frame (since the last finish()), for benchmarks and tests.
@@ -106,9 +108,11 @@ public:
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
                ColorMask colorMask = {});
     // glClear (4.2.3) as GL does it under the current state: the colour through
-    // state.colorMask, and every buffer only inside state.scissor when it is enabled (4.1.2; an
-    // empty box clears nothing). No other member of `state` is read. A scissored or masked
-    // clear costs its own pass over the tiles it touches; the full clear stays the streaming fill.
+    // state.colorMask, the stencil plane (kClearStencil; allocated by the first such clear)
+    // through state.stencil.writeMask, and every buffer only inside state.scissor when it is
+    // enabled (4.1.2; an empty box clears nothing). No other member of `state` is read. A scissored
+    // or masked clear costs its own pass over the tiles it touches; the full clear stays the
+    // streaming fill.
     void clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
                const PipelineState& state);
 

@@ -91,6 +91,27 @@ struct Scissor {
     int x = 0, y = 0, width = 0, height = 0;
 };
 
+// glStencilOp's actions (4.1.5, with GL 1.4's INCR_WRAP / DECR_WRAP) on the 8-bit stored value s:
+// KEEP s, ZERO 0, REPLACE the reference, INCR min(s + 1, 255), DECR max(s - 1, 0), INVERT ~s,
+// INCR_WRAP (s + 1) mod 256, DECR_WRAP (s - 1) mod 256.
+enum class StencilOp : std::uint8_t { Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap };
+
+// The stencil test (4.1.5; tables 6.21-6.22 defaults) on the framebuffer's 8-bit stencil plane.
+// A fragment passes when (ref & valueMask) func (stored & valueMask), e.g. Less: ref < stored; ref
+// is clamped to [0, 255]. Its stored value then changes by `fail` (stencil test failed),
+// `depthFail` (passed, depth test failed) or `depthPass` (both passed, or the depth test is
+// disabled), written through writeMask (glStencilMask, which glClear honours too, 4.2.3).
+struct StencilState {
+    bool enabled = false;                   // glEnable(GL_STENCIL_TEST)
+    CompareFunc func = CompareFunc::Always; // glStencilFunc(func, ref, valueMask)
+    int ref = 0;
+    std::uint8_t valueMask = 0xff;
+    StencilOp fail = StencilOp::Keep; // glStencilOp(sfail, dpfail, dppass)
+    StencilOp depthFail = StencilOp::Keep;
+    StencilOp depthPass = StencilOp::Keep;
+    std::uint8_t writeMask = 0xff; // glStencilMask
+};
+
 // glClipPlane (2.12): a point is kept where dot(eyePlane, eyePosition) >= 0.
 struct ClipPlane {
     bool enabled = false;
@@ -112,8 +133,9 @@ struct PipelineState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
-    ColorMask colorMask; // glColorMask (4.2.2): channels a fragment or a clear may write
-    Scissor scissor;     // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
+    ColorMask colorMask;  // glColorMask (4.2.2): channels a fragment or a clear may write
+    Scissor scissor;      // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
+    StencilState stencil; // 4.1.5; its writeMask is read by clears too
 
     // Primitive assembly (3.5.1).
     CullMode cull = CullMode::None;

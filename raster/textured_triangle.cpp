@@ -2,6 +2,7 @@
 
 #include "raster/depth_test.h"
 #include "raster/edge_function.h"
+#include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
 #include "raster/plane_equation.h"
 #include "raster/simd.h"
@@ -46,14 +47,13 @@ inline void storeStamp(V v, T* row, int stride) {
     std::memcpy(row + stride, &hi, 16);
 }
 
-} // namespace
-
-void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
-                               const FragmentState& fragment, const FragmentPipeline& pipeline,
-                               const ShadedVertex& v0, const ShadedVertex& v1,
-                               const ShadedVertex& v2, const TriangleColors& colors,
-                               const VertexVaryings& a0, const VertexVaryings& a1,
-                               const VertexVaryings& a2) {
+// Ops: the stencil and blending path (raster/fragment_ops.h), chosen per draw.
+template <bool Ops>
+void rasterizeVaryings(const TileTarget& target, const PixelRect& clip,
+                       const FragmentState& fragment, const FragmentPipeline& pipeline,
+                       const ShadedVertex& v0, const ShadedVertex& v1, const ShadedVertex& v2,
+                       const TriangleColors& colors, const VertexVaryings& a0,
+                       const VertexVaryings& a1, const VertexVaryings& a2) {
     // The candidate pixels and the micro-triangle rule of rasterizeTriangle().
     const TriangleCandidates box =
         triangleCandidates({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, clip);
@@ -175,7 +175,10 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const IntLanes out = finishLanes(
             {lanesOf(queue.r), lanesOf(queue.g), lanesOf(queue.b), lanesOf(queue.a)},
             lanesOf(queue.s), lanesOf(queue.t), lanesOf(queue.lambda), lanesOf(queue.fog), mask);
-        if (colorBits == kAllChannels)
+        if (Ops)
+            for (int k = 0; k < n; ++k)
+                *queue.out[k] = fragmentColorPixel(fragment, std::uint32_t(out[k]), *queue.out[k]);
+        else if (colorBits == kAllChannels)
             for (int k = 0; k < n; ++k) *queue.out[k] = std::uint32_t(out[k]);
         else // the colour mask (4.2.2), read at the write: the queue holds fragments only
             for (int k = 0; k < n; ++k)
@@ -207,8 +210,51 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         const float fxA = float(cx - v0.x), fxB = float(cx + 2 * kSubpixelOne - v0.x);
         const FloatLanes fx =
             (laneFx + FloatLanes{fxA, fxA, fxB, fxB, fxA, fxA, fxB, fxB}) * (1.0f / kSubpixelOne);
-        // Depth first (no alpha test: GL's result, and hidden stamps skip texturing).
-        if (fragment.depthTest) {
+        // Depth first (no alpha test: GL's result, and hidden stamps skip texturing); with Ops the
+        // stencil test before it (4.1.5).
+        if constexpr (Ops) {
+            FloatLanes z = {}, stored = {};
+            IntLanes stencil = {};
+            float* depthRow = target.depth + offset;
+            std::uint8_t* stencilRow = target.stencil + offset;
+            const bool depthTest = fragment.depthTest, stencilTest = fragment.stencil.enabled;
+            if (depthTest)
+                z = micro ? v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z) : at(pz, fx, fy);
+            if (inClip) {
+                if (depthTest) stored = loadStamp<FloatLanes>(depthRow, stride);
+                if (stencilTest)
+                    stencil = __builtin_shufflevector(loadStencilBytes4(stencilRow),
+                                                      loadStencilBytes4(stencilRow + stride), 0, 1,
+                                                      2, 3, 4, 5, 6, 7);
+            } else {
+                for (int k = 0; k < kLanes; ++k)
+                    if (mask[k]) {
+                        const int i = (k >> 2) * stride + (k & 3);
+                        if (depthTest) stored[k] = depthRow[i];
+                        if (stencilTest) stencil[k] = stencilRow[i];
+                    }
+            }
+            const IntLanes covered = mask;
+            mask = fragmentTestLanes(fragment, mask, z, stored, stencil);
+            const bool depthWrite = depthTest && fragment.depthMask;
+            if (inClip) {
+                if (depthWrite) storeStamp(stored, depthRow, stride);
+                if (stencilTest) {
+                    storeStencilBytes4(__builtin_shufflevector(stencil, stencil, 0, 1, 2, 3),
+                                       stencilRow);
+                    storeStencilBytes4(__builtin_shufflevector(stencil, stencil, 4, 5, 6, 7),
+                                       stencilRow + stride);
+                }
+            } else {
+                for (int k = 0; k < kLanes; ++k)
+                    if (covered[k]) {
+                        const int i = (k >> 2) * stride + (k & 3);
+                        if (depthWrite) depthRow[i] = stored[k];
+                        if (stencilTest) stencilRow[i] = std::uint8_t(stencil[k]);
+                    }
+            }
+            if (!anyLane(mask) || colorBits == 0) return;
+        } else if (fragment.depthTest) {
             const FloatLanes z =
                 micro ? v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z) : at(pz, fx, fy);
             float* depthRow = target.depth + offset;
@@ -253,13 +299,17 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
                 finishLanes(color, FloatLanes{}, FloatLanes{}, FloatLanes{}, fogCoordinate, mask);
             if (inClip) {
                 const IntLanes old = loadStamp<IntLanes>(colorRow, stride);
-                if (colorBits != kAllChannels) out = maskedColorLanes(out, old, colorBits);
+                if (Ops)
+                    out = fragmentColorLanes(fragment, out, old);
+                else if (colorBits != kAllChannels)
+                    out = maskedColorLanes(out, old, colorBits);
                 storeStamp(mask ? out : old, colorRow, stride);
             } else {
                 for (int k = 0; k < kLanes; ++k)
                     if (mask[k]) {
                         std::uint32_t& c = colorRow[(k >> 2) * stride + (k & 3)];
-                        c = maskedColor(std::uint32_t(out[k]), c, colorBits);
+                        c = Ops ? fragmentColorPixel(fragment, std::uint32_t(out[k]), c)
+                                : maskedColor(std::uint32_t(out[k]), c, colorBits);
                     }
             }
             return;
@@ -374,6 +424,20 @@ void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
         }
     }
     if (queue.count > 0) flushQueue();
+}
+
+} // namespace
+
+void rasterizeTriangleVaryings(const TileTarget& target, const PixelRect& clip,
+                               const FragmentState& fragment, const FragmentPipeline& pipeline,
+                               const ShadedVertex& v0, const ShadedVertex& v1,
+                               const ShadedVertex& v2, const TriangleColors& colors,
+                               const VertexVaryings& a0, const VertexVaryings& a1,
+                               const VertexVaryings& a2) {
+    if (fragment.fragmentOps)
+        rasterizeVaryings<true>(target, clip, fragment, pipeline, v0, v1, v2, colors, a0, a1, a2);
+    else
+        rasterizeVaryings<false>(target, clip, fragment, pipeline, v0, v1, v2, colors, a0, a1, a2);
 }
 
 } // namespace facet

@@ -9,8 +9,12 @@
 //   tile's rectangle intersected with the scissor as a rasteriser's `clip`, and a rasteriser
 //   writes only pixels inside it.
 // - FragmentState is the per-fragment state of one draw that the rasterisers apply themselves
-//   (the depth test of 4.1.5, the colour mask of 4.2.2 as colorWriteBits(), raster/color_mask.h);
-//   texturing and fog are raster/fragment_texture.h.
+//   (the depth test of 4.1.5, the colour mask of 4.2.2 as colorWriteBits(), raster/color_mask.h;
+//   the stencil test of 4.1.5 and blending of 4.1.8 through raster/fragment_ops.h); texturing
+//   and fog are raster/fragment_texture.h.
+// - fragmentOps is chosen once per draw: false (no stencil test, no blending) keeps every
+//   rasteriser on its plain depth-and-colour code; true takes their fragment_ops instances.
+//   `stencil` is the stencil plane (null until a frame uses one: Framebuffer::stencil).
 // - Plain data: a TileTarget may be shared by threads as long as no two write the same tile.
 #pragma once
 
@@ -30,13 +34,16 @@ struct FragmentState {
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
     std::uint32_t colorBits = kAllChannels; // colorWriteBits(PipelineState::colorMask)
+    StencilState stencil;                   // clampedStencil(PipelineState::stencil)
+    bool fragmentOps = false;               // stencil.enabled (or blending): fragment_ops.h
 };
 
 struct TileTarget {
     std::uint32_t* color; // framebuffer base (row 0 at the bottom)
     float* depth;
-    int stride; // pixels per row (= framebuffer width)
-    int height; // rows
+    int stride;                      // pixels per row (= framebuffer width)
+    int height;                      // rows
+    std::uint8_t* stencil = nullptr; // the stencil plane, same layout; null when not allocated
 };
 
 } // namespace facet

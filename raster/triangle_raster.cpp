@@ -2,6 +2,7 @@
 
 #include "raster/depth_test.h"
 #include "raster/edge_function.h"
+#include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
 #include "raster/plane_equation.h"
 #include "raster/simd.h"
@@ -105,6 +106,14 @@ struct Stamp4x2 {
     static void store(F v, float* row, int stride) {
         storeRows2<FloatLanes, Float4>(v, row, stride);
     }
+    static I loadStencil(const std::uint8_t* row, int stride) {
+        return __builtin_shufflevector(loadStencilBytes4(row), loadStencilBytes4(row + stride), 0,
+                                       1, 2, 3, 4, 5, 6, 7);
+    }
+    static void storeStencil(I v, std::uint8_t* row, int stride) {
+        storeStencilBytes4(__builtin_shufflevector(v, v, 0, 1, 2, 3), row);
+        storeStencilBytes4(__builtin_shufflevector(v, v, 4, 5, 6, 7), row + stride);
+    }
 };
 struct Stamp4x4 {
     using F = WideFloatLanes;
@@ -125,6 +134,17 @@ struct Stamp4x4 {
     }
     static void store(F v, float* row, int stride) {
         storeRows4<WideFloatLanes, FloatLanes, Float4>(v, row, stride);
+    }
+    static I loadStencil(const std::uint8_t* row, int stride) {
+        const IntLanes lo = Stamp4x2::loadStencil(row, stride);
+        const IntLanes hi = Stamp4x2::loadStencil(row + 2 * stride, stride);
+        return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                       15);
+    }
+    static void storeStencil(I v, std::uint8_t* row, int stride) {
+        Stamp4x2::storeStencil(__builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7), row, stride);
+        Stamp4x2::storeStencil(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15),
+                               row + 2 * stride, stride);
     }
 };
 
@@ -226,11 +246,22 @@ struct StampWalk {
 };
 
 // One pixel, for stamps hanging over the framebuffer's edge: the same arithmetic as a lane.
-void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* depthRow, float fy) {
+// Ops: the stencil and blending path (raster/fragment_ops.h).
+template <bool Ops>
+void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* depthRow,
+                std::uint8_t* stencilRow, float fy) {
     TriangleShading& sh = t.shading;
     const float fx =
         float(std::int64_t(px) * kSubpixelOne + kPixelCentre - sh.v0.x) * (1.0f / kSubpixelOne);
-    if (t.fragment.depthTest) {
+    if constexpr (Ops) {
+        float z = 0.0f;
+        if (t.fragment.depthTest) {
+            sh.needDepth();
+            z = sh.pz.at(fx, fy);
+        }
+        if (!fragmentTestPixel(t.fragment, z, depthRow[px], stencilRow + px)) return;
+        if (t.fragment.colorBits == 0) return;
+    } else if (t.fragment.depthTest) {
         sh.needDepth();
         const float z = sh.pz.at(fx, fy);
         float& stored = depthRow[px];
@@ -247,9 +278,12 @@ void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* dept
             quantize255(sh.colorPlanes[3].at(fx, fy) * w) << 16 |
             (sh.uniformAlpha ? sh.alphaBits : quantize255(sh.colorPlanes[4].at(fx, fy) * w) << 24);
     }
-    colorRow[px] = t.fragment.colorBits == kAllChannels
-                       ? out
-                       : maskedColor(out, colorRow[px], t.fragment.colorBits);
+    if constexpr (Ops)
+        colorRow[px] = fragmentColorPixel(t.fragment, out, colorRow[px]);
+    else
+        colorRow[px] = t.fragment.colorBits == kAllChannels
+                           ? out
+                           : maskedColor(out, colorRow[px], t.fragment.colorBits);
 }
 
 // Pixels are shaded in 4x2 stamps (8 lanes: lane k is pixel (k % 4, k / 4) of the stamp) aligned
@@ -259,7 +293,7 @@ void shadePixel(const StampWalk& t, int px, std::uint32_t* colorRow, float* dept
 static_assert(kSubpixelOne == 256);
 
 // A stamp hanging over the framebuffer's edge: lane by lane, touching nothing outside.
-template <typename S>
+template <typename S, bool Ops>
 __attribute__((noinline)) void shadeStampByPixel(const StampWalk& t, int sx, int sy,
                                                  typename S::I mask) {
     const int stride = t.target.stride;
@@ -269,8 +303,9 @@ __attribute__((noinline)) void shadeStampByPixel(const StampWalk& t, int sx, int
             const float fy =
                 float(std::int64_t(py) * kSubpixelOne + kPixelCentre - t.shading.v0.y) *
                 (1.0f / kSubpixelOne);
-            shadePixel(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
-                       t.target.depth + std::size_t(py) * stride, fy);
+            shadePixel<Ops>(t, sx + k % S::W, t.target.color + std::size_t(py) * stride,
+                            t.target.depth + std::size_t(py) * stride,
+                            t.target.stencil + std::size_t(py) * stride, fy);
         }
 }
 
@@ -305,8 +340,9 @@ inline void fillStampRow(const TriangleShading& sh, int sy, StampRow<S>& row) {
 // Eager: the caller built every plane and `row` already. Otherwise planes are built on first need
 // and the row part is computed here.
 // Masked: the draw's colour mask has a channel off (4.2.2); decided once per draw, so the all-on
-// mask costs nothing here.
-template <typename S, bool Eager, bool Masked>
+// mask costs nothing here. Ops: the stencil and blending path (raster/fragment_ops.h; Masked is
+// then unused).
+template <typename S, bool Eager, bool Masked, bool Ops>
 __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx, int sy,
                                                       typename S::I mask, const StampRow<S>* row) {
     using F = typename S::F;
@@ -315,7 +351,7 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     const float inv256 = 1.0f / kSubpixelOne;
     const int stride = t.target.stride;
     if (sy + S::H > t.target.height || sx + S::W > stride) {
-        shadeStampByPixel<S>(t, sx, sy, mask);
+        shadeStampByPixel<S, Ops>(t, sx, sy, mask);
         return;
     }
     if (!Eager) sh.needGeometry();
@@ -327,7 +363,22 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     if (!Eager) fy = stampRowFy<S>(sh, sy);
     const std::size_t offset = std::size_t(sy) * stride + sx;
     float* depthRow = t.target.depth + offset;
-    if (t.fragment.depthTest) {
+    if constexpr (Ops) {
+        const FragmentState& f = t.fragment;
+        F z{}, stored{};
+        I stencil{};
+        if (f.depthTest) {
+            if (!Eager) sh.needDepth();
+            z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
+            stored = S::loadF(depthRow, stride);
+        }
+        std::uint8_t* stencilRow = t.target.stencil + offset;
+        if (f.stencil.enabled) stencil = S::loadStencil(stencilRow, stride);
+        mask = fragmentTestLanes(f, mask, z, stored, stencil);
+        if (f.stencil.enabled) S::storeStencil(stencil, stencilRow, stride);
+        if (f.depthTest && f.depthMask) S::store(stored, depthRow, stride);
+        if (!anyLane(mask) || f.colorBits == 0) return;
+    } else if (t.fragment.depthTest) {
         if (!Eager) sh.needDepth();
         const F z = (Eager ? row->base[0] : rowBase(sh.pz, fy)) + sh.pz.ax * fx;
         const F stored = S::loadF(depthRow, stride);
@@ -354,7 +405,10 @@ __attribute__((always_inline)) inline void shadeStamp(const StampWalk& t, int sx
     }
     std::uint32_t* colorRow = t.target.color + offset;
     const I old = S::loadI(colorRow, stride);
-    if (Masked) out = maskedColorLanes(out, old, t.fragment.colorBits);
+    if (Ops)
+        out = fragmentColorLanes(t.fragment, out, old);
+    else if (Masked)
+        out = maskedColorLanes(out, old, t.fragment.colorBits);
     S::store(I(mask ? out : old), colorRow, stride);
 }
 
@@ -369,7 +423,7 @@ inline void stampEdges(const Edge& e, std::int64_t cx, std::int64_t cy, VE& out)
 
 // Small triangles (vertex box <= 64 pixels each way): exact 32-bit edge values, since every value
 // the stamps can meet fits: |E| < 2 * 2^14 * (2^14 + 2^11) < 2^31. Stamps are walked row by row.
-template <bool Masked>
+template <bool Masked, bool Ops>
 void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x2;
     TriangleShading& sh = t.shading;
@@ -419,7 +473,7 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                 haveRow = true;
                 fillStampRow(sh, sy, row);
             }
-            shadeStamp<S, true, Masked>(t, sx, sy, mask, &row);
+            shadeStamp<S, true, Masked, Ops>(t, sx, sy, mask, &row);
         }
     }
 }
@@ -432,7 +486,7 @@ void walkSmall(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // outside the box are outside the triangle, and the exact edge test drops them. Bit-identical to
 // the stamp walkers: same coverage test, same (a0 + ay*fy) + ax*fx per pixel.
 // LessWrite: the common depth state (test on, GL_LESS, mask on) compiled without its branches.
-template <bool LessWrite, bool Masked>
+template <bool LessWrite, bool Masked, bool Ops>
 void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
     constexpr int kSpan = 8;
     const float inv256 = 1.0f / kSubpixelOne;
@@ -478,7 +532,21 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
             if (!anyLane(mask)) continue;
             const float fy = float(py * kSubpixelOne + kPixelCentre - sh.v0.y) * inv256;
             float* depthRow = t.target.depth + offset;
-            if (depthTest) {
+            if constexpr (Ops) {
+                const FragmentState& f = t.fragment;
+                FloatLanes z{}, stored{};
+                IntLanes stencil{};
+                if (f.depthTest) {
+                    z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
+                    std::memcpy(&stored, depthRow, sizeof stored);
+                }
+                std::uint8_t* stencilRow = t.target.stencil + offset;
+                if (f.stencil.enabled) stencil = loadStencilBytes8(stencilRow);
+                mask = fragmentTestLanes(f, mask, z, stored, stencil);
+                if (f.stencil.enabled) storeStencilBytes8(stencil, stencilRow);
+                if (f.depthTest && f.depthMask) std::memcpy(depthRow, &stored, sizeof stored);
+                if (!anyLane(mask) || f.colorBits == 0) continue;
+            } else if (depthTest) {
                 const FloatLanes z = (sh.pz.a0 + sh.pz.ay * fy) + zx;
                 FloatLanes stored;
                 std::memcpy(&stored, depthRow, sizeof stored);
@@ -510,7 +578,10 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
             std::uint32_t* colorRow = t.target.color + offset;
             IntLanes old;
             std::memcpy(&old, colorRow, sizeof old);
-            if (Masked) out = maskedColorLanes(out, old, t.fragment.colorBits);
+            if (Ops)
+                out = fragmentColorLanes(t.fragment, out, old);
+            else if (Masked)
+                out = maskedColorLanes(out, old, t.fragment.colorBits);
             const IntLanes merged = mask ? out : old;
             std::memcpy(colorRow, &merged, sizeof merged);
         }
@@ -521,7 +592,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
 // centres (an edge function is linear, so its extremes over a block are at corners). Blocks
 // outside an edge are skipped; blocks inside all three edges are shaded with no edge test; the
 // rest are tested stamp by stamp with 64-bit lanes.
-template <bool Masked>
+template <bool Masked, bool Ops>
 void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
     using S = Stamp4x4;
     using I = S::I;
@@ -585,7 +656,7 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
                         stampEdges<S>(e2, scx, scy, w2);
                         mask &= __builtin_convertvector((w0 | w1 | w2) >= 0, I);
                     }
-                    if (anyLane(mask)) shadeStamp<S, true, Masked>(t, sx, sy, mask, &row);
+                    if (anyLane(mask)) shadeStamp<S, true, Masked, Ops>(t, sx, sy, mask, &row);
                 }
             }
         }
@@ -596,7 +667,7 @@ void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e
 // "Fixed point and the fill rule"): barycentrics b_i = E_i / (2 * area), perspective-corrected with
 // 1/w (3.5.1, eq. 3.9), so no plane equations are set up for a triangle that writes one or two
 // pixels.
-template <bool Masked>
+template <bool Masked, bool Ops>
 void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, const ShadedVertex& v0,
                     const ShadedVertex& v1, const ShadedVertex& v2, const TriangleColors& colors,
                     const SmallEdges& e, std::int32_t area2, int px0, int px1, int py0, int py1) {
@@ -614,7 +685,14 @@ void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, con
             const std::int32_t w2 = e.a[2] * ox + e.b[2] * oy + e.c[2];
             if ((w0 | w1 | w2) < 0) continue;
             const float b1 = float(w1 + e.bias[1]) * invArea, b2 = float(w2 + e.bias[2]) * invArea;
-            if (fragment.depthTest) {
+            if constexpr (Ops) {
+                const float z =
+                    fragment.depthTest ? v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z) : 0.0f;
+                if (!fragmentTestPixel(fragment, z, target.depth[row + px],
+                                       target.stencil + row + px))
+                    continue;
+                if (fragment.colorBits == 0) continue;
+            } else if (fragment.depthTest) {
                 const float z = v0.z + b1 * (v1.z - v0.z) + b2 * (v2.z - v0.z);
                 float& stored = target.depth[row + px];
                 if (!depthPasses(fragment.depthFunc, z, stored)) continue;
@@ -634,12 +712,15 @@ void rasterizeMicro(const TileTarget& target, const FragmentState& fragment, con
                 out = packRgba8(c0 + p1 * (c1 - c0) + p2 * (c2 - c0));
             }
             std::uint32_t& color = target.color[row + px];
-            color = Masked ? maskedColor(out, color, fragment.colorBits) : out;
+            if constexpr (Ops)
+                color = fragmentColorPixel(fragment, out, color);
+            else
+                color = Masked ? maskedColor(out, color, fragment.colorBits) : out;
         }
     }
 }
 
-template <bool Masked>
+template <bool Masked, bool Ops>
 void rasterizeTriangleMasked(const TileTarget& target, const PixelRect& clip,
                              const FragmentState& fragment, const ShadedVertex& v0,
                              const ShadedVertex& v1, const ShadedVertex& v2,
@@ -660,16 +741,16 @@ void rasterizeTriangleMasked(const TileTarget& target, const PixelRect& clip,
         // Micro triangles (CAD meshes at screen size): at most 4 candidate pixels in the whole
         // triangle's box (so the choice does not depend on the tile), tested one by one.
         if (box.micro()) {
-            rasterizeMicro<Masked>(target, fragment, v0, v1, v2, colors, edges, area2, px0, px1,
-                                   py0, py1);
+            rasterizeMicro<Masked, Ops>(target, fragment, v0, v1, v2, colors, edges, area2, px0,
+                                        px1, py0, py1);
             return;
         }
         shading.setGeometry(rx1, ry1, rx2, ry2, area2);
         if (clip.x1 - clip.x0 >= 8) {
             if (fragment.depthTest && fragment.depthMask && fragment.depthFunc == CompareFunc::Less)
-                walkRows<true, Masked>(walk, clip, edges);
+                walkRows<!Ops, Masked, Ops>(walk, clip, edges);
             else
-                walkRows<false, Masked>(walk, clip, edges);
+                walkRows<false, Masked, Ops>(walk, clip, edges);
             return;
         }
     }
@@ -678,9 +759,9 @@ void rasterizeTriangleMasked(const TileTarget& target, const PixelRect& clip,
     const Edge e1 = makeEdge(p2, p0); // weight of v1
     const Edge e2 = makeEdge(p0, p1); // weight of v2
     if (small)
-        walkSmall<Masked>(walk, e0, e1, e2);
+        walkSmall<Masked, Ops>(walk, e0, e1, e2);
     else
-        walkLarge<Masked>(walk, e0, e1, e2);
+        walkLarge<Masked, Ops>(walk, e0, e1, e2);
 }
 
 } // namespace
@@ -690,11 +771,13 @@ void rasterizeTriangle(const TileTarget& target, const PixelRect& clip,
                        const ShadedVertex& v1, const ShadedVertex& v2,
                        const TriangleColors& colors) {
     // The colour mask (4.2.2) picks the code once per triangle: all channels on reads no old
-    // colour.
-    if (fragment.colorBits == kAllChannels)
-        rasterizeTriangleMasked<false>(target, clip, fragment, v0, v1, v2, colors);
+    // colour. Stencil and blending (raster/fragment_ops.h) have their own instance.
+    if (fragment.fragmentOps)
+        rasterizeTriangleMasked<false, true>(target, clip, fragment, v0, v1, v2, colors);
+    else if (fragment.colorBits == kAllChannels)
+        rasterizeTriangleMasked<false, false>(target, clip, fragment, v0, v1, v2, colors);
     else
-        rasterizeTriangleMasked<true>(target, clip, fragment, v0, v1, v2, colors);
+        rasterizeTriangleMasked<true, false>(target, clip, fragment, v0, v1, v2, colors);
 }
 
 } // namespace facet

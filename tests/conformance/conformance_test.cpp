@@ -1254,5 +1254,109 @@ TEST(Conformance, ScissoredDrawsAndClears) {
     expectMatchesMesa(b);
 }
 
+// Unlit window-filling quads (identity matrices), for stencil-masked fills.
+Mesh screenQuad(float z = 0.0f) {
+    Mesh m;
+    m.positions = {{-1.02f, -1.02f, z}, {1.02f, -1.02f, z}, {1.02f, 1.02f, z}, {-1.02f, 1.02f, z}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    return m;
+}
+
+PipelineState screenQuadState(glm::vec4 color, CompareFunc func, int ref) {
+    PipelineState s;
+    s.viewport = {0, 0, kWidth, kHeight, 0.0f, 1.0f};
+    s.currentColor = color;
+    s.stencil.enabled = true;
+    s.stencil.func = func;
+    s.stencil.ref = ref;
+    return s;
+}
+
+// The cut-section cap by stencil parity: a lit sphere cut open by a user clip plane; the stencil
+// cleared, the cut sphere drawn again with colour and depth writes off, depth test and culling
+// off, stencil INVERT (odd counts mark where the plane passes inside the solid); then a quad in
+// the plane, clip plane off, unlit, depth test LESS, stencil NOTEQUAL 0: the cap.
+TEST(Conformance, StencilParityCap) {
+    Bundle b = newBundle("stencil_cap");
+    const Mesh& sphere = b.keep(makeSphere(6000));
+    Mesh cap;
+    cap.positions = {
+        {-1.5f, -1.5f, 0.3f}, {1.5f, -1.5f, 0.3f}, {1.5f, 1.5f, 0.3f}, {-1.5f, 1.5f, 0.3f}};
+    cap.indices = {0, 1, 2, 0, 2, 3};
+    const Mesh& quad = b.keep(std::move(cap));
+    PipelineState state = cameraState({2.5f, 2.0f, 4.5f}, {0, 0, 0}, 2.0f, 9.0f);
+    state.lightModel.twoSide = true;
+    state.frontMaterial = materialPreset("gold");
+    state.backMaterial = materialPreset("emerald");
+    const glm::vec4 plane{0.0f, 0.0f, -1.0f, 0.3f}; // keeps z <= 0.3
+    state.clipPlanes[0] = {true, eyeClipPlane(state.modelview, plane)};
+    b.draw(sphere, state);
+    PipelineState parity = state;
+    parity.colorMask = {false, false, false, false};
+    parity.depthMask = false;
+    parity.depthTest = false;
+    parity.stencil = {
+        true, CompareFunc::Always, 0, 0xff, StencilOp::Keep, StencilOp::Keep, StencilOp::Invert};
+    b.draw(sphere, parity);
+    b.scene.draws.back().clearBefore = kClearStencil;
+    PipelineState capState = state;
+    capState.clipPlanes[0].enabled = false;
+    capState.lighting = false;
+    capState.currentColor = {0.55f, 0.45f, 0.2f, 1.0f};
+    capState.stencil = {
+        true, CompareFunc::NotEqual, 0, 0xff, StencilOp::Keep, StencilOp::Keep, StencilOp::Keep};
+    b.draw(quad, capState);
+    expectMatchesMesa(b);
+}
+
+// Stencil actions: spheres (back faces culled) counted with INCR, one painted with REPLACE 7,
+// one with the depth test on against the lit picture: DECR where it is in front, INCR_WRAP
+// where it is hidden (dpfail), KEEP where the count test fails; then window-filling quads
+// coloured by the stencil value (EQUAL 1, 2, 7, 6 and 8; GREATER 3 with a value mask).
+TEST(Conformance, StencilActions) {
+    Bundle b = newBundle("stencil_ops");
+    const Mesh& left = b.keep(makeSphere(4000, 0.9f, {-0.6f, 0.3f, 0}));
+    const Mesh& right = b.keep(makeSphere(4000, 0.9f, {0.5f, 0.2f, -0.3f}));
+    const Mesh& low = b.keep(makeSphere(3000, 0.6f, {0.0f, -0.7f, 0.4f}));
+    const Mesh& probe = b.keep(makeSphere(3000, 0.7f, {-0.2f, 0.6f, -0.9f}));
+    const Mesh& quad = b.keep(screenQuad());
+    b.scene.clearStencil = 0;
+    PipelineState lit = cameraState({0.3f, 0.4f, 6.0f}, {0, 0, 0}, 3.0f, 10.0f);
+    lit.frontMaterial = materialPreset("silver");
+    lit.cull = CullMode::Back;
+    b.draw(left, lit);
+    b.draw(right, lit);
+    b.draw(low, lit);
+    PipelineState count = lit;
+    count.colorMask = {false, false, false, false};
+    count.depthTest = false;
+    count.stencil = {true,           CompareFunc::Always, 0, 0xff, StencilOp::Keep, StencilOp::Keep,
+                     StencilOp::Incr};
+    b.draw(left, count);
+    b.draw(right, count);
+    PipelineState replace = count;
+    replace.stencil.depthPass = StencilOp::Replace;
+    replace.stencil.ref = 7;
+    b.draw(low, replace);
+    PipelineState depthOps = count;
+    depthOps.depthTest = true;
+    depthOps.depthMask = false;
+    depthOps.stencil = {true,           CompareFunc::Greater, 5,
+                        0xff,           StencilOp::Keep,      StencilOp::IncrWrap,
+                        StencilOp::Decr}; // 5 > stored: the counted spheres, not the REPLACE one
+    b.draw(probe, depthOps);
+    const std::pair<glm::vec4, int> fills[] = {{{0.9f, 0.2f, 0.1f, 1}, 1},
+                                               {{0.1f, 0.8f, 0.2f, 1}, 2},
+                                               {{0.2f, 0.3f, 0.9f, 1}, 7},
+                                               {{0.9f, 0.9f, 0.1f, 1}, 3}};
+    for (const auto& [color, value] : fills)
+        b.draw(quad, screenQuadState(color, CompareFunc::Equal, value));
+    PipelineState masked = screenQuadState({0.8f, 0.3f, 0.8f, 1}, CompareFunc::Less, 0);
+    masked.stencil.valueMask = 0x04; // 0 < (stored & 4): stored 4..7 (the REPLACE sphere: 7)
+    masked.colorMask = {true, false, false, false};
+    b.draw(quad, masked);
+    expectMatchesMesa(b);
+}
+
 } // namespace
 } // namespace facet::test

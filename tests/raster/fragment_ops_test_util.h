@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace facet::test {
@@ -65,6 +66,58 @@ using OpsPrepareFunction = std::function<void(Renderer&, Framebuffer&)>;
 
 inline const glm::vec4 kOpsOldColor{0.1f, 0.45f, 0.7f, 0.3f};
 
+inline const Texture& opsTexture() {
+    static const Texture texture =
+        makeTexture(2, 2, TextureFormat::Rgba,
+                    std::vector<std::uint8_t>{255, 40, 0, 200, 10, 250, 90, 255, 0, 60, 255, 128,
+                                              200, 200, 200, 30});
+    return texture;
+}
+
+inline int opsVerticesPerPrimitive(OpsScene scene) {
+    return scene == OpsScene::Lines ? 2 : scene == OpsScene::Points ? 1 : 3;
+}
+
+// The scene's state of pass 0 or 1, before the caller's function.
+inline PipelineState opsSceneState(OpsScene scene, int pass) {
+    PipelineState t = windowState(kOpsWidth, kOpsHeight);
+    t.depthTest = true;
+    if (pass == 1) {
+        t.depthFunc = CompareFunc::LessEqual;
+        t.shadeModel = ShadeModel::Flat;
+        t.lineWidth = 3;
+        t.pointSize = 4;
+    }
+    if (scene == OpsScene::TexturedTriangles) {
+        t.texture.enabled = true;
+        t.texture.texture = &opsTexture();
+        t.texture.sampler.minFilter = TextureFilter::Nearest;
+        t.texture.sampler.magFilter = TextureFilter::Nearest;
+    }
+    if (scene == OpsScene::FoggedTriangles) {
+        t.fog.enabled = true;
+        t.fog.color = {0.9f, 0.1f, 0.5f, 0.7f};
+    }
+    if (scene == OpsScene::PolygonLines)
+        t.polygonModeFront = t.polygonModeBack = pass == 0 ? PolygonMode::Line : PolygonMode::Point;
+    return t;
+}
+
+inline void drawOpsPrimitives(Renderer& r, Framebuffer& fb, OpsScene scene, const PipelineState& t,
+                              const VertexArrays& arrays, std::span<const std::uint32_t> indices) {
+    switch (scene) {
+    case OpsScene::Lines:
+        r.drawLines(fb, t, arrays, indices);
+        break;
+    case OpsScene::Points:
+        r.drawPoints(fb, t, arrays, indices);
+        break;
+    default:
+        r.drawTriangles(fb, t, arrays, indices);
+        break;
+    }
+}
+
 inline OpsFrame drawOpsScene(OpsScene scene, int threads, const OpsStateFunction& setState,
                              const OpsPrepareFunction& prepare = {}, int count = 400) {
     Renderer r(threads);
@@ -72,53 +125,53 @@ inline OpsFrame drawOpsScene(OpsScene scene, int threads, const OpsStateFunction
     fb.resize(kOpsWidth, kOpsHeight);
     r.clear(fb, kClearColor | kClearDepth, kOpsOldColor);
     if (prepare) prepare(r, fb);
-    PipelineState s = windowState(kOpsWidth, kOpsHeight);
-    s.depthTest = true;
-    static const Texture texture =
-        makeTexture(2, 2, TextureFormat::Rgba,
-                    std::vector<std::uint8_t>{255, 40, 0, 200, 10, 250, 90, 255, 0, 60, 255, 128,
-                                              200, 200, 200, 30});
-    const int per = scene == OpsScene::Lines ? 2 : scene == OpsScene::Points ? 1 : 3;
-    const OpsGeometry g = opsGeometry(per, count);
+    const OpsGeometry g = opsGeometry(opsVerticesPerPrimitive(scene), count);
     VertexArrays arrays{g.positions, {}, g.colors};
     arrays.texCoords = g.texCoords;
     for (int pass = 0; pass < 2; ++pass) {
-        PipelineState t = s;
-        if (pass == 1) {
-            t.depthFunc = CompareFunc::LessEqual;
-            t.shadeModel = ShadeModel::Flat;
-            t.lineWidth = 3;
-            t.pointSize = 4;
-        }
-        if (scene == OpsScene::TexturedTriangles) {
-            t.texture.enabled = true;
-            t.texture.texture = &texture;
-            t.texture.sampler.minFilter = TextureFilter::Nearest;
-            t.texture.sampler.magFilter = TextureFilter::Nearest;
-        }
-        if (scene == OpsScene::FoggedTriangles) {
-            t.fog.enabled = true;
-            t.fog.color = {0.9f, 0.1f, 0.5f, 0.7f};
-        }
-        if (scene == OpsScene::PolygonLines) {
-            t.polygonModeFront = t.polygonModeBack =
-                pass == 0 ? PolygonMode::Line : PolygonMode::Point;
-        }
+        PipelineState t = opsSceneState(scene, pass);
         setState(t, pass);
-        switch (scene) {
-        case OpsScene::Lines:
-            r.drawLines(fb, t, arrays, g.indices);
-            break;
-        case OpsScene::Points:
-            r.drawPoints(fb, t, arrays, g.indices);
-            break;
-        default:
-            r.drawTriangles(fb, t, arrays, g.indices);
-            break;
-        }
+        drawOpsPrimitives(r, fb, scene, t, arrays, g.indices);
     }
     r.finish();
-    return {fb.color, fb.depth, {}};
+    return {fb.color, fb.depth, {fb.stencil.begin(), fb.stencil.end()}};
+}
+
+// The oracle of the stencil tests: per pixel, how many fragments the scene's two passes make
+// (`depthTest` false) or how many of them pass the depth test (true, the depth buffer evolving
+// as in the scene), counted with the plain path one fragment-producing element at a time
+// (a primitive; for polygon modes one edge or vertex, via edge flags), as the pixels an
+// untextured white draw changes from 0.
+inline std::vector<int> opsFragmentCounts(OpsScene scene, bool depthTest, int count = 400) {
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(kOpsWidth, kOpsHeight);
+    r.clear(fb, kClearColor | kClearDepth, {0, 0, 0, 0});
+    r.finish();
+    const int per = opsVerticesPerPrimitive(scene);
+    const OpsGeometry g = opsGeometry(per, count);
+    std::vector<std::vector<std::uint8_t>> flags(3, std::vector<std::uint8_t>(g.positions.size()));
+    for (std::size_t v = 0; v < g.positions.size(); ++v)
+        for (int k = 0; k < 3; ++k) flags[k][v] = v % 3 == std::size_t(k);
+    std::vector<int> counts(fb.color.size(), 0);
+    for (int pass = 0; pass < 2; ++pass) {
+        PipelineState t = opsSceneState(scene, pass);
+        t.texture.enabled = false;
+        t.fog.enabled = false;
+        t.depthTest = depthTest;
+        const int parts = scene == OpsScene::PolygonLines ? 3 : 1;
+        for (std::size_t i = 0; i + per <= g.indices.size(); i += per)
+            for (int part = 0; part < parts; ++part) {
+                VertexArrays arrays{g.positions, {}, {}};
+                if (parts == 3) arrays.edgeFlags = flags[part];
+                r.clear(fb, kClearColor, {0, 0, 0, 0});
+                drawOpsPrimitives(r, fb, scene, t, arrays,
+                                  std::span<const std::uint32_t>(g.indices).subspan(i, per));
+                r.finish();
+                for (std::size_t p = 0; p < fb.color.size(); ++p) counts[p] += fb.color[p] != 0;
+            }
+    }
+    return counts;
 }
 
 inline const char* opsSceneName(OpsScene s) {

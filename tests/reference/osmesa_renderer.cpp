@@ -42,6 +42,28 @@ GLenum glCompare(CompareFunc func) {
     return GL_LESS;
 }
 
+GLenum glStencilOpOf(StencilOp op) {
+    switch (op) {
+    case StencilOp::Keep:
+        return GL_KEEP;
+    case StencilOp::Zero:
+        return GL_ZERO;
+    case StencilOp::Replace:
+        return GL_REPLACE;
+    case StencilOp::Incr:
+        return GL_INCR;
+    case StencilOp::Decr:
+        return GL_DECR;
+    case StencilOp::Invert:
+        return GL_INVERT;
+    case StencilOp::IncrWrap:
+        return GL_INCR_WRAP;
+    case StencilOp::DecrWrap:
+        return GL_DECR_WRAP;
+    }
+    return GL_KEEP;
+}
+
 GLenum glPolygonModeOf(PolygonMode mode) {
     switch (mode) {
     case PolygonMode::Point:
@@ -317,6 +339,11 @@ void applyState(const PipelineState& state) {
     enableIf(GL_SCISSOR_TEST, state.scissor.enabled);
     glScissor(state.scissor.x, state.scissor.y, std::max(0, state.scissor.width),
               std::max(0, state.scissor.height));
+    const StencilState& st = state.stencil;
+    enableIf(GL_STENCIL_TEST, st.enabled);
+    glStencilFunc(glCompare(st.func), st.ref, st.valueMask);
+    glStencilOp(glStencilOpOf(st.fail), glStencilOpOf(st.depthFail), glStencilOpOf(st.depthPass));
+    glStencilMask(st.writeMask);
 }
 
 // glClear of `bits` (ClearBits) under the colour and depth masks applyState() set (4.2.3):
@@ -327,7 +354,8 @@ void clearBetweenDraws(unsigned bits) {
     glGetIntegerv(GL_DEPTH_WRITEMASK, &depthMask);
     glDepthMask(GL_TRUE);
     glClear(((bits & kClearColor) ? GL_COLOR_BUFFER_BIT : 0u) |
-            ((bits & kClearDepth) ? GL_DEPTH_BUFFER_BIT : 0u));
+            ((bits & kClearDepth) ? GL_DEPTH_BUFFER_BIT : 0u) |
+            ((bits & kClearStencil) ? GL_STENCIL_BUFFER_BIT : 0u));
     glDepthMask(static_cast<GLboolean>(depthMask));
 }
 
@@ -354,6 +382,7 @@ struct MesaContext::Impl {
     std::vector<std::uint32_t> color; // OSMesa renders straight into this, row 0 at the bottom
     glm::vec4 clearColor{0, 0, 0, 1};
     float clearDepth = 1.0f;
+    int clearStencil = 0;
     std::vector<UploadedDraw> uploaded;
     std::map<const Texture*, GLuint> textures; // of the current render() or upload()
 
@@ -389,7 +418,9 @@ struct MesaContext::Impl {
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); // and the colour mask
         glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);
         glClearDepth(clearDepth);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glStencilMask(0xff); // and the stencil write mask
+        glClearStencil(clearStencil);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
 
     void freeUploads() {
@@ -446,6 +477,7 @@ void MesaContext::render(const ReferenceScene& scene, Framebuffer& fb) {
     impl_->makeCurrent(scene.width, scene.height);
     impl_->clearColor = scene.clearColor;
     impl_->clearDepth = scene.clearDepth;
+    impl_->clearStencil = scene.clearStencil;
     impl_->clear();
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
@@ -498,6 +530,7 @@ void MesaContext::upload(const ReferenceScene& scene) {
     impl_->freeUploads();
     impl_->clearColor = scene.clearColor;
     impl_->clearDepth = scene.clearDepth;
+    impl_->clearStencil = scene.clearStencil;
     auto bufferOf = [](GLenum target, const void* data, std::size_t bytes) -> GLuint {
         if (bytes == 0) return 0;
         GLuint buffer = 0;

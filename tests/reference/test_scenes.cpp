@@ -262,11 +262,14 @@ Material materialPreset(const std::string& name) {
 
 void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& scene) {
     if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
-    renderer.clear(fb, kClearColor | kClearDepth, scene.clearColor, scene.clearDepth);
+    // The stencil plane only for scenes that use it (Mesa clears its own always).
+    unsigned bits = kClearColor | kClearDepth;
+    for (const ReferenceDraw& draw : scene.draws)
+        if (draw.state.stencil.enabled || (draw.clearBefore & kClearStencil)) bits |= kClearStencil;
+    const ClearValues values{scene.clearColor, scene.clearDepth, scene.clearStencil};
+    renderer.clear(fb, bits, values, PipelineState{});
     for (const ReferenceDraw& draw : scene.draws) {
-        if (draw.clearBefore != 0)
-            renderer.clear(fb, draw.clearBefore, ClearValues{scene.clearColor, scene.clearDepth},
-                           draw.state);
+        if (draw.clearBefore != 0) renderer.clear(fb, draw.clearBefore, values, draw.state);
         switch (draw.primitive) {
         case ReferencePrimitive::Triangles:
             renderer.drawTriangles(fb, draw.state, draw.vertices, draw.indices);

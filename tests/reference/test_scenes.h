@@ -84,6 +84,7 @@ struct ReferenceScene {
     int height = 0;
     glm::vec4 clearColor{0, 0, 0, 1};
     float clearDepth = 1.0f;
+    int clearStencil = 0; // the stencil plane is cleared to it first when a draw uses stencil
     std::vector<ReferenceDraw> draws;
 
     std::uint64_t triangleCount() const; // of the Triangles draws
