@@ -26,6 +26,9 @@
 //   and, when flat, of its provoking (third) vertex. Only the edges (Line) or vertices (Point)
 //   whose starting vertex has its edge flag set are drawn (2.6.2; VertexArrays::edgeFlags), so
 //   a quad split in two triangles shows four edges.
+// - Polygon offset (3.6.5, raster/polygon_offset.h) moves the depth of filled polygons, and of
+//   the edges and vertices of polygons in Line / Point mode, by the polygon's o when the draw's
+//   PipelineState enables it for that mode; never of drawLines() / drawPoints() primitives.
 // - An incomplete last primitive (indices.size() not a multiple of 3 or 2) is ignored, as
 //   glDrawElements does.
 // - Texturing and fog (3.8, 3.10): a draw whose PipelineState enables them also computes

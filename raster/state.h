@@ -9,6 +9,7 @@
 // - Light positions, spot directions and clip planes are stored in EYE space, exactly as GL
 //   stores them after glLight/glClipPlane transformed them by the modelview of that moment.
 //   eyeLightPosition() and eyeClipPlane() do that transformation for callers.
+// - Polygon offset (3.6.5): raster/polygon_offset.h.
 // - Texturing (3.8) and fog (3.10): `texture` points at a Texture the caller keeps alive until
 //   Renderer::finish(); see raster/texture.h and raster/fog.h.
 #pragma once
@@ -37,6 +38,15 @@ enum class CompareFunc : std::uint8_t {
 enum class CullMode : std::uint8_t { None, Back, Front, FrontAndBack };
 enum class FrontFace : std::uint8_t { CCW, CW };
 enum class ShadeModel : std::uint8_t { Flat, Smooth };
+// glPolygonOffset and its enables (3.6.5); what they do: raster/polygon_offset.h.
+struct PolygonOffset {
+    float factor = 0; // glPolygonOffset(factor, units)
+    float units = 0;
+    bool fill = false;  // GL_POLYGON_OFFSET_FILL
+    bool line = false;  // GL_POLYGON_OFFSET_LINE
+    bool point = false; // GL_POLYGON_OFFSET_POINT
+};
+
 // glPolygonMode (3.6.4): how a polygon that survived culling is rasterised: its vertices as
 // points, its edges as line segments, or its interior.
 enum class PolygonMode : std::uint8_t { Point, Line, Fill };
@@ -116,6 +126,7 @@ struct PipelineState {
     float lineWidth = 1;
     PolygonMode polygonModeFront = PolygonMode::Fill;
     PolygonMode polygonModeBack = PolygonMode::Fill;
+    PolygonOffset polygonOffset; // glPolygonOffset and its enables (3.6.5, raster/polygon_offset.h)
 
     // Lighting (2.14). With lighting off the vertex colour is the per-vertex colour array, or
     // currentColor where the draw has none.

@@ -16,10 +16,14 @@
 //   binUnfilledTriangle(), which bins the triangle's edges or vertices instead.
 // - binLines() / binPoints(): segments [begin, end) (clipped, 2.12) into the tiles along them;
 //   points whose vertex is inside the clip volume into the tiles of their square.
+// - Polygon offset (3.6.5, raster/polygon_offset.h): a primitive that gets one is binned with
+//   copies of its vertices in the range's clipped vertices (offsetVertexCopy()), their depth
+//   moved and clamped, so that the rasterisers and the draws without offset run unchanged.
 // - No allocation beyond the bins' and extra vectors' growth (kept between frames).
 #pragma once
 
 #include "raster/detail/vertex_stage.h"
+#include "raster/polygon_offset.h"
 #include "raster/renderer.h"
 #include "raster/shaded_vertex.h"
 #include "raster/tile_target.h"
@@ -84,6 +88,26 @@ void binPoints(BinningContext& ctx, std::size_t begin, std::size_t end);
 // 3.6.4: bins the edges (PolygonMode::Line) or vertices (::Point) of triangle i0, i1, i2 when its
 // facing selects them, or counts it culled; false when the triangle is to be filled.
 bool binUnfilledTriangle(BinningContext& ctx, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2);
+
+// The vertex `ref` (a draw vertex, or with kExtraVertexBit a clipped one) appended to the range's
+// clipped vertices with its depth moved by o (offsetDepth()), with its varyings when the draw
+// has them; returns the copy's reference.
+inline std::uint32_t offsetVertexCopy(BinningContext& ctx, std::uint32_t ref, float o) {
+    std::vector<ShadedVertex>& extra = ctx.extraVertices;
+    const auto base = static_cast<std::uint32_t>(extra.size());
+    const bool isExtra = (ref & kExtraVertexBit) != 0;
+    ShadedVertex v = isExtra ? extra[ref & ~kExtraVertexBit] : ctx.shaded[ref];
+    v.z = offsetDepth(v.z, o);
+    extra.push_back(v);
+    if (ctx.varyings) {
+        // At the index of their vertex, as the clipped vertices' varyings (triangle_binning.cpp).
+        const VertexVaryings varyings =
+            isExtra ? ctx.extraVaryings[ref & ~kExtraVertexBit] : ctx.varyings[ref];
+        ctx.extraVaryings.resize(base);
+        ctx.extraVaryings.push_back(varyings);
+    }
+    return base | kExtraVertexBit;
+}
 
 inline ClipVertex makeClipVertex(const BinningContext& ctx, std::uint32_t index) {
     return makeClipVertex(ctx.vs, ctx.va, ctx.shaded[index], index);

@@ -27,8 +27,14 @@ __attribute__((noinline)) void clipLineVaryings(ClipVertex a, ClipVertex b, std:
     out.push_back(fromVec4(clippedB.colorFront));
 }
 
+// A polygon's depth offset for its edges or vertices (3.6.5); `apply` false: none.
+struct EdgeOffset {
+    bool apply = false;
+    float o = 0;
+};
+
 void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint32_t colorVertex,
-             bool back) {
+             bool back, EdgeOffset offset = {}) {
     ++ctx.stats.linesSubmitted;
     const std::uint16_t ca = ctx.outcodes[ia], cb = ctx.outcodes[ib];
     if (ca & cb) return; // both ends outside one plane
@@ -56,6 +62,12 @@ void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint3
                              base, ctx.extraVaryings);
         a = {extraVertices[base].x, extraVertices[base].y};
         b = {extraVertices[base + 1].x, extraVertices[base + 1].y};
+        if (offset.apply)
+            for (std::uint32_t k = base; k < base + 2; ++k)
+                extraVertices[k].z = offsetDepth(extraVertices[k].z, offset.o);
+    } else if (offset.apply) {
+        entry.v[0] = offsetVertexCopy(ctx, ia, offset.o);
+        entry.v[1] = offsetVertexCopy(ctx, ib, offset.o);
     }
     const PixelRect box = lineBounds(a, b, ctx.lineWidth);
     const PixelRect& sc = ctx.scissor;
@@ -81,7 +93,8 @@ void binLine(BinningContext& ctx, std::uint32_t ia, std::uint32_t ib, std::uint3
     }
 }
 
-void binPoint(BinningContext& ctx, std::uint32_t index, std::uint32_t colorVertex, bool back) {
+void binPoint(BinningContext& ctx, std::uint32_t index, std::uint32_t colorVertex, bool back,
+              EdgeOffset offset = {}) {
     ++ctx.stats.pointsSubmitted;
     // 2.12: a point is kept when its vertex is inside the clip volume (not the guard band).
     if (ctx.outcodes[index] != 0) return;
@@ -95,7 +108,7 @@ void binPoint(BinningContext& ctx, std::uint32_t index, std::uint32_t colorVerte
     if (x0 > x1 || y0 > y1) return;
     ++ctx.stats.pointsBinned;
     BinEntry entry;
-    entry.v[0] = index;
+    entry.v[0] = offset.apply ? offsetVertexCopy(ctx, index, offset.o) : index;
     entry.v[1] = kPointEntry;
     entry.v[2] = colorVertex;
     entry.flags = ctx.drawIndex | (kLineSlot << kProvokingShift) | (back ? kBackFacingBit : 0u);
@@ -132,8 +145,11 @@ bool binUnfilledTriangle(BinningContext& ctx, std::uint32_t i0, std::uint32_t i1
     auto addArea = [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
         area2 += twiceSignedArea(a, b, c);
     };
+    // 3.6.5: three window vertices of the polygon, for its depth plane.
+    ShadedVertex plane[3];
     if ((c0 | c1 | c2) == 0) {
         addArea(ctx.windowXY[i0], ctx.windowXY[i1], ctx.windowXY[i2]);
+        plane[0] = ctx.shaded[i0], plane[1] = ctx.shaded[i1], plane[2] = ctx.shaded[i2];
     } else {
         const ClipVertex in[3] = {makeClipVertex(ctx, i0), makeClipVertex(ctx, i1),
                                   makeClipVertex(ctx, i2)};
@@ -149,6 +165,7 @@ bool binUnfilledTriangle(BinningContext& ctx, std::uint32_t i0, std::uint32_t i1
         for (int k = 0; k < n; ++k) {
             const ShadedVertex sv = windowVertex(ctx.vs, out[k]);
             w[k] = {sv.x, sv.y};
+            if (k < 3) plane[k] = sv;
         }
         for (int k = 1; k + 1 < n; ++k) addArea(w[0], w[k], w[k + 1]);
     }
@@ -161,6 +178,10 @@ bool binUnfilledTriangle(BinningContext& ctx, std::uint32_t i0, std::uint32_t i1
     }
     const PolygonMode mode = front ? ctx.state.polygonModeFront : ctx.state.polygonModeBack;
     if (mode == PolygonMode::Fill) return false;
+    const PolygonOffset& polygonOffset = ctx.state.polygonOffset;
+    EdgeOffset offset;
+    offset.apply = mode == PolygonMode::Line ? polygonOffset.line : polygonOffset.point;
+    if (offset.apply) offset.o = polygonDepthOffset(polygonOffset, plane[0], plane[1], plane[2]);
     // 2.14.7: a flat polygon takes the colour of its provoking vertex, the triangle's third.
     const bool flat = ctx.state.shadeModel == ShadeModel::Flat;
     // 2.6.2: only boundary edges, those whose first vertex has its edge flag set.
@@ -168,13 +189,13 @@ bool binUnfilledTriangle(BinningContext& ctx, std::uint32_t i0, std::uint32_t i1
     auto boundary = [&](std::uint32_t i) { return flags.empty() || flags[i] != 0; };
     if (mode == PolygonMode::Line) {
         const std::uint32_t colorVertex = flat ? i2 : kNoColorVertex;
-        if (boundary(i0)) binLine(ctx, i0, i1, colorVertex, !front);
-        if (boundary(i1)) binLine(ctx, i1, i2, colorVertex, !front);
-        if (boundary(i2)) binLine(ctx, i2, i0, colorVertex, !front);
+        if (boundary(i0)) binLine(ctx, i0, i1, colorVertex, !front, offset);
+        if (boundary(i1)) binLine(ctx, i1, i2, colorVertex, !front, offset);
+        if (boundary(i2)) binLine(ctx, i2, i0, colorVertex, !front, offset);
     } else {
-        if (boundary(i0)) binPoint(ctx, i0, flat ? i2 : i0, !front);
-        if (boundary(i1)) binPoint(ctx, i1, flat ? i2 : i1, !front);
-        if (boundary(i2)) binPoint(ctx, i2, i2, !front);
+        if (boundary(i0)) binPoint(ctx, i0, flat ? i2 : i0, !front, offset);
+        if (boundary(i1)) binPoint(ctx, i1, flat ? i2 : i1, !front, offset);
+        if (boundary(i2)) binPoint(ctx, i2, i2, !front, offset);
     }
     return true;
 }

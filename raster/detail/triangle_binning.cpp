@@ -44,6 +44,10 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
     const glm::ivec2* xy = ctx.windowXY;
     const bool unfilled =
         state.polygonModeFront != PolygonMode::Fill || state.polygonModeBack != PolygonMode::Fill;
+    // 3.6.5: filled polygons move their depth; such a draw bins one triangle at a time, with
+    // offset copies of its vertices, and the draws without offset keep the eight-lane path.
+    const bool offsetFill = state.polygonOffset.fill;
+    const bool oneByOne = unfilled || offsetFill;
 
     // Bins one triangle after the culling tests, which the caller has already made: oriented
     // counter-clockwise when `positive` (else b and c swap), covering [px0, px1] x [py0, py1].
@@ -104,6 +108,15 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
         if (unfilled && binUnfilledTriangle(ctx, i0, i1, i2)) return;
         const std::uint16_t c0 = outcodes[i0], c1 = outcodes[i1], c2 = outcodes[i2];
         if ((c0 | c1 | c2) == 0) [[likely]] {
+            if (offsetFill) {
+                const ShadedVertex &a = ctx.shaded[i0], &b = ctx.shaded[i1], &c = ctx.shaded[i2];
+                const float o = polygonDepthOffset(state.polygonOffset, a, b, c);
+                const std::uint32_t r0 = offsetVertexCopy(ctx, i0, o);
+                const std::uint32_t r1 = offsetVertexCopy(ctx, i1, o);
+                const std::uint32_t r2 = offsetVertexCopy(ctx, i2, o);
+                emit(r0, r1, r2, xy[i0], xy[i1], xy[i2], 2);
+                return;
+            }
             emit(i0, i1, i2, xy[i0], xy[i1], xy[i2], 2);
             return;
         }
@@ -133,6 +146,12 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
             return;
         }
         for (int k = 0; k < n; ++k) extraVertices.push_back(windowVertex(vs, out[k]));
+        if (offsetFill) { // one o for the whole clipped polygon, from its first three vertices
+            const float o = polygonDepthOffset(state.polygonOffset, extraVertices[base],
+                                               extraVertices[base + 1], extraVertices[base + 2]);
+            for (int k = 0; k < n; ++k)
+                extraVertices[base + k].z = offsetDepth(extraVertices[base + k].z, o);
+        }
         if (ctx.varyings) {
             // At the index of their vertices: earlier draws of the frame without varyings added
             // vertices to `extra` only.
@@ -163,7 +182,7 @@ void binTriangles(BinningContext& ctx, std::size_t begin, std::size_t end) {
             bx[k] = xy[ib[k]].x, by[k] = xy[ib[k]].y;
             cx[k] = xy[ic[k]].x, cy[k] = xy[ic[k]].y;
         }
-        if (codes != 0 || unfilled) { // clipping, or 3.6.4 Line / Point modes
+        if (codes != 0 || oneByOne) { // clipping, 3.6.4 Line / Point modes, or 3.6.5 offset
             for (int k = 0; k < kLanes; ++k) binTriangle(t + k);
             continue;
         }

@@ -1233,5 +1233,78 @@ TEST(Conformance, FoggedWireframePolygonModeLine) {
     expectLinesMatchMesa(b, 99.0);
 }
 
+// Polygon offset (3.6.5): o = m * factor + r * units, r = 2^-24 (the 24-bit depth buffer of the
+// reference context).
+
+// The classic hidden-line picture: a lit sphere filled with offset (factor 1, units 1), then the
+// same sphere as GL_LINE in black, unlit, depth test LESS, no offset: only the front edges show,
+// whole, none broken by the surface they lie on.
+TEST(Conformance, PolygonOffsetHiddenLineSphere) {
+    Bundle b = newBundle("offset_hidden_line");
+    const Mesh& sphere = b.keep(makeSphere(700));
+    PipelineState fill = makeStandardState(kWidth, kHeight);
+    fill.frontMaterial = materialPreset("silver");
+    fill.lights[0] = directionalLight({-0.5f, 0.7f, 1.0f}, 1.0f, 0.6f);
+    fill.polygonOffset = {1, 1, true, false, false};
+    b.draw(sphere, fill);
+    PipelineState wire = makeStandardState(kWidth, kHeight);
+    wire.lighting = false;
+    wire.currentColor = {0, 0, 0, 1};
+    wire.polygonModeFront = wire.polygonModeBack = PolygonMode::Line;
+    b.draw(sphere, wire);
+    expectLinesMatchMesa(b, 90.0);
+}
+
+// GL_POLYGON_OFFSET_LINE: the edges of the sphere, in Line mode, pulled towards the eye by a
+// negative offset (factor -1, units -1) over the same sphere filled without offset.
+TEST(Conformance, PolygonOffsetLineMode) {
+    Bundle b = newBundle("offset_line_mode");
+    const Mesh& sphere = b.keep(makeSphere(500));
+    PipelineState fill = makeStandardState(kWidth, kHeight);
+    fill.frontMaterial = materialPreset("jade");
+    fill.lights[0] = directionalLight({0.4f, 0.6f, 1.0f}, 1.0f, 0.3f);
+    b.draw(sphere, fill);
+    PipelineState wire = fill;
+    wire.frontMaterial = materialPreset("ruby");
+    wire.polygonModeFront = wire.polygonModeBack = PolygonMode::Line;
+    wire.lineWidth = 2;
+    wire.polygonOffset = {-1, -1, false, true, false};
+    b.draw(sphere, wire);
+    expectLinesMatchMesa(b, 90.0);
+}
+
+// Coplanar quads in perspective, each pair drawn twice in different colours with depth test
+// LESS, unlit, the first cyan and the second red: the second copy wins where its offset is negative
+// (pulled forward by slope, by units, or both), loses where it is positive; without offset the pair
+// would z-fight.
+TEST(Conformance, PolygonOffsetCoplanarQuads) {
+    Bundle b = newBundle("offset_coplanar");
+    const Mesh& grid = b.keep(makeGrid(6, 1.0f));
+    const PipelineState camera = cameraState({0.5f, 1.5f, 9.0f}, {0, 0, 0}, 4.0f, 14.0f);
+    const glm::vec3 centres[4] = {
+        {-1.3f, 1.0f, 0}, {1.3f, 1.0f, 0}, {-1.3f, -1.1f, 0}, {1.3f, -1.1f, 0}};
+    const float tilts[4] = {55.0f, -30.0f, 70.0f, 10.0f};
+    const PolygonOffset second[4] = {
+        {-1, -1, true, false, false}, // slope and units: the second wins
+        {0, -4, true, false, false},  // units only: wins
+        {-2, 0, true, false, false},  // slope only (steep quad): wins
+        {1, 1, true, false, false},   // positive: the first copy stays
+    };
+    for (int i = 0; i < 4; ++i) {
+        PipelineState s = camera;
+        s.modelview = glm::rotate(glm::rotate(glm::translate(camera.modelview, centres[i]),
+                                              glm::radians(tilts[i]), glm::vec3(1, 0, 0)),
+                                  glm::radians(20.0f * float(i) - 25.0f), glm::vec3(0, 1, 0));
+        s.modelview = glm::scale(s.modelview, glm::vec3(0.9f));
+        s.lighting = false;
+        s.currentColor = {0.1f, 0.7f, 0.8f, 1.0f};
+        b.draw(grid, s);
+        s.currentColor = {0.8f, 0.15f, 0.1f, 1.0f};
+        s.polygonOffset = second[i];
+        b.draw(grid, s);
+    }
+    expectMatchesMesa(b);
+}
+
 } // namespace
 } // namespace facet::test

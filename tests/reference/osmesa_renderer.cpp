@@ -306,6 +306,11 @@ void applyState(const PipelineState& state) {
     glPointSize(state.pointSize);
     glPolygonMode(GL_FRONT, glPolygonModeOf(state.polygonModeFront));
     glPolygonMode(GL_BACK, glPolygonModeOf(state.polygonModeBack));
+    const PolygonOffset& offset = state.polygonOffset;
+    glPolygonOffset(offset.factor, offset.units);
+    enableIf(GL_POLYGON_OFFSET_FILL, offset.fill);
+    enableIf(GL_POLYGON_OFFSET_LINE, offset.line);
+    enableIf(GL_POLYGON_OFFSET_POINT, offset.point);
 
     enableIf(GL_DEPTH_TEST, state.depthTest);
     glDepthFunc(glCompare(state.depthFunc));
