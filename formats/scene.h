@@ -33,6 +33,11 @@ struct Mesh {
     std::vector<glm::u8vec4> colors;    // empty, or one RGBA8 per position (e.g. STL facet colours)
     std::vector<glm::vec2> texcoords;   // empty, or one (s, t) per position
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise = front
+    // Empty: every triangle edge is an edge of the model (STL facets, tessellated primitives).
+    // Else one per triangle: bit k set when the edge from its corner k to corner k + 1 (mod 3)
+    // is an edge of the file's polygon, clear for a diagonal the triangulation added (what GL's
+    // edge flags carry, 2.6.2, so that a wireframe shows the polygons).
+    std::vector<std::uint8_t> polygonEdges;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };

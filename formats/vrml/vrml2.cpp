@@ -428,7 +428,13 @@ struct Reader2 {
         in.cornerTexCoords = cornerTexCoords;
         in.creaseAngleDegrees =
             getClamped(b, g, "creaseAngle", 0.0f, 0.0f, 1e9f) * float(180.0 / 3.14159265358979);
-        return buildDisplayMesh(in);
+        Mesh mesh = buildDisplayMesh(in);
+        // Each grid cell is a quad cut along q0-q2: that edge is the last of its first triangle
+        // and the first of its second (Mesh::polygonEdges).
+        mesh.polygonEdges.resize(mesh.triangleCount());
+        for (std::size_t t = 0; t < mesh.polygonEdges.size(); ++t)
+            mesh.polygonEdges[t] = t % 2 == 0 ? 0b011 : 0b110;
+        return mesh;
     }
 
     // 6.18 Extrusion (geometry in formats/vrml/vrml_extrusion.h).

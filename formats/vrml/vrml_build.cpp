@@ -429,6 +429,35 @@ long long indexAt(std::span<const double> list, std::size_t i) {
     return (d >= 0 && d < 4294967296.0) ? static_cast<long long>(d) : -1;
 }
 
+void markPolygonEdges(const Triangulation& tri, Mesh& mesh) {
+    // A face's corners are consecutive numbers first..last in coordIndex, and its triangles use
+    // all of them and follow one another: an edge is the polygon's when its two corners are
+    // neighbours in that cycle.
+    const std::size_t triangles = tri.faces.size();
+    mesh.polygonEdges.assign(triangles, 7);
+    bool anyDiagonal = false;
+    for (std::size_t begin = 0; begin < triangles;) {
+        std::size_t end = begin;
+        std::uint32_t first = tri.corners[3 * begin], last = first;
+        for (; end < triangles && tri.faces[end] == tri.faces[begin]; ++end)
+            for (int k = 0; k < 3; ++k) {
+                first = std::min(first, tri.corners[3 * end + k]);
+                last = std::max(last, tri.corners[3 * end + k]);
+            }
+        for (std::size_t t = begin; t < end; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = tri.corners[3 * t + k],
+                                    b = tri.corners[3 * t + (k + 1) % 3];
+                const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+                if (hi - lo == 1 || (lo == first && hi == last)) continue;
+                mesh.polygonEdges[t] &= std::uint8_t(~(1u << k));
+                anyDiagonal = true;
+            }
+        begin = end;
+    }
+    if (!anyDiagonal) mesh.polygonEdges.clear();
+}
+
 Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coordIndex,
                  const Triangulation& tri, std::span<const glm::vec3> cornerNormals,
                  std::span<const glm::u8vec4> cornerColors, float creaseAngleDegrees,
@@ -449,7 +478,9 @@ Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coor
     in.cornerColors = cornerColors;
     in.cornerTexCoords = cornerTexCoords;
     in.creaseAngleDegrees = creaseAngleDegrees;
-    return buildDisplayMesh(in);
+    Mesh mesh = buildDisplayMesh(in);
+    markPolygonEdges(tri, mesh);
+    return mesh;
 }
 
 Mesh soupToMesh(const TriangleSoup& soup, bool withTexCoords) {

@@ -123,9 +123,13 @@ void warnDroppedFaces(Builder& b, const Node& faceSet, const Triangulation& tri,
 // [0, 2^32) (a fraction is cut off).
 long long indexAt(std::span<const double> list, std::size_t i);
 
-// An IndexedFaceSet's display mesh: welds the coordinates its triangles use (coordIndex at
-// each corner of `tri`) and builds it with the per-corner normals, colours and texture
-// coordinates (each empty or one per corner of `tri`).
+// Mesh::polygonEdges of `mesh`, built from `tri` (one triangle of the mesh per triangle of
+// `tri`, in order): clear bits for the diagonals; left empty when there are none.
+void markPolygonEdges(const Triangulation& tri, Mesh& mesh);
+
+// An IndexedFaceSet's display mesh (Mesh::polygonEdges marked): welds the coordinates its triangles
+// use (coordIndex at each corner of `tri`) and builds it with the per-corner normals, colours and
+// texture coordinates (each empty or one per corner of `tri`).
 Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coordIndex,
                  const Triangulation& tri, std::span<const glm::vec3> cornerNormals,
                  std::span<const glm::u8vec4> cornerColors, float creaseAngleDegrees,

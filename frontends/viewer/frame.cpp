@@ -19,7 +19,9 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
                  int height, FrameResources& resources, Framebuffer& fb) {
     if (fb.width != width || fb.height != height) fb.resize(width, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
-    const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    prepareDisplayGeometry(resources.display, scene, settings.display);
+    draw.display.geometry = &resources.display;
     renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 

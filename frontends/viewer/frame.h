@@ -5,7 +5,9 @@
 // - FrameResources is what a front end keeps for one loaded scene while it draws frames of it:
 //   the textures prepared once (prepareFrameResources, frontends/viewer/scene_textures.h), its
 //   bounds (sceneBounds, once: the camera fit needs them every frame) and the draw scratch
-//   (frontends/viewer/scene_draw.h DrawScratch). The caller owns it; it must belong to the scene it
+//   (frontends/viewer/scene_draw.h DrawScratch) and the display modes' edge-flag meshes and
+//   feature edges (frontends/viewer/display_geometry.h, computed on the first frame of a mode
+//   that needs them). The caller owns it; it must belong to the scene it
 //   was prepared for and outlive the frames drawn with it.
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
@@ -31,6 +33,7 @@ struct FrameResources {
     SceneTextures textures;
     Bounds bounds;
     DrawScratch scratch;
+    DisplayGeometry display; // what the display mode needs, filled on its first frame
 };
 
 FrameResources prepareFrameResources(const Scene& scene);

@@ -1,6 +1,7 @@
 #include "frontends/viewer/scene_draw.h"
 
 #include "formats/scene_lighting.h"
+#include "frontends/viewer/display_draw.h"
 
 #include <algorithm>
 #include <cmath>
@@ -252,7 +253,8 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
     VertexArrays arrays;
     for (std::size_t i = 0; i < scene.shapes.size(); ++i)
         if (shapeDraw(scene, i, base, settings, views, state, arrays))
-            renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
+            drawShapeInMode(renderer, fb, scene, i, state, arrays, settings.display);
+    drawDisplayEdges(renderer, fb, scene, base, settings, views);
     drawSceneLines(renderer, fb, scene, base, settings, scratch);
 }
 

@@ -8,7 +8,9 @@
 // - drawScene() issues one drawTriangles per drawn Shape, modelview = view * its transform, in
 //   DrawSettings::material when overrideFileMaterials is set or the shape has none, else the
 //   file's (lit == false: lighting off, its diffuse colour); per-vertex colours through
-//   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE). Then Scene::lines, unlit (linesPipelineState).
+//   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE), in DrawSettings::display's mode (drawShapeInMode,
+//   then drawDisplayEdges: frontends/viewer/display_draw.h). Then Scene::lines, unlit
+//   (linesPipelineState).
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
 //   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
 //   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
@@ -26,6 +28,7 @@
 #include "formats/scene.h"
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/display_geometry.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -47,6 +50,7 @@ struct DrawSettings {
     // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+    DisplayDraw display; // --mode (frontends/viewer/display_draw.h draws it)
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.

@@ -52,6 +52,7 @@ DrawSettings drawSettings(const Scene& scene, const ViewSettings& settings,
         settings.background.value_or(scene.background.value_or(kDefaultBackground));
     draw.background = glm::vec4(background, 1.0f);
     draw.textures = textures;
+    draw.display.mode = settings.display; // its geometry: frontends/viewer/frame.h
     return draw;
 }
 

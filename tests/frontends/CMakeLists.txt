@@ -4,6 +4,7 @@ facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
+    test_feature_edges.cpp test_render_display.cpp
   LIBS facet_cli)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
@@ -63,6 +64,8 @@ facet_exit_test(render_verbose 0 "warnings_repeated_v1.wrl:11:33: warning: unkno
 facet_exit_test(info_verbose_help 0 "--verbose" info --help)
 facet_exit_test(info_verbose_with_value 2 "verbose" info --verbose=often ${repeated_vrml})
 facet_exit_test(convert_verbose_help 0 "--verbose" convert --help)
+facet_exit_test(render_bad_mode 2 "--mode: hidden not in" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode hidden)
+facet_exit_test(render_bad_line_width 2 "--line-width" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode wireframe --line-width 0)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
 
 # The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).

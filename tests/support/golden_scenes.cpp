@@ -40,6 +40,20 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_vrml_extrusion", vrml + "extrusion_v2.wrl", false, vrmlSize},
         {"frontends_vrml_extrusion_texture", vrml + "extrusion_texture_v2.wrl", false, vrmlSize},
         {"frontends_vrml_billboard_lod", vrml + "billboard_lod_v2.wrl", false, vrmlSize},
+        // The display modes (tests/frontends/test_render_display.cpp).
+        {"frontends_bracket_iso_wireframe", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--mode", "wireframe"})},
+        {"frontends_bracket_iso_points", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--mode", "points", "--point-size", "2"})},
+        {"frontends_bracket_iso_solid_edges", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "-e"})},
+        {"frontends_bracket_iso_solid_wireframe", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--mode", "solid+wireframe", "--edge-color",
+                      "0.1,0.2,0.6"})},
+        {"frontends_vrml_polygons_wireframe",
+         vrml + "polygons_v2.wrl",
+         false,
+         {"--resolution", "240,180", "--mode", "wireframe", "--line-width", "2"}},
     };
     // Corpus VRML files: their own viewpoint, lights, background and materials
     // (tests/frontends/test_render_corpus.cpp).

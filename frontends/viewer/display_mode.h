@@ -1,0 +1,41 @@
+// frontends/viewer/display_mode.h: how the surfaces of a scene are drawn (`facet render --mode`),
+// one member of ViewSettings (frontends/viewer/view_settings.h).
+//
+// Contract
+// - DisplayStyle::Solid draws as the viewer always did (filled, lit). Wireframe / Points are
+//   GL's polygon modes Line / Point (3.6.4) for both faces, lit as the solid, textured and
+//   fogged as the scene; GL edge flags (2.6.2, from Mesh::polygonEdges) keep the diagonals of a
+//   VRML polygon out, so every triangle edge of an STL and every polygon edge of a VRML shape
+//   shows.
+// - SolidWireframe: the solid pass with polygon offset FILL (factor kEdgeOffsetFactor, units
+//   kEdgeOffsetUnits: raster/polygon_offset.h), then the same polygons again in Line mode,
+//   unlit, in edgeColor, texture off, fog as the scene, depth test LESS, no offset.
+// - SolidEdges: the same solid pass, then only the feature edges (frontends/viewer/
+//   feature_edges.h: facets meeting at more than kFeatureAngleDegrees, and open edges) as GL
+//   lines in the same state as SolidWireframe's lines.
+// - lineWidth (pixels) is the width of the lines these modes draw (Wireframe, the edges of
+//   SolidWireframe and SolidEdges), pointSize (pixels) the size of Points' points; the scene's
+//   own line and point sets keep width and size 1. Defaults draw as today.
+// - Plain data: thread-safe.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace facet {
+
+enum class DisplayStyle { Solid, Wireframe, Points, SolidEdges, SolidWireframe };
+
+struct DisplayMode {
+    DisplayStyle style = DisplayStyle::Solid;
+    float lineWidth = 1;
+    float pointSize = 1;
+    glm::vec3 edgeColor{0, 0, 0};
+};
+
+// glPolygonOffset of the solid pass under edges (3.6.5): o = 1 * m + 1 * 2^-24.
+inline constexpr float kEdgeOffsetFactor = 1.0f;
+inline constexpr float kEdgeOffsetUnits = 1.0f;
+// Feature edges: where two facets' normals differ by more than this, for every format.
+inline constexpr float kFeatureAngleDegrees = 30.0f;
+
+} // namespace facet
