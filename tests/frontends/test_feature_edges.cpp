@@ -6,6 +6,7 @@
 #include "frontends/viewer/display_geometry.h"
 #include "frontends/viewer/feature_edges.h"
 #include "frontends/viewer/load_model.h"
+#include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
 #include <set>
@@ -150,6 +151,23 @@ TEST(DisplayGeometry, VrmlPolygonsCarryEdgeFlagsWithoutDiagonals) {
     }
     // A mesh of triangles only has no flags and no copy.
     EXPECT_TRUE(edgeFlagMesh(cube(60.0f)).positions.empty());
+}
+
+TEST(DisplayGeometry, ElevationGridCellsAreQuads) {
+    const std::string path = test::scratchPath("frontends_display", "grid_v2.wrl");
+    test::writeText(path, "#VRML V2.0 utf8\nShape { geometry ElevationGrid { xDimension 3 "
+                          "zDimension 2 height [ 0 1 0, 0 0.5 0 ] } }\n");
+    const Scene scene = loadModel(path, ModelOptions{});
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const Mesh& grid = scene.meshes[0];
+    ASSERT_EQ(grid.triangleCount(), 4u);
+    EXPECT_EQ(grid.polygonEdges, (std::vector<std::uint8_t>{0b011, 0b110, 0b011, 0b110}));
+    // The diagonal of cell 0 is the edge corner 2 -> 0 of its first triangle and 0 -> 1 of its
+    // second, the same two positions.
+    const auto& p = grid.positions;
+    const auto& i = grid.indices;
+    EXPECT_EQ(p[i[0]], p[i[3]]);
+    EXPECT_EQ(p[i[2]], p[i[4]]);
 }
 
 TEST(DisplayGeometry, PreparedOnlyForTheModesThatNeedThem) {
