@@ -3,6 +3,7 @@ add_library(facet_formats
   load_error.cpp
   scene.cpp
   scene_view.cpp
+  texture_file.cpp
   io/file_io.cpp
   mesh_build.cpp
   position_welder.cpp

@@ -1,7 +1,7 @@
 #include "formats/vrml/vrml_texture.h"
 
-#include "formats/io/image_io.h"
 #include "formats/load_error.h"
+#include "formats/texture_file.h"
 #include "formats/vrml/texture_coords.h"
 #include "formats/vrml/vrml_build.h"
 #include "formats/vrml/vrml_url.h"
@@ -33,24 +33,6 @@ std::uint32_t addTexture(Builder& b, std::uint32_t image, bool repeatS, bool rep
     return index;
 }
 
-// A decoded file flipped to bottom-up rows (formats/scene.h TextureImage).
-TextureImage imageFromFile(const std::string& path, std::span<const std::byte> bytes,
-                           std::uint64_t maxPixels) {
-    DecodedImage decoded = decodeImage(bytes, path, maxPixels);
-    TextureImage image;
-    image.source = path;
-    image.fromFile = true;
-    image.width = decoded.image.width;
-    image.height = decoded.image.height;
-    image.components = decoded.components;
-    const std::size_t row = std::size_t(image.width) * 4;
-    image.rgba.resize(decoded.image.rgba.size());
-    for (int y = 0; y < image.height; ++y)
-        std::copy_n(decoded.image.rgba.data() + std::size_t(image.height - 1 - y) * row, row,
-                    image.rgba.data() + std::size_t(y) * row);
-    return image;
-}
-
 // The first url that decodes, as an image index; `reasons` collects why the others did not.
 std::optional<std::uint32_t> imageFromUrls(Builder& b, const std::vector<std::string>& urls,
                                            std::string& reasons) {
@@ -66,9 +48,10 @@ std::optional<std::uint32_t> imageFromUrls(Builder& b, const std::vector<std::st
         if (cached == b.textures.files.end()) {
             std::variant<std::uint32_t, std::string> result;
             try {
-                FileBytes bytes = readUrlFile(local.path, b.options.maxInlineBytes);
+                // The rules of every texture file (formats/texture_file.h), VRML's limits.
                 result = addImage(
-                    b, imageFromFile(local.path, bytes.bytes(), b.options.maxTexturePixels));
+                    b, readTextureImageFile(local.path, {.maxBytes = b.options.maxInlineBytes,
+                                                         .maxPixels = b.options.maxTexturePixels}));
             } catch (const LoadError& e) {
                 result = local.path + ": " + e.message();
             } catch (const std::runtime_error& e) {
