@@ -195,6 +195,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
     addVerboseFlag(*cmd, line.verbose);
+    addTextureOptions(*cmd, line.texture);
     return cmd;
 }
 
@@ -250,6 +251,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
              : line.cull == "front" ? CullMode::Front
                                     : CullMode::None;
     if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
+    applyTextureOptions(line.texture, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;
@@ -311,6 +313,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     }
 
     FrameResources resources = prepareFrameResources(scene);
+    if (!prepareTextureImage(scene, view, resources, err)) return 1;
     Renderer renderer(request.threads);
     Framebuffer fb;
     fb.resize(request.width, request.height);

@@ -9,6 +9,15 @@ FrameResources prepareFrameResources(const Scene& scene) {
     return resources;
 }
 
+DrawSettings frameDrawSettings(const Scene& scene, const ViewSettings& settings,
+                               FrameResources& resources) {
+    DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    prepareModelTexture(resources.modelTexture, scene, resources.bounds, settings.texture,
+                        settings.up);
+    if (modelTextureActive(resources.modelTexture)) draw.modelTexture = &resources.modelTexture;
+    return draw;
+}
+
 Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height) {
     float aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -19,7 +28,7 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
                  int height, FrameResources& resources, Framebuffer& fb) {
     if (fb.width != width || fb.height != height) fb.resize(width, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
-    const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    const DrawSettings draw = frameDrawSettings(scene, settings, resources);
     renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 

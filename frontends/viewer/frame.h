@@ -10,10 +10,14 @@
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
 //   width x height when it has another size (allocation only then) and draws renderScene() with
-//   that camera and drawSettings(scene, settings, &resources.textures). The `facet render` command
+//   that camera and frameDrawSettings(). The `facet render` command
 //   draws with it, so a window that fills the same ViewSettings gets byte-identical pixels.
+// - frameDrawSettings() is drawSettings(scene, settings, &resources.textures) with the model
+//   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
+//   prepared on the first frame that asks for it, reused while settings.texture and settings.up
+//   stay the same; a front end that wants to report an unreadable image calls it first).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
-//   a corrupt Scene).
+//   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
 #pragma once
 
@@ -21,6 +25,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/texture_mapping.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -31,9 +36,13 @@ struct FrameResources {
     SceneTextures textures;
     Bounds bounds;
     DrawScratch scratch;
+    ModelTextureResources modelTexture; // ViewSettings::texture for this scene
 };
 
 FrameResources prepareFrameResources(const Scene& scene);
+
+DrawSettings frameDrawSettings(const Scene& scene, const ViewSettings& settings,
+                               FrameResources& resources);
 
 Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height);

@@ -224,7 +224,7 @@ SceneViewer sceneViewer(const Camera& camera) {
 
 bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
                const DrawSettings& settings, std::span<const ShapeView> views, PipelineState& state,
-               VertexArrays& arrays) {
+               VertexArrays& arrays, std::span<const std::uint32_t>& indices) {
     const Shape& shape = scene.shapes[i];
     if (!views.empty() && (i >= views.size() || !views[i].drawn)) return false;
     if (views.empty() && !drawnWithoutViewer(scene, shape)) return false;
@@ -236,9 +236,13 @@ bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
     arrays.positions = mesh.positions;
     arrays.normals = mesh.normals;
     arrays.colors = mesh.colors;
+    indices = mesh.indices;
     bool colorsReplaced = false;
-    if (settings.textures && applyShapeTexture(state, scene, shape, *settings.textures,
-                                               settings.overrideFileMaterials, colorsReplaced)) {
+    if (settings.modelTexture) {
+        applyModelTexture(*settings.modelTexture, scene, i, state, arrays, indices);
+    } else if (settings.textures &&
+               applyShapeTexture(state, scene, shape, *settings.textures,
+                                 settings.overrideFileMaterials, colorsReplaced)) {
         arrays.texCoords = mesh.texcoords;
         if (colorsReplaced) arrays.colors = {};
     }
@@ -250,9 +254,10 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
                std::span<const ShapeView> views) {
     PipelineState state;
     VertexArrays arrays;
+    std::span<const std::uint32_t> indices;
     for (std::size_t i = 0; i < scene.shapes.size(); ++i)
-        if (shapeDraw(scene, i, base, settings, views, state, arrays))
-            renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
+        if (shapeDraw(scene, i, base, settings, views, state, arrays, indices))
+            renderer.drawTriangles(fb, state, arrays, indices);
     drawSceneLines(renderer, fb, scene, base, settings, scratch);
 }
 

@@ -27,6 +27,7 @@
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/texture_mapping.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
@@ -47,6 +48,9 @@ struct DrawSettings {
     // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+    // --texture: the image and mapping prepared for this scene (frontends/viewer/
+    // texture_mapping.h); set, it replaces `textures` on every shape. Null: off.
+    const ModelTextureResources* modelTexture = nullptr;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
@@ -138,13 +142,14 @@ PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, 
 PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
                                  const SceneLines& lines, const DrawSettings& settings);
 
-// The state and arrays drawScene() draws shape `i` (of scene.shapes) with, its indices being the
-// mesh's; false when drawScene() draws nothing for it (not drawn for these views, no triangles).
+// The state, arrays and indices drawScene() draws shape `i` (of scene.shapes) with: the mesh's
+// indices, or the generated mesh's of DrawSettings::modelTexture; false when drawScene() draws
+// nothing for it (not drawn for these views, no triangles).
 // `base` supplies everything but modelview (base.modelview is the view matrix), material and
 // colour material, which are set per shape.
 bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
                const DrawSettings& settings, std::span<const ShapeView> views, PipelineState& state,
-               VertexArrays& arrays);
+               VertexArrays& arrays, std::span<const std::uint32_t>& indices);
 
 void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
                const DrawSettings& settings, DrawScratch& scratch,

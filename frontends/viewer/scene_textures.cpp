@@ -21,31 +21,33 @@ TextureFormat formatOf(int components) {
 
 } // namespace
 
+Texture makeSceneTexture(const TextureImage& image) {
+    // TextureImage holds RGBA with R = G = B = I for intensity images: keep the channels the
+    // base format has, in glTexImage2D's order (L, LA, RGB, RGBA).
+    const TextureFormat format = formatOf(image.components);
+    const int n = componentCount(format);
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    std::vector<std::uint8_t> texels(pixels * n);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const std::uint8_t* rgba = &image.rgba[4 * i];
+        std::uint8_t* t = &texels[n * i];
+        if (n == 2) {
+            t[0] = rgba[0];
+            t[1] = rgba[3];
+        } else {
+            for (int k = 0; k < n; ++k) t[k] = rgba[k];
+        }
+    }
+    Texture texture = makeTexture(image.width, image.height, format, texels);
+    buildMipmaps(texture);
+    return texture;
+}
+
 SceneTextures prepareSceneTextures(const Scene& scene) {
     SceneTextures out;
     out.images.reserve(scene.textureImages.size());
-    std::vector<std::uint8_t> texels;
-    for (const TextureImage& image : scene.textureImages) {
-        // TextureImage holds RGBA with R = G = B = I for intensity images: keep the channels the
-        // base format has, in glTexImage2D's order (L, LA, RGB, RGBA).
-        const TextureFormat format = formatOf(image.components);
-        const int n = componentCount(format);
-        const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
-        texels.resize(pixels * n);
-        for (std::size_t i = 0; i < pixels; ++i) {
-            const std::uint8_t* rgba = &image.rgba[4 * i];
-            std::uint8_t* t = &texels[n * i];
-            if (n == 2) {
-                t[0] = rgba[0];
-                t[1] = rgba[3];
-            } else {
-                for (int k = 0; k < n; ++k) t[k] = rgba[k];
-            }
-        }
-        Texture texture = makeTexture(image.width, image.height, format, texels);
-        buildMipmaps(texture);
-        out.images.push_back(std::move(texture));
-    }
+    for (const TextureImage& image : scene.textureImages)
+        out.images.push_back(makeSceneTexture(image));
     return out;
 }
 

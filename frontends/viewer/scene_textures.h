@@ -36,6 +36,9 @@ struct SceneTextures {
 
 SceneTextures prepareSceneTextures(const Scene& scene);
 
+// One image as prepareSceneTextures() makes it: base format from its components, mipmapped.
+Texture makeSceneTexture(const TextureImage& image);
+
 // True when the shape is drawn textured; then `state` has texturing on. `colorsReplaced` is set
 // when the texture replaces the per-vertex colours (the caller then draws without them).
 bool applyShapeTexture(PipelineState& state, const Scene& scene, const Shape& shape,

@@ -71,3 +71,13 @@ if(FACET_MESA AND NOT FACET_FUZZ)
     SOURCES test_frontends_mesa.cpp
     LIBS facet_cli facet_osmesa_reference)
 endif()
+
+# --texture on any model: the mapping formulas and resources, the options, the goldens
+# (frontends/viewer/texture_mapping.h, frontends/cli/texture_options.h).
+facet_add_gtest(test_frontends_texture unit
+  SOURCES test_texture_mapping.cpp test_render_texture.cpp
+  LIBS facet_cli)
+target_include_directories(test_frontends_texture PRIVATE ${STB_INCLUDE_DIR})
+facet_exit_test(render_texture_missing 1 "${FACET_CLI_SCRATCH}/missing_texture.png" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --resolution 8,6 --texture ${FACET_CLI_SCRATCH}/missing_texture.png)
+facet_exit_test(render_texture_bad_mapping 2 "--texture-mapping" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --texture ${PROJECT_SOURCE_DIR}/tests/data/images/wood.png --texture-mapping cube)
+facet_exit_test(render_texture_wood 0 "wrote ${FACET_CLI_SCRATCH}/wood.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/wood.png --resolution 80,60 --up +Z --view iso --texture ${PROJECT_SOURCE_DIR}/tests/data/images/wood.png)

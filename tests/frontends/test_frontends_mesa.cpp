@@ -57,8 +57,9 @@ test::ReferenceScene viewerDrawCalls(const std::string& name, const Scene& scene
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
         PipelineState state;
         VertexArrays arrays;
-        if (shapeDraw(scene, i, base, settings, views, state, arrays)) // what drawScene() draws
-            reference.draws.push_back({state, arrays, scene.meshes[scene.shapes[i].mesh].indices});
+        std::span<const std::uint32_t> indices;
+        if (shapeDraw(scene, i, base, settings, views, state, arrays, indices)) // as drawScene()
+            reference.draws.push_back({state, arrays, indices});
     }
     return reference;
 }
@@ -192,7 +193,7 @@ ViewerFrame viewerFrame(const RenderRequest& request) {
     options.vrml.allowInline = request.allowInline;
     frame.scene = loadModel(request.model, options);
     frame.resources = std::make_unique<FrameResources>(prepareFrameResources(frame.scene));
-    frame.settings = drawSettings(frame.scene, request.view, &frame.resources->textures);
+    frame.settings = frameDrawSettings(frame.scene, request.view, *frame.resources);
     frame.camera =
         frameCamera(frame.scene, *frame.resources, request.view, request.width, request.height);
     return frame;
@@ -285,6 +286,39 @@ INSTANTIATE_TEST_SUITE_P(
         // VRML97 Fog, LINEAR and EXPONENTIAL (scene_draw.h applySceneFog).
         VrmlCase{"fog_linear", "fog_linear_v2.wrl", {}},
         VrmlCase{"fog_exponential", "fog_exp_v2.wrl", {}}),
+    [](const ::testing::TestParamInfo<VrmlCase>& p) { return std::string(p.param.name); });
+
+// `--texture` (frontends/viewer/texture_mapping.h): the sample bracket with the project's wood and
+// marble images in each mapping (planar as OBJECT_LINEAR texgen, the others as generated
+// coordinates per triangle corner), and VRML scenes: shapes placed by transforms (texgen planes
+// taken to object coordinates) and textured shapes keeping their coordinates.
+const std::string kImages = std::string(FACET_SOURCE_DIR) + "/tests/data/images/";
+constexpr const char* kBracket = "../../../../samples/bracket.stl"; // from kVrmlDir
+const std::vector<std::string> kIso{"--up", "+Z", "--view", "iso"};
+
+std::vector<std::string> withTexture(std::vector<std::string> args, const std::string& image,
+                                     std::vector<std::string> more = {}) {
+    args.insert(args.end(), {"--texture", kImages + image});
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ModelTexture, VrmlVersusMesa,
+    ::testing::Values(
+        VrmlCase{"bracket_wood_planar", kBracket, withTexture(kIso, "wood.png")},
+        VrmlCase{"bracket_wood_planar_yz_k3", kBracket,
+                 withTexture(kIso, "wood.png",
+                             {"--texture-mapping", "planar-yz", "--texture-repeat", "3"})},
+        VrmlCase{"bracket_marble_box", kBracket,
+                 withTexture(kIso, "marble.png", {"--texture-mapping", "box"})},
+        VrmlCase{"bracket_wood_cylinder", kBracket,
+                 withTexture(kIso, "wood.png", {"--texture-mapping", "cylinder"})},
+        VrmlCase{"bracket_marble_sphere", kBracket,
+                 withTexture(kIso, "marble.png",
+                             {"--texture-mapping", "sphere", "--texture-repeat", "2"})},
+        VrmlCase{"transforms_wood_planar", "transforms_v2.wrl", withTexture({}, "wood.png")},
+        VrmlCase{"textures_marble_own_coords", "textures_v2.wrl", withTexture({}, "marble.png")}),
     [](const ::testing::TestParamInfo<VrmlCase>& p) { return std::string(p.param.name); });
 
 // The scenes exercise what they claim (else the comparison above proves less than it says).

@@ -22,6 +22,9 @@ std::vector<GoldenScene> makeGoldenScenes() {
         a.insert(a.end(), b.begin(), b.end());
         return a;
     };
+    const std::string images = std::string(FACET_SOURCE_DIR) + "/tests/data/images/";
+    const std::vector<std::string> textured{"--resolution", "320,240", "--up",
+                                            "+Z",           "--view",  "iso"};
     std::vector<GoldenScene> scenes{
         // The sample model (tests/frontends/test_render_command.cpp).
         {"frontends_bracket_iso", sample, false, with(small, {"--up", "+Z", "--view", "iso"})},
@@ -30,6 +33,17 @@ std::vector<GoldenScene> makeGoldenScenes() {
               {"--up", "+Z", "--view", "front", "--shading", "flat", "--material", "chrome"})},
         {"frontends_bracket_top_gold_culled", sample, false,
          with(small, {"--up", "+Z", "--view", "top", "--cull", "back", "--material", "gold"})},
+        // --texture on the sample (tests/frontends/test_render_texture.cpp): wood with the
+        // default planar mapping, marble boxed, wood on a cylinder, marble on a sphere twice.
+        {"frontends_bracket_texture_wood", sample, false,
+         with(textured, {"--texture", images + "wood.png"})},
+        {"frontends_bracket_texture_marble_box", sample, false,
+         with(textured, {"--texture", images + "marble.png", "--texture-mapping", "box"})},
+        {"frontends_bracket_texture_cylinder", sample, false,
+         with(textured, {"--texture", images + "wood.png", "--texture-mapping", "cylinder"})},
+        {"frontends_bracket_texture_sphere", sample, false,
+         with(textured, {"--texture", images + "marble.png", "--texture-mapping", "sphere",
+                         "--texture-repeat", "2"})},
         // The project's own VRML files (tests/frontends/test_info_convert.cpp).
         {"frontends_vrml_lights_overview", vrml + "lights_viewpoints_v2.wrl", false, vrmlSize},
         {"frontends_vrml_lights_top", vrml + "lights_viewpoints_v2.wrl", false,
