@@ -5,6 +5,7 @@
 // (differing pixels red over a grey copy of the Mesa picture). The reference is llvmpipe;
 // GALLIUM_DRIVER=softpipe in the environment makes it softpipe (ctest runs both).
 #include "formats/io/image_io.h"
+#include "formats/texture_file.h"
 #include "raster/renderer.h"
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/reference/test_scenes.h"
@@ -1233,5 +1234,49 @@ TEST(Conformance, FoggedWireframePolygonModeLine) {
     expectLinesMatchMesa(b, 99.0);
 }
 
+// `facet render --texture` with planar mapping (frontends/viewer/texture_mapping.h): a lit box
+// and sphere with OBJECT_LINEAR texgen of s and t over their common bounding box (planar-xy,
+// s = K (x - m_x) / e_x, t = K (y - m_y) / e_y, K = 2), the project's wood image mipmapped as
+// glGenerateMipmap, LINEAR_MIPMAP_LINEAR / LINEAR, REPEAT, MODULATE with the lit colour.
+TEST(Conformance, ModelTexturePlanarTexGenMipmapsModulate) {
+    TexturedBundle t = newTexturedBundle("model_texture_planar");
+    const Mesh& block = t.bundle.keep(makeBox({-1.6f, -0.9f, -0.5f}, {0.2f, 0.5f, 0.5f}));
+    const Mesh& ball = t.bundle.keep(makeSphere(12000, 0.8f, {0.9f, 0.1f, 0.0f}));
+    const TextureImage wood =
+        readTextureImageFile(std::string(FACET_SOURCE_DIR) + "/tests/data/images/wood.png");
+    ASSERT_EQ(wood.components, 3);
+    std::vector<std::uint8_t> rgb;
+    for (std::size_t i = 0; i < wood.rgba.size(); i += 4)
+        rgb.insert(rgb.end(), wood.rgba.begin() + i, wood.rgba.begin() + i + 3);
+    Texture texture = makeTexture(wood.width, wood.height, TextureFormat::Rgb, rgb);
+    buildMipmaps(texture);
+    const Texture& tex = t.keep(std::move(texture));
+    // The bounding box of both: x -1.6 .. 1.7, y -0.9 .. 0.9.
+    const float k = 2.0f, minX = -1.6f, minY = -0.9f, sizeX = 3.3f, sizeY = 1.8f;
+    PipelineState state = cameraState({1.5f, 2.2f, 5.0f}, {0, 0, 0}, 2.0f, 10.0f);
+    state.modelview = glm::rotate(state.modelview, glm::radians(-30.0f), glm::vec3(0, 1, 0));
+    state.frontMaterial = materialPreset("white-plastic");
+    state.lights[1] = directionalLight({-0.4f, 0.8f, 0.6f}, 0.5f, 0.4f);
+    state.normalize = true;
+    state.texture.enabled = true;
+    state.texture.texture = &tex;
+    state.texture.sampler = samplerOf(TextureFilter::LinearMipmapLinear, TextureFilter::Linear);
+    state.texture.envMode = TextureEnvMode::Modulate;
+    for (int i = 0; i < 2; ++i) {
+        TexGen& gen = state.texture.texGen[static_cast<std::size_t>(i)];
+        gen.enabled = true;
+        gen.mode = TexGenMode::ObjectLinear;
+        const float scale = k / (i == 0 ? sizeX : sizeY);
+        gen.objectPlane = glm::vec4(0);
+        gen.objectPlane[i] = scale;
+        gen.objectPlane.w = -(scale * (i == 0 ? minX : minY));
+    }
+    t.bundle.draw(block, state);
+    t.bundle.draw(ball, state);
+    const RenderStats stats = expectMatchesMesa(t.bundle, 99.0);
+    EXPECT_GE(stats.trianglesSubmitted, 12000u); // the box and the sphere
+}
+
 } // namespace
 } // namespace facet::test
+
