@@ -4,14 +4,15 @@
 // Contract
 // - FrameResources is what a front end keeps for one loaded scene while it draws frames of it:
 //   the textures prepared once (prepareFrameResources, frontends/viewer/scene_textures.h), its
-//   bounds (sceneBounds, once: the camera fit needs them every frame) and the draw scratch
-//   (frontends/viewer/scene_draw.h DrawScratch). The caller owns it; it must belong to the scene it
-//   was prepared for and outlive the frames drawn with it.
+//   bounds (sceneBounds, once: the camera fit needs them every frame), the draw scratch
+//   (frontends/viewer/scene_draw.h DrawScratch) and the --texture image with its mapping
+//   (frontends/viewer/texture_mapping.h ModelTextureResources). The caller owns it; it must belong
+//   to the scene it was prepared for and outlive the frames drawn with it.
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
 //   width x height when it has another size (allocation only then) and draws renderScene() with
-//   that camera and frameDrawSettings(). The `facet render` command
-//   draws with it, so a window that fills the same ViewSettings gets byte-identical pixels.
+//   that camera and frameDrawSettings(). The `facet render` command draws with it, so a window that
+//   fills the same ViewSettings gets byte-identical pixels.
 // - frameDrawSettings() is drawSettings(scene, settings, &resources.textures) with the model
 //   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
 //   prepared on the first frame that asks for it, reused while settings.texture and settings.up

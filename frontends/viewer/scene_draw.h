@@ -12,7 +12,8 @@
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
 //   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
 //   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
-//   Textures: the VRML rules of scene_textures.h.
+//   Textures: the VRML rules of scene_textures.h; DrawSettings::modelTexture (--texture,
+//   frontends/viewer/texture_mapping.h) replaces them on every shape.
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.

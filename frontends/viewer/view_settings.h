@@ -3,7 +3,8 @@
 //
 // Contract
 // - ViewSettings groups the choices by subject: camera (standard view or the file's viewpoint,
-//   up axis, --camera-* overrides), material, shading and lighting, background. Every field has
+//   up axis, --camera-* overrides), material, shading and lighting, background, an image on
+//   the model (ModelTexture, frontends/viewer/model_texture.h). Every field has
 //   the default `facet render` has without options. New choices (display mode, cut, fog,
 //   stereo, ...) are new fields here with the default that draws as today, read by
 //   drawSettings() / renderCamera(), so every front end gets them at once.

@@ -7,6 +7,7 @@
 #include "formats/texture_file.h"
 #include "formats/vrml/vrml.h"
 #include "frontends/viewer/frame.h"
+#include "frontends/viewer/load_model.h"
 #include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/texture_mapping.h"
@@ -404,6 +405,37 @@ TEST(ModelTextureResources, ThePreparationIsReusedUntilTheSettingsChange) {
     EXPECT_TRUE(r.texture.levels.empty());
 }
 
+// A steady frame loop reuses what the first frame prepared: the same texture and generated
+// arrays, the same pixels.
+TEST(ModelTextureResources, RenderFrameReusesThePreparationFrameAfterFrame) {
+    const Scene scene =
+        loadModel(std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl", ModelOptions{});
+    FrameResources resources = prepareFrameResources(scene);
+    ViewSettings settings;
+    settings.up = UpAxis::PosZ;
+    settings.standardView = ViewName::Iso;
+    settings.texture = {kWood, TextureMapping::Cylinder, 1.0f};
+    Renderer renderer(2);
+    Framebuffer first, second;
+    renderFrame(renderer, scene, settings, 64, 48, resources, first);
+    ASSERT_TRUE(modelTextureActive(resources.modelTexture));
+    const void* texels = resources.modelTexture.texture.levels[0].texels.data();
+    const void* coords = resources.modelTexture.generatedMeshes.at(0).texcoords.data();
+    renderFrame(renderer, scene, settings, 64, 48, resources, second);
+    EXPECT_EQ(resources.modelTexture.texture.levels[0].texels.data(), texels);
+    EXPECT_EQ(resources.modelTexture.generatedMeshes.at(0).texcoords.data(), coords);
+    EXPECT_EQ(first.color, second.color);
+    // Turning it off draws as without it.
+    settings.texture = ModelTexture{};
+    Framebuffer off, plain;
+    renderFrame(renderer, scene, settings, 64, 48, resources, off);
+    FrameResources fresh = prepareFrameResources(scene);
+    renderFrame(renderer, scene, settings, 64, 48, fresh, plain);
+    EXPECT_FALSE(modelTextureActive(resources.modelTexture));
+    EXPECT_EQ(off.color, plain.color);
+    EXPECT_NE(off.color, first.color);
+}
+
 // The image's top row lies at t = 1; mipmaps as glGenerateMipmap; its components give the
 // base format.
 TEST(ModelTextureResources, TheImagesTopRowIsAtTOne) {
@@ -417,7 +449,7 @@ TEST(ModelTextureResources, TheImagesTopRowIsAtTOne) {
     ModelTextureResources r;
     prepareModelTexture(r, scene, sceneBounds(scene), {path, std::nullopt, 1.0f}, UpAxis::PosZ);
     ASSERT_EQ(r.texture.levels.size(), 2u);
-    EXPECT_EQ(r.texture.format, TextureFormat::Rgba); // writePng writes RGBA
+    EXPECT_EQ(r.texture.format, TextureFormat::Rgba);                      // writePng writes RGBA
     EXPECT_EQ(r.texture.levels[0].texels[0], glm::u8vec4(0, 0, 255, 255)); // t = 0: blue
     EXPECT_EQ(r.texture.levels[0].texels[2], glm::u8vec4(255, 0, 0, 255)); // t = 1: red
     TextureSampler sampler;
