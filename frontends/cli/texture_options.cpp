@@ -16,13 +16,18 @@ constexpr float kMaxRepeat = 10000.0f;
 } // namespace
 
 void addTextureOptions(CLI::App& command, TextureCommandLine& line) {
-    line.imageOption = command.add_option(
-        "--texture", line.image,
-        "Wrap the image IMAGE (PNG or JPEG; its top row at t = 1) around the model, lit: "
-        "GL_MODULATE with the lit colour, mipmapped (LINEAR_MIPMAP_LINEAR, LINEAR, REPEAT). It "
-        "replaces the file's textures; a VRML shape with texture coordinates keeps them, every "
-        "other shape gets --texture-mapping. At most 256 MiB and 2^26 pixels, as a VRML "
-        "ImageTexture");
+    line.imageOption =
+        command
+            .add_option(
+                "--texture", line.image,
+                "Wrap the image IMAGE (PNG or JPEG; its top row at t = 1) around the model, lit: "
+                "GL_MODULATE with the lit colour, mipmapped (LINEAR_MIPMAP_LINEAR, LINEAR, "
+                "REPEAT). It "
+                "replaces the file's textures; a VRML shape with texture coordinates keeps them, "
+                "every "
+                "other shape gets --texture-mapping. At most 256 MiB and 2^26 pixels, as a VRML "
+                "ImageTexture")
+            ->type_name("IMAGE");
     line.mappingOption =
         command
             .add_option(
