@@ -196,6 +196,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->check(CLI::Range(0, 1000000));
     addVerboseFlag(*cmd, line.verbose);
     addDisplayOptions(*cmd, line.display);
+    addTextureOptions(*cmd, line.texture);
     return cmd;
 }
 
@@ -252,6 +253,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
                                     : CullMode::None;
     if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
     applyDisplayOptions(line.display, v);
+    applyTextureOptions(line.texture, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;
@@ -313,6 +315,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     }
 
     FrameResources resources = prepareFrameResources(scene);
+    if (!prepareTextureImage(scene, view, resources, err)) return 1;
     Renderer renderer(request.threads);
     Framebuffer fb;
     fb.resize(request.width, request.height);

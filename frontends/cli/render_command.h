@@ -24,6 +24,7 @@
 
 #include "formats/model_file.h"
 #include "frontends/cli/display_options.h"
+#include "frontends/cli/texture_options.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
@@ -59,6 +60,7 @@ struct RenderCommandLine {
     bool noInline = false;
     bool verbose = false;
     DisplayCommandLine display; // --mode, --edges, --line-width, --point-size, --edge-color
+    TextureCommandLine texture; // --texture* (frontends/cli/texture_options.h)
 
     CLI::Option* backgroundColorOption = nullptr;
     CLI::Option* viewOption = nullptr;

@@ -19,18 +19,19 @@ const EdgeFlagMesh* withEdgeFlags(const DisplayDraw& display, std::uint32_t mesh
     return &flagged;
 }
 
-void drawPolygons(Renderer& renderer, Framebuffer& fb, const Scene& scene, std::uint32_t mesh,
-                  const PipelineState& state, VertexArrays& arrays, const DisplayDraw& display) {
+void drawPolygons(Renderer& renderer, Framebuffer& fb, std::uint32_t mesh,
+                  const PipelineState& state, VertexArrays& arrays,
+                  std::span<const std::uint32_t> indices, const DisplayDraw& display) {
     const EdgeFlagMesh* flagged = withEdgeFlags(display, mesh, arrays);
     renderer.drawTriangles(fb, state, arrays,
-                           flagged ? std::span<const std::uint32_t>(flagged->indices)
-                                   : std::span<const std::uint32_t>(scene.meshes[mesh].indices));
+                           flagged ? std::span<const std::uint32_t>(flagged->indices) : indices);
 }
 
 } // namespace
 
 void drawShapeInMode(Renderer& renderer, Framebuffer& fb, const Scene& scene, std::size_t shape,
-                     PipelineState& state, VertexArrays& arrays, const DisplayDraw& display) {
+                     PipelineState& state, VertexArrays& arrays,
+                     std::span<const std::uint32_t> indices, const DisplayDraw& display) {
     const std::uint32_t mesh = scene.shapes[shape].mesh;
     const DisplayMode& mode = display.mode;
     switch (mode.style) {
@@ -39,19 +40,19 @@ void drawShapeInMode(Renderer& renderer, Framebuffer& fb, const Scene& scene, st
     case DisplayStyle::Wireframe:
         state.polygonModeFront = state.polygonModeBack = PolygonMode::Line;
         state.lineWidth = mode.lineWidth;
-        drawPolygons(renderer, fb, scene, mesh, state, arrays, display);
+        drawPolygons(renderer, fb, mesh, state, arrays, indices, display);
         return;
     case DisplayStyle::Points:
         state.polygonModeFront = state.polygonModeBack = PolygonMode::Point;
         state.pointSize = mode.pointSize;
-        drawPolygons(renderer, fb, scene, mesh, state, arrays, display);
+        drawPolygons(renderer, fb, mesh, state, arrays, indices, display);
         return;
     case DisplayStyle::SolidEdges:
     case DisplayStyle::SolidWireframe:
         state.polygonOffset = {kEdgeOffsetFactor, kEdgeOffsetUnits, true, false, false};
         break;
     }
-    renderer.drawTriangles(fb, state, arrays, scene.meshes[mesh].indices);
+    renderer.drawTriangles(fb, state, arrays, indices);
 }
 
 void drawDisplayEdges(Renderer& renderer, Framebuffer& fb, const Scene& scene,
@@ -62,8 +63,9 @@ void drawDisplayEdges(Renderer& renderer, Framebuffer& fb, const Scene& scene,
     if (style != DisplayStyle::SolidEdges && style != DisplayStyle::SolidWireframe) return;
     PipelineState state;
     VertexArrays arrays;
+    std::span<const std::uint32_t> indices;
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-        if (!shapeDraw(scene, i, base, settings, views, state, arrays)) continue;
+        if (!shapeDraw(scene, i, base, settings, views, state, arrays, indices)) continue;
         state.lighting = false;
         state.colorMaterial = false;
         state.currentColor = glm::vec4(display.mode.edgeColor, 1.0f);
@@ -78,7 +80,7 @@ void drawDisplayEdges(Renderer& renderer, Framebuffer& fb, const Scene& scene,
         const std::uint32_t mesh = scene.shapes[i].mesh;
         if (style == DisplayStyle::SolidWireframe) {
             state.polygonModeFront = state.polygonModeBack = PolygonMode::Line;
-            drawPolygons(renderer, fb, scene, mesh, state, arrays, display);
+            drawPolygons(renderer, fb, mesh, state, arrays, indices, display);
             continue;
         }
         if (!display.geometry || mesh >= display.geometry->featureEdges.size()) continue;

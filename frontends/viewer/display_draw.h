@@ -3,8 +3,8 @@
 //
 // Contract
 // - drawShapeInMode() is the surface pass of one shape: `state` and `arrays` as shapeDraw()
-//   (frontends/viewer/scene_draw.h) made them. Solid: exactly drawTriangles(state, arrays,
-//   indices), as the viewer always drew. Wireframe / Points: polygon mode Line / Point for both
+//   (frontends/viewer/scene_draw.h) made them, with its `indices`. Solid: exactly
+//   drawTriangles(state, arrays, indices), as the viewer always drew. Wireframe / Points: polygon mode Line / Point for both
 //   faces, width / size from the mode, the edge-flag copy of the mesh where it has diagonals.
 //   SolidWireframe / SolidEdges: filled with polygon offset FILL (kEdgeOffsetFactor,
 //   kEdgeOffsetUnits).
@@ -26,7 +26,8 @@
 namespace facet {
 
 void drawShapeInMode(Renderer& renderer, Framebuffer& fb, const Scene& scene, std::size_t shape,
-                     PipelineState& state, VertexArrays& arrays, const DisplayDraw& display);
+                     PipelineState& state, VertexArrays& arrays,
+                     std::span<const std::uint32_t> indices, const DisplayDraw& display);
 
 void drawDisplayEdges(Renderer& renderer, Framebuffer& fb, const Scene& scene,
                       const PipelineState& base, const DrawSettings& settings,

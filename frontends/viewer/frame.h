@@ -4,18 +4,23 @@
 // Contract
 // - FrameResources is what a front end keeps for one loaded scene while it draws frames of it:
 //   the textures prepared once (prepareFrameResources, frontends/viewer/scene_textures.h), its
-//   bounds (sceneBounds, once: the camera fit needs them every frame) and the draw scratch
-//   (frontends/viewer/scene_draw.h DrawScratch) and the display modes' edge-flag meshes and
+//   bounds (sceneBounds, once: the camera fit needs them every frame), the draw scratch
+//   (frontends/viewer/scene_draw.h DrawScratch), the display modes' edge-flag meshes and
 //   feature edges (frontends/viewer/display_geometry.h, computed on the first frame of a mode
-//   that needs them). The caller owns it; it must belong to the scene it
-//   was prepared for and outlive the frames drawn with it.
+//   that needs them) and the --texture image with its mapping
+//   (frontends/viewer/texture_mapping.h ModelTextureResources). The caller owns it; it must belong
+//   to the scene it was prepared for and outlive the frames drawn with it.
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
 //   width x height when it has another size (allocation only then) and draws renderScene() with
-//   that camera and drawSettings(scene, settings, &resources.textures). The `facet render` command
-//   draws with it, so a window that fills the same ViewSettings gets byte-identical pixels.
+//   that camera and frameDrawSettings(). The `facet render` command draws with it, so a window that
+//   fills the same ViewSettings gets byte-identical pixels.
+// - frameDrawSettings() is drawSettings(scene, settings, &resources.textures) with the model
+//   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
+//   prepared on the first frame that asks for it, reused while settings.texture and settings.up
+//   stay the same; a front end that wants to report an unreadable image calls it first).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
-//   a corrupt Scene).
+//   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
 #pragma once
 
@@ -23,6 +28,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/texture_mapping.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -34,9 +40,13 @@ struct FrameResources {
     Bounds bounds;
     DrawScratch scratch;
     DisplayGeometry display; // what the display mode needs, filled on its first frame
+    ModelTextureResources modelTexture; // ViewSettings::texture for this scene
 };
 
 FrameResources prepareFrameResources(const Scene& scene);
+
+DrawSettings frameDrawSettings(const Scene& scene, const ViewSettings& settings,
+                               FrameResources& resources);
 
 Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height);

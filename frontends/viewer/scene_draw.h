@@ -14,7 +14,8 @@
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
 //   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
 //   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
-//   Textures: the VRML rules of scene_textures.h.
+//   Textures: the VRML rules of scene_textures.h; DrawSettings::modelTexture (--texture,
+//   frontends/viewer/texture_mapping.h) replaces them on every shape.
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
@@ -30,6 +31,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/display_geometry.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/texture_mapping.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
@@ -51,6 +53,9 @@ struct DrawSettings {
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
     DisplayDraw display; // --mode (frontends/viewer/display_draw.h draws it)
+    // --texture: the image and mapping prepared for this scene (frontends/viewer/
+    // texture_mapping.h); set, it replaces `textures` on every shape. Null: off.
+    const ModelTextureResources* modelTexture = nullptr;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
@@ -142,13 +147,14 @@ PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, 
 PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
                                  const SceneLines& lines, const DrawSettings& settings);
 
-// The state and arrays drawScene() draws shape `i` (of scene.shapes) with, its indices being the
-// mesh's; false when drawScene() draws nothing for it (not drawn for these views, no triangles).
+// The state, arrays and indices drawScene() draws shape `i` (of scene.shapes) with: the mesh's
+// indices, or the generated mesh's of DrawSettings::modelTexture; false when drawScene() draws
+// nothing for it (not drawn for these views, no triangles).
 // `base` supplies everything but modelview (base.modelview is the view matrix), material and
 // colour material, which are set per shape.
 bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
                const DrawSettings& settings, std::span<const ShapeView> views, PipelineState& state,
-               VertexArrays& arrays);
+               VertexArrays& arrays, std::span<const std::uint32_t>& indices);
 
 void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
                const DrawSettings& settings, DrawScratch& scratch,

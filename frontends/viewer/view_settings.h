@@ -3,7 +3,8 @@
 //
 // Contract
 // - ViewSettings groups the choices by subject: camera (standard view or the file's viewpoint,
-//   up axis, --camera-* overrides), material, shading and lighting, background. Every field has
+//   up axis, --camera-* overrides), material, shading and lighting, background, an image on
+//   the model (ModelTexture, frontends/viewer/model_texture.h). Every field has
 //   the default `facet render` has without options. New choices (display mode, cut, fog,
 //   stereo, ...) are new fields here with the default that draws as today, read by
 //   drawSettings() / renderCamera(), so every front end gets them at once.
@@ -23,6 +24,7 @@
 #include "formats/scene.h"
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/display_mode.h"
+#include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/state.h"
@@ -54,6 +56,8 @@ struct ViewSettings {
     std::optional<glm::vec3> background; // wins over the file's Background when set
 
     DisplayMode display; // --mode and its line width, point size, edge colour
+    // An image on any model (--texture*): frontends/viewer/texture_mapping.h.
+    ModelTexture texture;
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};
