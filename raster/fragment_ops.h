@@ -12,11 +12,12 @@
 // - The lane form works on values the caller loaded (depth only when the depth test is on,
 //   stencil only when the stencil test is on) and leaves the results in them for the caller to
 //   store; `mask` is the covered lanes, lanes outside it keep their values.
-// - fragmentColorPixel() / fragmentColorLanes(): the colour written over `old`: the colour mask
-//   (4.2.2).
+// - fragmentColorPixel() / fragmentColorLanes(): the colour written over `old`: blended with it
+//   when blending is on (4.1.8, raster/blend.h), then through the colour mask (4.2.2).
 // - Pure functions: usable from any thread.
 #pragma once
 
+#include "raster/blend.h"
 #include "raster/color_mask.h"
 #include "raster/depth_test.h"
 #include "raster/stencil.h"
@@ -68,11 +69,13 @@ inline I fragmentTestLanes(const FragmentState& f, I mask, F z, F& depth, I& ste
 
 inline std::uint32_t fragmentColorPixel(const FragmentState& f, std::uint32_t color,
                                         std::uint32_t old) {
+    if (f.blend.enabled) color = blendPixel(f.blend, color, old);
     return maskedColor(color, old, f.colorBits);
 }
 
 template <typename I>
 inline I fragmentColorLanes(const FragmentState& f, I color, I old) {
+    if (f.blend.enabled) color = blendLanes(f.blend, color, old);
     return maskedColorLanes(color, old, f.colorBits);
 }
 

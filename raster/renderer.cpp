@@ -346,7 +346,8 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     rec.fragment.depthMask = state.depthMask;
     rec.fragment.colorBits = colorWriteBits(state.colorMask);
     rec.fragment.stencil = clampedStencil(state.stencil);
-    rec.fragment.fragmentOps = state.stencil.enabled;
+    rec.fragment.blend = prepareBlend(state.blend);
+    rec.fragment.fragmentOps = state.stencil.enabled || state.blend.enabled;
     rec.flat = state.shadeModel == ShadeModel::Flat;
     rec.twoSide = vs.twoSide;
     rec.scissor = scissor;

@@ -112,6 +112,40 @@ struct StencilState {
     std::uint8_t writeMask = 0xff; // glStencilMask
 };
 
+// glBlendFunc factors (4.1.8, table 4.1/4.2 with GL 1.4's constant colour ones).
+enum class BlendFactor : std::uint8_t {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha
+};
+// glBlendEquation (GL 1.4 imaging subset, 4.1.8): Add s*Sf + d*Df, Subtract s*Sf - d*Df,
+// ReverseSubtract d*Df - s*Sf, Min min(s, d), Max max(s, d) (factors unused), clamped to [0, 1].
+enum class BlendEquation : std::uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+
+// Blending (4.1.8): with `enabled`, a fragment's colour (after texturing and fog, quantised to
+// RGBA8) is combined with the framebuffer's by `equation` with the factors src and dst (the same
+// for RGB and alpha, glBlendFunc), then written through the colour mask. `color` is
+// glBlendColor, quantised to RGBA8 like the framebuffer. Arithmetic: raster/blend.h.
+struct Blend {
+    bool enabled = false;
+    BlendFactor src = BlendFactor::One;
+    BlendFactor dst = BlendFactor::Zero;
+    BlendEquation equation = BlendEquation::Add;
+    glm::vec4 color{0, 0, 0, 0};
+};
+
 // glClipPlane (2.12): a point is kept where dot(eyePlane, eyePosition) >= 0.
 struct ClipPlane {
     bool enabled = false;
@@ -136,6 +170,7 @@ struct PipelineState {
     ColorMask colorMask;  // glColorMask (4.2.2): channels a fragment or a clear may write
     Scissor scissor;      // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
     StencilState stencil; // 4.1.5; its writeMask is read by clears too
+    Blend blend;          // 4.1.8
 
     // Primitive assembly (3.5.1).
     CullMode cull = CullMode::None;

@@ -18,6 +18,7 @@
 // - Plain data: a TileTarget may be shared by threads as long as no two write the same tile.
 #pragma once
 
+#include "raster/blend.h"
 #include "raster/state.h"
 
 #include <cstdint>
@@ -35,7 +36,8 @@ struct FragmentState {
     bool depthMask = true;
     std::uint32_t colorBits = kAllChannels; // colorWriteBits(PipelineState::colorMask)
     StencilState stencil;                   // clampedStencil(PipelineState::stencil)
-    bool fragmentOps = false;               // stencil.enabled (or blending): fragment_ops.h
+    BlendSetup blend;                       // prepareBlend(PipelineState::blend)
+    bool fragmentOps = false;               // stencil.enabled || blend.enabled: fragment_ops.h
 };
 
 struct TileTarget {

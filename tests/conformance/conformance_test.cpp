@@ -1358,5 +1358,65 @@ TEST(Conformance, StencilActions) {
     expectMatchesMesa(b);
 }
 
+// Transparency as VRML browsers draw it: an opaque box, then three lit spheres with diffuse
+// alpha 0.35-0.6 sorted back to front, blended SRC_ALPHA / ONE_MINUS_SRC_ALPHA with the depth
+// test on and depth writes off (4.1.8; the lit alpha is the diffuse alpha, 2.14.1), back faces
+// culled.
+TEST(Conformance, BlendedTransparentSpheres) {
+    Bundle b = newBundle("blend_transparent");
+    const Mesh& box = b.keep(makeBox({-1.6f, -1.0f, -1.4f}, {0.2f, 0.1f, -0.6f}));
+    const Mesh& far = b.keep(makeSphere(5000, 0.8f, {0.6f, 0.3f, -0.8f}));
+    const Mesh& middle = b.keep(makeSphere(5000, 0.7f, {-0.5f, 0.0f, 0.0f}));
+    const Mesh& near = b.keep(makeSphere(5000, 0.55f, {0.3f, -0.35f, 0.8f}));
+    PipelineState state = cameraState({0.5f, 0.8f, 6.5f}, {0, 0, 0}, 3.0f, 10.0f);
+    state.frontMaterial = materialPreset("cyan-plastic");
+    state.lights[1] = directionalLight({-0.5f, 0.7f, 0.4f}, 0.4f, 0.3f);
+    b.draw(box, state);
+    PipelineState glass = state;
+    glass.cull = CullMode::Back;
+    glass.depthMask = false;
+    glass.blend = {true, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha};
+    const std::pair<const Mesh*, std::pair<const char*, float>> spheres[] = {
+        {&far, {"ruby", 0.6f}}, {&middle, {"emerald", 0.45f}}, {&near, {"gold", 0.35f}}};
+    for (const auto& [mesh, look] : spheres) {
+        glass.frontMaterial = materialPreset(look.first);
+        glass.frontMaterial.diffuse.a = look.second;
+        b.draw(*mesh, glass);
+    }
+    expectMatchesMesa(b);
+}
+
+// Additive blending (ONE / ONE, depth test off): three overlapping unlit-ish spheres sum and
+// saturate; then a DST_COLOR / ZERO (modulate) sphere and a REVERSE_SUBTRACT one over them.
+TEST(Conformance, AdditiveAndOtherBlendFactors) {
+    Bundle b = newBundle("blend_additive");
+    const Mesh& a = b.keep(makeSphere(4000, 0.8f, {-0.5f, 0.3f, 0}));
+    const Mesh& c = b.keep(makeSphere(4000, 0.8f, {0.5f, 0.3f, 0}));
+    const Mesh& d = b.keep(makeSphere(4000, 0.8f, {0.0f, -0.45f, 0}));
+    const Mesh& e = b.keep(makeSphere(3000, 0.5f, {-0.9f, -0.6f, 0.5f}));
+    const Mesh& f = b.keep(makeSphere(3000, 0.45f, {0.9f, -0.6f, 0.5f}));
+    PipelineState state = cameraState({0, 0, 6.0f}, {0, 0, 0}, 3.0f, 10.0f);
+    state.depthTest = false;
+    state.cull = CullMode::Back;
+    state.blend = {true, BlendFactor::One, BlendFactor::One};
+    const char* looks[] = {"ruby", "emerald", "turquoise"};
+    const Mesh* meshes[] = {&a, &c, &d};
+    for (int i = 0; i < 3; ++i) {
+        state.frontMaterial = materialPreset(looks[i]);
+        b.draw(*meshes[i], state);
+    }
+    state.blend = {true, BlendFactor::DstColor, BlendFactor::Zero};
+    state.frontMaterial = materialPreset("pearl");
+    b.draw(e, state);
+    state.blend = {true,
+                   BlendFactor::ConstantColor,
+                   BlendFactor::One,
+                   BlendEquation::ReverseSubtract,
+                   {0.9f, 0.5f, 0.2f, 0.0f}}; // alpha kept
+    state.frontMaterial = materialPreset("silver");
+    b.draw(f, state);
+    expectMatchesMesa(b);
+}
+
 } // namespace
 } // namespace facet::test

@@ -174,6 +174,42 @@ inline std::vector<int> opsFragmentCounts(OpsScene scene, bool depthTest, int co
     return counts;
 }
 
+// Every fragment-producing element of the scene (as opsFragmentCounts), in drawing order, drawn
+// alone into a framebuffer cleared to colour 0 and stencil 0 with the scene's state (after
+// setState) plus stencil ALWAYS / INCR, so that stencil != 0 marks its fragments and the colour
+// there is each fragment's (blending must be off in setState's state). visit(fb) sees each.
+inline void forEachOpsElement(OpsScene scene, const OpsStateFunction& setState,
+                              const std::function<void(const Framebuffer&)>& visit,
+                              int count = 400) {
+    Renderer r(1);
+    Framebuffer fb;
+    fb.resize(kOpsWidth, kOpsHeight);
+    const int per = opsVerticesPerPrimitive(scene);
+    const OpsGeometry g = opsGeometry(per, count);
+    std::vector<std::vector<std::uint8_t>> flags(3, std::vector<std::uint8_t>(g.positions.size()));
+    for (std::size_t v = 0; v < g.positions.size(); ++v)
+        for (int k = 0; k < 3; ++k) flags[k][v] = v % 3 == std::size_t(k);
+    for (int pass = 0; pass < 2; ++pass) {
+        PipelineState t = opsSceneState(scene, pass);
+        setState(t, pass);
+        t.stencil = {true,           CompareFunc::Always, 0, 0xff, StencilOp::Keep, StencilOp::Incr,
+                     StencilOp::Incr};
+        const int parts = scene == OpsScene::PolygonLines ? 3 : 1;
+        for (std::size_t i = 0; i + per <= g.indices.size(); i += per)
+            for (int part = 0; part < parts; ++part) {
+                VertexArrays arrays{g.positions, {}, g.colors};
+                arrays.texCoords = g.texCoords;
+                if (parts == 3) arrays.edgeFlags = flags[part];
+                r.clear(fb, kClearColor | kClearDepth | kClearStencil, ClearValues{{0, 0, 0, 0}},
+                        PipelineState{});
+                drawOpsPrimitives(r, fb, scene, t, arrays,
+                                  std::span<const std::uint32_t>(g.indices).subspan(i, per));
+                r.finish();
+                visit(fb);
+            }
+    }
+}
+
 inline const char* opsSceneName(OpsScene s) {
     switch (s) {
     case OpsScene::Triangles:

@@ -64,6 +64,58 @@ GLenum glStencilOpOf(StencilOp op) {
     return GL_KEEP;
 }
 
+GLenum glBlendFactorOf(BlendFactor f) {
+    switch (f) {
+    case BlendFactor::Zero:
+        return GL_ZERO;
+    case BlendFactor::One:
+        return GL_ONE;
+    case BlendFactor::SrcColor:
+        return GL_SRC_COLOR;
+    case BlendFactor::OneMinusSrcColor:
+        return GL_ONE_MINUS_SRC_COLOR;
+    case BlendFactor::DstColor:
+        return GL_DST_COLOR;
+    case BlendFactor::OneMinusDstColor:
+        return GL_ONE_MINUS_DST_COLOR;
+    case BlendFactor::SrcAlpha:
+        return GL_SRC_ALPHA;
+    case BlendFactor::OneMinusSrcAlpha:
+        return GL_ONE_MINUS_SRC_ALPHA;
+    case BlendFactor::DstAlpha:
+        return GL_DST_ALPHA;
+    case BlendFactor::OneMinusDstAlpha:
+        return GL_ONE_MINUS_DST_ALPHA;
+    case BlendFactor::SrcAlphaSaturate:
+        return GL_SRC_ALPHA_SATURATE;
+    case BlendFactor::ConstantColor:
+        return GL_CONSTANT_COLOR;
+    case BlendFactor::OneMinusConstantColor:
+        return GL_ONE_MINUS_CONSTANT_COLOR;
+    case BlendFactor::ConstantAlpha:
+        return GL_CONSTANT_ALPHA;
+    case BlendFactor::OneMinusConstantAlpha:
+        return GL_ONE_MINUS_CONSTANT_ALPHA;
+    }
+    return GL_ONE;
+}
+
+GLenum glBlendEquationOf(BlendEquation e) {
+    switch (e) {
+    case BlendEquation::Add:
+        return GL_FUNC_ADD;
+    case BlendEquation::Subtract:
+        return GL_FUNC_SUBTRACT;
+    case BlendEquation::ReverseSubtract:
+        return GL_FUNC_REVERSE_SUBTRACT;
+    case BlendEquation::Min:
+        return GL_MIN;
+    case BlendEquation::Max:
+        return GL_MAX;
+    }
+    return GL_FUNC_ADD;
+}
+
 GLenum glPolygonModeOf(PolygonMode mode) {
     switch (mode) {
     case PolygonMode::Point:
@@ -344,6 +396,11 @@ void applyState(const PipelineState& state) {
     glStencilFunc(glCompare(st.func), st.ref, st.valueMask);
     glStencilOp(glStencilOpOf(st.fail), glStencilOpOf(st.depthFail), glStencilOpOf(st.depthPass));
     glStencilMask(st.writeMask);
+    const Blend& blend = state.blend;
+    enableIf(GL_BLEND, blend.enabled);
+    glBlendFunc(glBlendFactorOf(blend.src), glBlendFactorOf(blend.dst));
+    glBlendEquation(glBlendEquationOf(blend.equation));
+    glBlendColor(blend.color.r, blend.color.g, blend.color.b, blend.color.a);
 }
 
 // glClear of `bits` (ClearBits) under the colour and depth masks applyState() set (4.2.3):
