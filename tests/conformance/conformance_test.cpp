@@ -1418,5 +1418,38 @@ TEST(Conformance, AdditiveAndOtherBlendFactors) {
     expectMatchesMesa(b);
 }
 
+// Lines, points and polygon-mode edges through the stencil test and blending: a band of the
+// sphere marked in the stencil (filled, colour writes off, REPLACE 1, scissored), then the
+// wireframe sphere (GL_LINE) blended SRC_ALPHA / ONE_MINUS_SRC_ALPHA (diffuse alpha
+// 0.5) only where the stencil is 1, and its vertices as points added ONE / ONE everywhere.
+TEST(Conformance, StencilledBlendedLinesAndPoints) {
+    Bundle b = newBundle("ops_lines_points");
+    const Mesh& sphere = b.keep(makeSphere(800));
+    PipelineState mark = makeStandardState(kWidth, kHeight);
+    mark.colorMask = {false, false, false, false};
+    mark.depthTest = false;
+    mark.scissor = {true, 0, 70, kWidth, 100};
+    mark.stencil = {
+        true, CompareFunc::Always, 1, 0xff, StencilOp::Keep, StencilOp::Keep, StencilOp::Replace};
+    b.draw(sphere, mark);
+    PipelineState s = makeStandardState(kWidth, kHeight);
+    s.frontMaterial = materialPreset("gold");
+    s.frontMaterial.diffuse.a = 0.5f;
+    s.polygonModeFront = s.polygonModeBack = PolygonMode::Line;
+    s.cull = CullMode::Back;
+    s.blend = {true, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha};
+    s.stencil = {true,           CompareFunc::Equal, 1, 0xff, StencilOp::Keep, StencilOp::Keep,
+                 StencilOp::Keep};
+    b.draw(sphere, s);
+    PipelineState points = s;
+    points.polygonModeFront = points.polygonModeBack = PolygonMode::Point;
+    points.pointSize = 3;
+    points.stencil.enabled = false;
+    points.blend = {true, BlendFactor::One, BlendFactor::One};
+    points.frontMaterial = materialPreset("ruby");
+    b.draw(sphere, points);
+    expectLinesMatchMesa(b, 90.0);
+}
+
 } // namespace
 } // namespace facet::test
