@@ -3,6 +3,7 @@
 # only by raster/*.cpp and raster/detail/*.cpp, never by users of raster/ or by other modules.
 add_library(facet_raster
   framebuffer.cpp
+  accumulation.cpp
   state.cpp
   renderer.cpp
   detail/vertex_stage.cpp

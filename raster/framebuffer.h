@@ -6,7 +6,12 @@
 //   memory are R, G, B, A, as PNG writers want them). Depth is float window z in [0, 1].
 // - A Framebuffer is plain data: resize() allocates once, later frames reuse the memory.
 //   It is not thread-safe; the Renderer owns it for the duration of a frame.
+// - The accumulation buffer (raster/accumulation.h) is allocated on first use by
+//   Renderer::accumulate() or a clear with kClearAccum; resize() leaves it alone (it is sized
+//   again at its next use).
 #pragma once
+
+#include "raster/accumulation.h"
 
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -41,8 +46,9 @@ using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
 struct Framebuffer {
     int width = 0;
     int height = 0;
-    ColorBuffer color; // width * height, row 0 at the bottom
-    DepthBuffer depth; // width * height
+    ColorBuffer color;               // width * height, row 0 at the bottom
+    DepthBuffer depth;               // width * height
+    AccumulationBuffer accumulation; // empty until first used (raster/accumulation.h)
 
     void resize(int w, int h);
     std::uint32_t& colorAt(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }

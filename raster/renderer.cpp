@@ -161,18 +161,47 @@ void Renderer::Impl::bindTarget(Framebuffer& fb) {
     bins.assign(static_cast<std::size_t>(rangeCount) * tileCount(), {});
 }
 
+namespace {
+
+// Rows per accumulation task: a few dozen tasks for a full-HD frame, each long enough to stream.
+constexpr int kAccumulationRows = 32;
+
+} // namespace
+
 void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth,
-                     ColorMask colorMask) {
+                     ColorMask colorMask, glm::vec4 accumColor) {
     // glClear (4.2.3) is deferred into the tiles, like llvmpipe's: each tile clears itself just
     // before its primitives, while it is in cache, instead of one pass over the whole buffer.
     Impl& im = *impl_;
     im.bindTarget(fb);
     if (!im.draws.empty() || im.clear.bits != 0) im.flush(); // keep the order of clears and draws
+    if (bits & kClearAccum) {
+        ensureAccumulation(fb.accumulation, fb.width, fb.height);
+        const int tasks = (fb.height + kAccumulationRows - 1) / kAccumulationRows;
+        im.pool.run(tasks, [&](int task) {
+            clearAccumulationRows(fb.accumulation, accumColor, task * kAccumulationRows,
+                                  std::min(fb.height, (task + 1) * kAccumulationRows));
+        });
+    }
     im.clear.colorBits = colorWriteBits(colorMask);
     if (im.clear.colorBits == 0) bits &= ~kClearColor; // 4.2.3: every channel masked
     im.clear.bits = bits & (kClearColor | kClearDepth);
     im.clear.color = packRgba8(color);
     im.clear.depth = std::clamp(depth, 0.0f, 1.0f);
+}
+
+void Renderer::accumulate(Framebuffer& fb, AccumOp op, float value, ColorMask colorMask) {
+    Impl& im = *impl_;
+    im.bindTarget(fb);
+    im.flush(); // the colour buffer as the queued draws and clears leave it
+    ensureAccumulation(fb.accumulation, fb.width, fb.height);
+    const std::uint32_t colorBits = colorWriteBits(colorMask);
+    const int tasks = (fb.height + kAccumulationRows - 1) / kAccumulationRows;
+    im.pool.run(tasks, [&](int task) {
+        applyAccumulation(fb.accumulation, fb.color.data(), op, value, colorBits,
+                          task * kAccumulationRows,
+                          std::min(fb.height, (task + 1) * kAccumulationRows));
+    });
 }
 
 void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& va,

@@ -62,7 +62,8 @@ struct VertexArrays {
     std::span<const std::uint8_t> edgeFlags = {};
 };
 
-enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u };
+// kClearAccum is GL_ACCUM_BUFFER_BIT (4.2.3): the accumulation buffer (raster/accumulation.h).
+enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u, kClearAccum = 8u };
 
 // Counters of the last frame (since the last finish()), for benchmarks and tests.
 struct RenderStats {
@@ -95,9 +96,19 @@ public:
     // order with the draws, by finish() at the latest. The colour is written through colorMask
     // (glColorMask, 4.2.2: masked channels keep their bytes; all masked clears no colour), as
     // GL's Clear does; the mask is an argument, not a PipelineState, because a clear reads no
-    // other pipeline state. Depth is cleared whatever the colour mask.
+    // other pipeline state. Depth is cleared whatever the colour mask. kClearAccum sets every
+    // accumulation value to accumColor clamped to [-1, 1] (glClearAccum), whatever the colour
+    // mask, allocating the buffer on first use; it runs at once, after the queued work (only
+    // accumulate() reads that buffer, and it runs in call order too).
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
-               ColorMask colorMask = {});
+               ColorMask colorMask = {}, glm::vec4 accumColor = glm::vec4(0.0f));
+
+    // glAccum(op, value) (4.2.4, raster/accumulation.h) on fb's accumulation buffer (allocated on
+    // first use, zeros): everything queued is rasterised first, then the operation runs at once
+    // over the rows in parallel on the renderer's threads (each pixel on its own: the result does
+    // not depend on the thread count). RETURN writes through colorMask (4.2.2), as GL's current
+    // colour mask; the other operations ignore it.
+    void accumulate(Framebuffer& fb, AccumOp op, float value, ColorMask colorMask = {});
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
     // Throws std::out_of_range if an index is not below positions.size().
