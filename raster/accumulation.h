@@ -11,9 +11,11 @@
 //       LOAD   A = v * c          ACCUM  A = A + v * c
 //       ADD    A = A + v          MULT   A = A * v
 //       RETURN c = clamp(v * A, 0, 1), written round(c * 255) through the colour mask (4.2.2)
-//   on all four channels. RETURN rounds to nearest, as every colour write does
-//   (quantizeUnorm8), so LOAD 1 then RETURN 1 gives back the same bytes; Mesa's 16-bit
-//   buffer (OSMesa: signed 16 bits per channel) agrees within 1/255.
+//   on all four channels. Values are not clamped between operations (GL: the buffer holds
+//   [-1, 1] and leaves results outside it undefined; Mesa's 16-bit buffer wraps around there).
+//   RETURN rounds to nearest, as every colour write does (quantizeUnorm8), so LOAD 1 then RETURN 1
+//   gives back the same bytes; Mesa's 16-bit buffer (OSMesa: signed 16 bits per channel) agrees
+//   within 1/255.
 // - applyAccumulation() works on the rows [rowBegin, rowEnd): the Renderer
 //   (Renderer::accumulate, raster/renderer.h) orders it with the draws and splits the rows
 //   over its threads; each pixel depends only on itself, so the result does not depend on the

@@ -1233,5 +1233,76 @@ TEST(Conformance, FoggedWireframePolygonModeLine) {
     expectLinesMatchMesa(b, 99.0);
 }
 
+// The accumulation buffer (4.2.4; Mesa's is 16 bits signed per channel, facet's float: they
+// agree within 1/255 after RETURN). Two views of a scene merged half and half: ACCUM 0.5 after
+// each, RETURN 1.
+TEST(Conformance, AccumulationTwoPassMerge) {
+    Bundle b = newBundle("accum_two_pass_merge");
+    const Mesh& back = b.keep(makeSphere(5000, 1.0f, {-0.5f, 0.1f, -0.6f}));
+    const Mesh& front = b.keep(makeColoredSphere(5000, 0.75f, {0.6f, -0.2f, 0.4f}));
+    for (int pass = 0; pass < 2; ++pass) {
+        PipelineState state =
+            cameraState({pass == 0 ? -0.6f : 0.6f, 0.3f, 6.5f}, {0, 0, 0}, 3.0f, 10.0f);
+        state.frontMaterial = materialPreset(pass == 0 ? "pearl" : "brass");
+        b.draw(back, state);
+        b.scene.draws.back().clearBefore =
+            pass == 0 ? unsigned(kClearAccum) : unsigned(kClearColor | kClearDepth);
+        state.colorMaterial = true;
+        b.draw(front, state);
+        b.scene.draws.back().accumAfter = {{AccumOp::Accum, 0.5f}};
+    }
+    b.scene.draws.back().accumAfter.push_back({AccumOp::Return, 1.0f});
+    expectMatchesMesa(b);
+}
+
+// The accumulation clear, ACCUM, MULT, ADD, ACCUM, then a RETURN with a value above 1 (clamped)
+// through a colour mask that keeps the blue of the last pass: every operation and the masked
+// write. Every value stays inside [-1, 1]: outside it GL leaves the result undefined (4.2.4)
+// and Mesa's 16-bit buffer wraps around, where facet's float buffer does not.
+TEST(Conformance, AccumulationMultAddReturnMasked) {
+    Bundle b = newBundle("accum_mult_add");
+    b.scene.clearAccum = {0.25f, -0.2f, 0.1f, 0.1f};
+    const Mesh& sphere = b.keep(makeColoredSphere(5000, 1.1f));
+    const Mesh& box = b.keep(makeBox({-1.5f, -1.0f, -1.0f}, {0.2f, 0.4f, 0.3f}));
+    PipelineState state = makeStandardState(kWidth, kHeight);
+    state.colorMaterial = true;
+    b.draw(sphere, state);
+    b.scene.draws.back().clearBefore = kClearAccum;
+    b.scene.draws.back().accumAfter = {
+        {AccumOp::Accum, 0.7f}, {AccumOp::Mult, 0.8f}, {AccumOp::Add, 0.05f}};
+    state.colorMaterial = false;
+    state.frontMaterial = materialPreset("emerald");
+    b.draw(box, state);
+    b.scene.draws.back().clearBefore = kClearColor | kClearDepth;
+    state.colorMask = ColorMask{true, true, false, true};
+    b.scene.draws.back().state.colorMask = state.colorMask;
+    b.scene.draws.back().accumAfter = {{AccumOp::Accum, 0.15f}, {AccumOp::Return, 1.25f}};
+    expectMatchesMesa(b);
+}
+
+// The Red Book's anti-aliasing: 4 frames, each with the projection moved by a sub-pixel offset
+// (the jitter of --anti-aliasing 4), ACCUM 1/4 each, RETURN 1.
+TEST(Conformance, AccumulationJitteredAntiAliasing) {
+    Bundle b = newBundle("accum_antialiasing");
+    const Mesh& box = b.keep(makeBox({-0.9f, -0.6f, -0.7f}, {0.8f, 0.7f, 0.6f}));
+    const glm::vec2 jitter[4] = {
+        {0.375f, 0.25f}, {0.125f, 0.75f}, {0.875f, 0.25f}, {0.625f, 0.75f}};
+    for (int frame = 0; frame < 4; ++frame) {
+        PipelineState state = cameraState({2.2f, 1.7f, 4.5f}, {0, 0, 0}, 2.0f, 10.0f);
+        state.frontMaterial = materialPreset("silver");
+        const glm::vec2 d = jitter[frame] - 0.5f; // pixels
+        state.projection =
+            glm::translate(glm::mat4(1.0f), glm::vec3(2.0f * d.x / float(kWidth),
+                                                      2.0f * d.y / float(kHeight), 0.0f)) *
+            state.projection;
+        b.draw(box, state);
+        b.scene.draws.back().clearBefore =
+            frame == 0 ? unsigned(kClearAccum) : unsigned(kClearColor | kClearDepth);
+        b.scene.draws.back().accumAfter = {{AccumOp::Accum, 0.25f}};
+    }
+    b.scene.draws.back().accumAfter.push_back({AccumOp::Return, 1.0f});
+    expectMatchesMesa(b);
+}
+
 } // namespace
 } // namespace facet::test

@@ -323,11 +323,34 @@ void clearBetweenDraws(unsigned bits) {
     glGetIntegerv(GL_DEPTH_WRITEMASK, &depthMask);
     glDepthMask(GL_TRUE);
     glClear(((bits & kClearColor) ? GL_COLOR_BUFFER_BIT : 0u) |
-            ((bits & kClearDepth) ? GL_DEPTH_BUFFER_BIT : 0u));
+            ((bits & kClearDepth) ? GL_DEPTH_BUFFER_BIT : 0u) |
+            ((bits & kClearAccum) ? GL_ACCUM_BUFFER_BIT : 0u));
     glDepthMask(static_cast<GLboolean>(depthMask));
 }
 
+GLenum glAccumOp(AccumOp op) {
+    switch (op) {
+    case AccumOp::Load:
+        return GL_LOAD;
+    case AccumOp::Accum:
+        return GL_ACCUM;
+    case AccumOp::Add:
+        return GL_ADD;
+    case AccumOp::Mult:
+        return GL_MULT;
+    case AccumOp::Return:
+        return GL_RETURN;
+    }
+    return GL_ACCUM;
+}
+
+// The draw's glAccum calls, under the colour mask applyState() set (RETURN honours it, 4.2.4).
+void accumulateAfterDraw(const std::vector<ReferenceAccum>& steps) {
+    for (const ReferenceAccum& a : steps) glAccum(glAccumOp(a.op), a.value);
+}
+
 struct UploadedDraw {
+    std::vector<ReferenceAccum> accumAfter;
     PipelineState state;
     GLuint positions = 0, normals = 0, colors = 0, texCoords = 0, indices = 0;
     GLsizei indexCount = 0;
@@ -350,6 +373,7 @@ struct MesaContext::Impl {
     std::vector<std::uint32_t> color; // OSMesa renders straight into this, row 0 at the bottom
     glm::vec4 clearColor{0, 0, 0, 1};
     float clearDepth = 1.0f;
+    glm::vec4 clearAccum{0, 0, 0, 0};
     std::vector<UploadedDraw> uploaded;
     std::map<const Texture*, GLuint> textures; // of the current render() or upload()
 
@@ -384,6 +408,7 @@ struct MesaContext::Impl {
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); // and the colour mask
         glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);
         glClearDepth(clearDepth);
+        glClearAccum(clearAccum.r, clearAccum.g, clearAccum.b, clearAccum.a);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
 
@@ -441,6 +466,7 @@ void MesaContext::render(const ReferenceScene& scene, Framebuffer& fb) {
     impl_->makeCurrent(scene.width, scene.height);
     impl_->clearColor = scene.clearColor;
     impl_->clearDepth = scene.clearDepth;
+    impl_->clearAccum = scene.clearAccum;
     impl_->clear();
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
@@ -481,6 +507,7 @@ void MesaContext::render(const ReferenceScene& scene, Framebuffer& fb) {
         }
         glDrawElements(glPrimitive(draw.primitive), static_cast<GLsizei>(draw.indices.size()),
                        GL_UNSIGNED_INT, draw.indices.data());
+        accumulateAfterDraw(draw.accumAfter);
     }
     glFinish();
     impl_->freeTextures();
@@ -493,6 +520,7 @@ void MesaContext::upload(const ReferenceScene& scene) {
     impl_->freeUploads();
     impl_->clearColor = scene.clearColor;
     impl_->clearDepth = scene.clearDepth;
+    impl_->clearAccum = scene.clearAccum;
     auto bufferOf = [](GLenum target, const void* data, std::size_t bytes) -> GLuint {
         if (bytes == 0) return 0;
         GLuint buffer = 0;
@@ -521,6 +549,7 @@ void MesaContext::upload(const ReferenceScene& scene) {
         up.indexCount = static_cast<GLsizei>(draw.indices.size());
         up.mode = glPrimitive(draw.primitive);
         up.clearBefore = draw.clearBefore;
+        up.accumAfter = draw.accumAfter;
         impl_->uploaded.push_back(up);
     }
 }
@@ -559,6 +588,7 @@ void MesaContext::renderUploaded() {
         }
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, draw.indices);
         glDrawElements(draw.mode, draw.indexCount, GL_UNSIGNED_INT, nullptr);
+        accumulateAfterDraw(draw.accumAfter);
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);

@@ -266,7 +266,7 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
     for (const ReferenceDraw& draw : scene.draws) {
         if (draw.clearBefore != 0)
             renderer.clear(fb, draw.clearBefore, scene.clearColor, scene.clearDepth,
-                           draw.state.colorMask);
+                           draw.state.colorMask, scene.clearAccum);
         switch (draw.primitive) {
         case ReferencePrimitive::Triangles:
             renderer.drawTriangles(fb, draw.state, draw.vertices, draw.indices);
@@ -278,6 +278,8 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
             renderer.drawPoints(fb, draw.state, draw.vertices, draw.indices);
             break;
         }
+        for (const ReferenceAccum& a : draw.accumAfter)
+            renderer.accumulate(fb, a.op, a.value, draw.state.colorMask);
     }
     renderer.finish();
 }

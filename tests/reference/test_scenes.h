@@ -66,6 +66,12 @@ enum class ReferencePrimitive { Triangles, Lines, Points };
 Texture makeCheckerTexture(int width, int height, int cells,
                            TextureFormat format = TextureFormat::Rgba);
 
+// One glAccum call (raster/accumulation.h, Renderer::accumulate).
+struct ReferenceAccum {
+    AccumOp op = AccumOp::Accum;
+    float value = 1.0f;
+};
+
 // One draw of a scene.
 struct ReferenceDraw {
     PipelineState state;
@@ -75,6 +81,9 @@ struct ReferenceDraw {
     // ClearBits cleared just before this draw (glClear, 4.2.3), with the scene's clear colour and
     // depth, through this draw's state.colorMask: e.g. kClearDepth between an anaglyph's eyes.
     unsigned clearBefore = 0;
+    // glAccum(op, value) calls just after this draw, in order (4.2.4), RETURN through this
+    // draw's state.colorMask; a kClearAccum in clearBefore clears to the scene's clearAccum.
+    std::vector<ReferenceAccum> accumAfter = {};
 };
 
 struct ReferenceScene {
@@ -83,6 +92,7 @@ struct ReferenceScene {
     int height = 0;
     glm::vec4 clearColor{0, 0, 0, 1};
     float clearDepth = 1.0f;
+    glm::vec4 clearAccum{0, 0, 0, 0}; // glClearAccum, for clearBefore's kClearAccum
     std::vector<ReferenceDraw> draws;
 
     std::uint64_t triangleCount() const; // of the Triangles draws
