@@ -6,9 +6,11 @@ add_library(facet_viewer
   viewer/camera.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
+  viewer/luma_colors.cpp
   viewer/materials.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
+  viewer/stereo.cpp
   viewer/view_settings.cpp
   viewer/warning_summary.cpp
 )
@@ -16,7 +18,7 @@ target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLU
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/stereo_options.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

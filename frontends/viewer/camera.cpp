@@ -328,6 +328,14 @@ glm::mat4 viewMatrix(const Camera& camera) {
 }
 
 glm::mat4 projectionMatrix(const Camera& camera, float aspect) {
+    if (camera.frustumShift != glm::vec2(0.0f)) {
+        const float t = camera.nearPlane * std::tan(glm::radians(camera.viewAngle) * 0.5f);
+        const float r = t * aspect;
+        const glm::vec2 k = camera.frustumShift;
+        return glm::frustum(-r + k.x, r + k.x, -t + k.y, t + k.y, camera.nearPlane,
+                            camera.farPlane);
+    }
+    // Unshifted: glm::perspective, bit for bit the projection of every picture before.
     return glm::perspective(glm::radians(camera.viewAngle), aspect, camera.nearPlane,
                             camera.farPlane);
 }

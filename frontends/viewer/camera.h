@@ -65,6 +65,10 @@ struct Camera {
     float viewAngle = 30.0f; // vertical field of view, degrees, in (0, 180)
     float nearPlane = 0.1f;
     float farPlane = 100.0f;
+    // Off-axis frustum (stereo eyes, anti-aliasing jitter: frontends/viewer/stereo.h), in
+    // near-plane units: (0, 0) is gluPerspective; otherwise the projection is glFrustum(-r + x,
+    // r + x, -t + y, t + y, near, far) with t = near * tan(viewAngle / 2), r = t * aspect.
+    glm::vec2 frustumShift{0.0f, 0.0f};
 };
 
 struct BoundingSphere {
@@ -128,7 +132,8 @@ Camera viewpointCamera(const SceneViewpoint& viewpoint, bool fovIsVertical, cons
 // (fitClippingRange).
 Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOverrides& o);
 
-glm::mat4 viewMatrix(const Camera& camera);                     // gluLookAt
-glm::mat4 projectionMatrix(const Camera& camera, float aspect); // gluPerspective
+glm::mat4 viewMatrix(const Camera& camera); // gluLookAt
+// gluPerspective, or glFrustum (2.11.2) when the camera's frustumShift is not zero.
+glm::mat4 projectionMatrix(const Camera& camera, float aspect);
 
 } // namespace facet

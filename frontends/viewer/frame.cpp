@@ -17,10 +17,15 @@ Camera frameCamera(const Scene& scene, const FrameResources& resources,
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
                  int height, FrameResources& resources, Framebuffer& fb) {
-    if (fb.width != width || fb.height != height) fb.resize(width, height);
+    const int imageWidth = stereoImageWidth(settings.stereo, width);
+    if (fb.width != imageWidth || fb.height != height) fb.resize(imageWidth, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
     const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
-    renderScene(renderer, fb, scene, camera, draw, resources.scratch);
+    if (needsFramePasses(settings.stereo))
+        renderStereoFrame(renderer, scene, camera, draw, settings.stereo, resources.stereo,
+                          resources.scratch, width, height, fb);
+    else
+        renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 
 } // namespace facet

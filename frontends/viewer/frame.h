@@ -9,8 +9,10 @@
 //   was prepared for and outlive the frames drawn with it.
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
-//   width x height when it has another size (allocation only then) and draws renderScene() with
-//   that camera and drawSettings(scene, settings, &resources.textures). The `facet render` command
+//   stereoImageWidth(settings.stereo, width) x height when it has another size (allocation only
+//   then) and draws renderScene() with that camera and drawSettings(scene, settings,
+//   &resources.textures), or, for stereo and anti-aliasing, renderStereoFrame()
+//   (frontends/viewer/stereo.h) with them. The `facet render` command
 //   draws with it, so a window that fills the same ViewSettings gets byte-identical pixels.
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene).
@@ -21,6 +23,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/stereo.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -31,6 +34,7 @@ struct FrameResources {
     SceneTextures textures;
     Bounds bounds;
     DrawScratch scratch;
+    StereoResources stereo; // the passes' grey copies and eye picture (frontends/viewer/stereo.h)
 };
 
 FrameResources prepareFrameResources(const Scene& scene);

@@ -106,8 +106,9 @@ PipelineState viewerPipelineState(const Camera& camera, int width, int height,
     state.lightModel.ambient = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
     state.lightModel.twoSide = settings.twoSidedLighting;
     state.lightModel.localViewer = false;
-    state.frontMaterial = settings.material;
-    state.backMaterial = settings.material;
+    state.frontMaterial = settings.luma ? lumaMaterial(settings.material) : settings.material;
+    state.backMaterial = state.frontMaterial;
+    state.colorMask = settings.colorMask;
     return state;
 }
 
@@ -126,6 +127,10 @@ PipelineState shapePipelineState(const PipelineState& base, const Scene& scene, 
             state.lighting = false;
             state.currentColor = fileMaterial.diffuse;
         }
+    }
+    if (settings.luma) {
+        material = lumaMaterial(material);
+        state.currentColor = lumaColor(state.currentColor);
     }
     state.frontMaterial = material;
     state.backMaterial = material;
@@ -147,6 +152,7 @@ PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
         // formats/scene_lighting.h: VRML97's emissiveColor, VRML 1.0's diffuse where that is black.
         state.currentColor = unlitLineColor(scene, scene.materials[*lines.material]);
     }
+    if (settings.luma) state.currentColor = lumaColor(state.currentColor);
     return state;
 }
 
@@ -155,12 +161,14 @@ namespace {
 void drawSceneLines(Renderer& renderer, Framebuffer& fb, const Scene& scene,
                     const PipelineState& base, const DrawSettings& settings, DrawScratch& scratch) {
     std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
-    for (const SceneLines& lines : scene.lines) {
+    for (std::size_t set = 0; set < scene.lines.size(); ++set) {
+        const SceneLines& lines = scene.lines[set];
         if (lines.positions.empty()) continue;
         const PipelineState state = linesPipelineState(base, scene, lines, settings);
         VertexArrays arrays;
         arrays.positions = lines.positions;
-        if (!settings.overrideFileMaterials) arrays.colors = lines.colors;
+        if (!settings.overrideFileMaterials)
+            arrays.colors = settings.luma ? settings.luma->lineColors[set] : lines.colors;
         if (lines.points) {
             if (allPoints.size() < lines.positions.size()) {
                 const std::size_t from = allPoints.size();
@@ -235,10 +243,12 @@ bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
     arrays = VertexArrays{};
     arrays.positions = mesh.positions;
     arrays.normals = mesh.normals;
-    arrays.colors = mesh.colors;
+    arrays.colors = settings.luma ? settings.luma->meshColors[shape.mesh] : mesh.colors;
     bool colorsReplaced = false;
-    if (settings.textures && applyShapeTexture(state, scene, shape, *settings.textures,
-                                               settings.overrideFileMaterials, colorsReplaced)) {
+    const SceneTextures* textures =
+        settings.luma && settings.textures ? &settings.luma->textures : settings.textures;
+    if (textures && applyShapeTexture(state, scene, shape, *textures,
+                                      settings.overrideFileMaterials, colorsReplaced)) {
         arrays.texCoords = mesh.texcoords;
         if (colorsReplaced) arrays.colors = {};
     }
@@ -261,7 +271,7 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
-    renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
+    if (settings.clearBits != 0) renderer.clear(fb, settings.clearBits, settings.background, 1.0f);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
     } else {

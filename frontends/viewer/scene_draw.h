@@ -16,7 +16,8 @@
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
-// - renderScene() = clear + lights + fog + views (only for scenes with view nodes) + drawScene
+// - renderScene() = clear (DrawSettings::clearBits) + lights + fog + views (only for scenes with
+// view nodes) + drawScene
 //   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end.
 // - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
 //   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
@@ -26,6 +27,7 @@
 #include "formats/scene.h"
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/luma_colors.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -47,6 +49,14 @@ struct DrawSettings {
     // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+    // The passes of one picture (frontends/viewer/stereo.h): every draw's glColorMask (4.2.2),
+    // what renderScene() clears first (ClearBits; the colour with every channel on), and the
+    // grey copies of an anaglyph (frontends/viewer/luma_colors.h; null: the scene's colours):
+    // with them every material and unlit colour is lumaMaterial()/lumaColor() of itself and
+    // vertex colours and textures come from the copies.
+    ColorMask colorMask{};
+    unsigned clearBits = kClearColor | kClearDepth;
+    const LumaSceneColors* luma = nullptr;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.

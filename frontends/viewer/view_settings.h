@@ -24,6 +24,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/stereo_settings.h"
 #include "raster/state.h"
 
 #include <cstddef>
@@ -51,6 +52,9 @@ struct ViewSettings {
 
     // Background.
     std::optional<glm::vec3> background; // wins over the file's Background when set
+
+    // Stereo and anti-aliasing: the passes of one picture (frontends/viewer/stereo.h).
+    StereoSettings stereo;
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};

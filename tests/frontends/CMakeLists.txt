@@ -3,7 +3,7 @@
 facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
     test_info_convert.cpp
-    test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
+    test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp test_render_stereo.cpp
   LIBS facet_cli)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
