@@ -184,6 +184,13 @@ void Renderer::Impl::bindTarget(Framebuffer& fb) {
     bins.assign(static_cast<std::size_t>(rangeCount) * tileCount(), {});
 }
 
+namespace {
+
+// Rows per accumulation task: a few dozen tasks for a full-HD frame, each long enough to stream.
+constexpr int kAccumulationRows = 32;
+
+} // namespace
+
 void Renderer::clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth,
                      ColorMask colorMask) {
     PipelineState state;
@@ -198,6 +205,14 @@ void Renderer::clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
     Impl& im = *impl_;
     im.bindTarget(fb);
     if (!im.draws.empty() || im.clear.bits != 0) im.flush(); // keep the order of clears and draws
+    if (bits & kClearAccum) {
+        ensureAccumulation(fb.accumulation, fb.width, fb.height);
+        const int tasks = (fb.height + kAccumulationRows - 1) / kAccumulationRows;
+        im.pool.run(tasks, [&](int task) {
+            clearAccumulationRows(fb.accumulation, values.accum, task * kAccumulationRows,
+                                  std::min(fb.height, (task + 1) * kAccumulationRows));
+        });
+    }
     im.clear.rect = PixelRect{0, 0, fb.width, fb.height};
     if (state.scissor.enabled) im.clear.rect = scissorRect(state.scissor, fb);
     if (isEmpty(im.clear.rect)) return; // 4.1.2: nothing inside the box
@@ -210,6 +225,20 @@ void Renderer::clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
     im.clear.stencilWriteMask = state.stencil.writeMask;
     im.clear.color = packRgba8(values.color);
     im.clear.depth = std::clamp(values.depth, 0.0f, 1.0f);
+}
+
+void Renderer::accumulate(Framebuffer& fb, AccumOp op, float value, ColorMask colorMask) {
+    Impl& im = *impl_;
+    im.bindTarget(fb);
+    im.flush(); // the colour buffer as the queued draws and clears leave it
+    ensureAccumulation(fb.accumulation, fb.width, fb.height);
+    const std::uint32_t colorBits = colorWriteBits(colorMask);
+    const int tasks = (fb.height + kAccumulationRows - 1) / kAccumulationRows;
+    im.pool.run(tasks, [&](int task) {
+        applyAccumulation(fb.accumulation, fb.color.data(), op, value, colorBits,
+                          task * kAccumulationRows,
+                          std::min(fb.height, (task + 1) * kAccumulationRows));
+    });
 }
 
 void Renderer::drawTriangles(Framebuffer& fb, const PipelineState& state, const VertexArrays& va,

@@ -65,15 +65,22 @@ struct VertexArrays {
     std::span<const std::uint8_t> edgeFlags = {};
 };
 
-enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u, kClearStencil = 4u };
+// kClearAccum is GL_ACCUM_BUFFER_BIT (4.2.3): the accumulation buffer (raster/accumulation.h).
+enum ClearBits : unsigned {
+    kClearColor = 1u,
+    kClearDepth = 2u,
+    kClearStencil = 4u,
+    kClearAccum = 8u
+};
 
-// glClearColor, glClearDepth and glClearStencil (4.2.3): what Renderer::clear writes. The colour
-// is quantised like a fragment's (packRgba8), the depth clamped to [0, 1], the stencil value
-// masked to its 8 bits.
+// glClearColor, glClearDepth, glClearStencil and glClearAccum (4.2.3): what Renderer::clear
+// writes. The colour is quantised like a fragment's (packRgba8), the depth clamped to [0, 1], the
+// stencil value masked to its 8 bits, the accumulation value clamped to [-1, 1].
 struct ClearValues {
     glm::vec4 color{0, 0, 0, 0};
     float depth = 1.0f;
     int stencil = 0;
+    glm::vec4 accum{0, 0, 0, 0};
 };
 
 // Counters of the last frame (since the last finish()), for benchmarks and tests.
@@ -107,7 +114,8 @@ public:
     // order with the draws, by finish() at the latest. The colour is written through colorMask
     // (glColorMask, 4.2.2: masked channels keep their bytes; all masked clears no colour), as
     // GL's Clear does; the mask is an argument, not a PipelineState, because a clear reads no
-    // other pipeline state. Depth is cleared whatever the colour mask.
+    // other pipeline state. Depth is cleared whatever the colour mask. kClearAccum clears the
+    // accumulation buffer to 0 (the next overload takes another value).
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
                ColorMask colorMask = {});
     // glClear (4.2.3) as GL does it under the current state: the colour through
@@ -115,9 +123,19 @@ public:
     // through state.stencil.writeMask, and every buffer only inside state.scissor when it is
     // enabled (4.1.2; an empty box clears nothing). No other member of `state` is read. A scissored
     // or masked clear costs its own pass over the tiles it touches; the full clear stays the
-    // streaming fill.
+    // streaming fill. kClearAccum sets every accumulation value to values.accum (glClearAccum)
+    // over the whole buffer (the scissor is not applied to it), whatever the colour mask,
+    // allocating the buffer on first use; it runs at once, after the queued work (only
+    // accumulate() reads that buffer, and it runs in call order too).
     void clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
                const PipelineState& state);
+
+    // glAccum(op, value) (4.2.4, raster/accumulation.h) on fb's accumulation buffer (allocated on
+    // first use, zeros): everything queued is rasterised first, then the operation runs at once
+    // over the rows in parallel on the renderer's threads (each pixel on its own: the result does
+    // not depend on the thread count). RETURN writes through colorMask (4.2.2), as GL's current
+    // colour mask; the other operations ignore it.
+    void accumulate(Framebuffer& fb, AccumOp op, float value, ColorMask colorMask = {});
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
     // Throws std::out_of_range if an index is not below positions.size().

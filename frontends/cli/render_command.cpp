@@ -197,6 +197,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     addVerboseFlag(*cmd, line.verbose);
     addDisplayOptions(*cmd, line.display);
     addTextureOptions(*cmd, line.texture);
+    addStereoOptions(*cmd, line.stereo);
     return cmd;
 }
 
@@ -254,6 +255,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
     applyDisplayOptions(line.display, v);
     applyTextureOptions(line.texture, v);
+    applyStereoOptions(line.stereo, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;

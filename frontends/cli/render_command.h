@@ -25,6 +25,7 @@
 #include "formats/model_file.h"
 #include "frontends/cli/display_options.h"
 #include "frontends/cli/texture_options.h"
+#include "frontends/cli/stereo_options.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
@@ -61,6 +62,7 @@ struct RenderCommandLine {
     bool verbose = false;
     DisplayCommandLine display; // --mode, --edges, --line-width, --point-size, --edge-color
     TextureCommandLine texture; // --texture* (frontends/cli/texture_options.h)
+    StereoCommandLine stereo; // --stereo*, --anti-aliasing (frontends/cli/stereo_options.h)
 
     CLI::Option* backgroundColorOption = nullptr;
     CLI::Option* viewOption = nullptr;

@@ -4,10 +4,10 @@
 // Contract
 // - drawShapeInMode() is the surface pass of one shape: `state` and `arrays` as shapeDraw()
 //   (frontends/viewer/scene_draw.h) made them, with its `indices`. Solid: exactly
-//   drawTriangles(state, arrays, indices), as the viewer always drew. Wireframe / Points: polygon mode Line / Point for both
-//   faces, width / size from the mode, the edge-flag copy of the mesh where it has diagonals.
-//   SolidWireframe / SolidEdges: filled with polygon offset FILL (kEdgeOffsetFactor,
-//   kEdgeOffsetUnits).
+//   drawTriangles(state, arrays, indices), as the viewer always drew. Wireframe / Points: polygon
+//   mode Line / Point for both faces, width / size from the mode, the edge-flag copy of the mesh
+//   where it has diagonals. SolidWireframe / SolidEdges: filled with polygon offset FILL
+//   (kEdgeOffsetFactor, kEdgeOffsetUnits).
 // - drawDisplayEdges() is the second pass of SolidWireframe / SolidEdges, after every shape's
 //   surface (nothing in the other modes): per drawn shape, its modelview, cull and fog, lighting
 //   and colour material off, currentColor = edgeColor, texture off, depth test LESS with writes,

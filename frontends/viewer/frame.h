@@ -12,13 +12,16 @@
 //   to the scene it was prepared for and outlive the frames drawn with it.
 // - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
 //   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
-//   width x height when it has another size (allocation only then) and draws renderScene() with
-//   that camera and frameDrawSettings(). The `facet render` command draws with it, so a window that
-//   fills the same ViewSettings gets byte-identical pixels.
+//   stereoImageWidth(settings.stereo, width) x height when it has another size (allocation only
+//   then) and draws renderScene() with that camera and frameDrawSettings(), or, for stereo and
+//   anti-aliasing, renderStereoFrame() (frontends/viewer/stereo.h) with them. The `facet render`
+//   command draws with it, so a window that fills the same ViewSettings gets byte-identical
+//   pixels.
 // - frameDrawSettings() is drawSettings(scene, settings, &resources.textures) with the model
 //   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
 //   prepared on the first frame that asks for it, reused while settings.texture and settings.up
-//   stay the same; a front end that wants to report an unreadable image calls it first).
+//   stay the same; a front end that wants to report an unreadable image calls it first) and the
+//   display mode's geometry (prepareDisplayGeometry()).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
@@ -29,6 +32,7 @@
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/texture_mapping.h"
+#include "frontends/viewer/stereo.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -41,6 +45,7 @@ struct FrameResources {
     DrawScratch scratch;
     DisplayGeometry display; // what the display mode needs, filled on its first frame
     ModelTextureResources modelTexture; // ViewSettings::texture for this scene
+    StereoResources stereo; // the passes' grey copies and eye picture (frontends/viewer/stereo.h)
 };
 
 FrameResources prepareFrameResources(const Scene& scene);

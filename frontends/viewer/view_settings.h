@@ -27,6 +27,7 @@
 #include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/stereo_settings.h"
 #include "raster/state.h"
 
 #include <cstddef>
@@ -58,6 +59,8 @@ struct ViewSettings {
     DisplayMode display; // --mode and its line width, point size, edge colour
     // An image on any model (--texture*): frontends/viewer/texture_mapping.h.
     ModelTexture texture;
+    // Stereo and anti-aliasing: the passes of one picture (frontends/viewer/stereo.h).
+    StereoSettings stereo;
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};

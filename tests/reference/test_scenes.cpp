@@ -266,7 +266,8 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
     unsigned bits = kClearColor | kClearDepth;
     for (const ReferenceDraw& draw : scene.draws)
         if (draw.state.stencil.enabled || (draw.clearBefore & kClearStencil)) bits |= kClearStencil;
-    const ClearValues values{scene.clearColor, scene.clearDepth, scene.clearStencil};
+    const ClearValues values{scene.clearColor, scene.clearDepth, scene.clearStencil,
+                             scene.clearAccum};
     renderer.clear(fb, bits, values, PipelineState{});
     for (const ReferenceDraw& draw : scene.draws) {
         if (draw.clearBefore != 0) renderer.clear(fb, draw.clearBefore, values, draw.state);
@@ -281,6 +282,8 @@ void renderWithFacet(Renderer& renderer, Framebuffer& fb, const ReferenceScene& 
             renderer.drawPoints(fb, draw.state, draw.vertices, draw.indices);
             break;
         }
+        for (const ReferenceAccum& a : draw.accumAfter)
+            renderer.accumulate(fb, a.op, a.value, draw.state.colorMask);
     }
     renderer.finish();
 }
