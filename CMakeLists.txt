@@ -42,6 +42,7 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(GIF 5 REQUIRED) # giflib (libgif-dev): --turntable's animated GIFs
 find_package(PkgConfig REQUIRED)
 
 # Header-only dependencies from Debian packages (see README "Dependencies").

@@ -8,6 +8,7 @@ add_library(facet_formats
   position_welder.cpp
   stl/stl.cpp
   io/image_io.cpp
+  io/gif_writer.cpp
   io/gzip.cpp
   vrml/vrml_tokenizer.cpp
   vrml/vrml_parser.cpp
@@ -29,4 +30,4 @@ add_library(facet_formats
 target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
   PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 # libstb (Debian) carries the stb_image / stb_image_write implementations.
-target_link_libraries(facet_formats PUBLIC facet_options PRIVATE stb Threads::Threads ZLIB::ZLIB)
+target_link_libraries(facet_formats PUBLIC facet_options PRIVATE stb Threads::Threads ZLIB::ZLIB GIF::GIF)

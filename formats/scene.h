@@ -184,6 +184,7 @@ struct Scene {
     std::optional<glm::vec3> background;    // VRML97 Background.skyColor[0]
     std::optional<SceneFog> fog;
     std::optional<bool> headlight;        // VRML97 NavigationInfo.headlight; none: not said
+    std::optional<float> avatarHeight;    // VRML97 NavigationInfo.avatarSize[1] (eye height)
     std::vector<SceneViewNode> viewNodes; // Billboards and LODs (see Shape::viewNode)
     std::vector<SceneTexture> textures;
     std::vector<TextureImage> textureImages;

@@ -4,19 +4,25 @@
 # warning summaries. No CLI11, no SDL: shared by `facet` and the window.
 add_library(facet_viewer
   viewer/camera.cpp
+  viewer/floor_grid.cpp
+  viewer/fog_settings.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
   viewer/materials.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
+  viewer/turntable.cpp
   viewer/view_settings.cpp
+  viewer/walk.cpp
   viewer/warning_summary.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp
+  cli/option_checks.cpp cli/camera_options.cpp cli/fog_options.cpp cli/grid_options.cpp
+  cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

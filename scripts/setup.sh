@@ -11,6 +11,7 @@ packages=(
     cmake ninja-build pkg-config g++       # the build (GCC is the release and sanitizer compiler)
     clang libclang-rt-14-dev               # the fuzz build: clang 14 and its libFuzzer runtime
     libglm-dev libstb-dev libfast-float-dev libcli11-dev zlib1g-dev
+    libgif-dev                             # animated GIFs (facet render --turntable)
     libgtest-dev libbenchmark-dev          # tests and benchmarks
     libosmesa6-dev                         # Mesa: the conformance oracle and the speed baseline
     libsdl2-dev                            # the interactive window (coming)

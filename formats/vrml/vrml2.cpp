@@ -97,6 +97,10 @@ struct Reader2 {
             if (!haveNavigation) {
                 haveNavigation = true;
                 b.scene.headlight = getBool(b, *n, "headlight", true);
+                // avatarSize [0.25, 1.6, 0.75]: width, eye height, step height.
+                std::span<const double> avatar = getNumbers(*n, "avatarSize");
+                if (avatar.size() >= 2 && std::isfinite(avatar[1]) && avatar[1] > 0)
+                    b.scene.avatarHeight = static_cast<float>(avatar[1]);
             }
         } else if (t == "Background") {
             // 6.5: skyColor default 0 0 0; the first one is bound.

@@ -194,6 +194,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
                     "stderr")
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
+    addCameraOptions(*cmd, line.cameraTurn);
+    addFogOptions(*cmd, line.fog);
+    addGridOptions(*cmd, line.grid);
+    addTurntableOptions(*cmd, line.turntable);
     addVerboseFlag(*cmd, line.verbose);
     return cmd;
 }
@@ -250,6 +254,9 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
              : line.cull == "front" ? CullMode::Front
                                     : CullMode::None;
     if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
+    applyCameraOptions(line.cameraTurn, v);
+    applyFogOptions(line.fog, v);
+    applyGridOptions(line.grid, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;
@@ -260,6 +267,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     r.threads = line.threads;
     r.benchmark = line.benchmark;
     r.verbose = line.verbose;
+    r.turntable = makeTurntableRequest(line.turntable, r.output, r.benchmark);
     return r;
 }
 
@@ -311,9 +319,17 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     }
 
     FrameResources resources = prepareFrameResources(scene);
+    if (std::optional<std::string> warning =
+            chooseViewpoint(scene, resources.bounds, view,
+                            float(request.width) / float(request.height))
+                .warning)
+        err << request.model << ": warning: " << *warning << "\n";
     Renderer renderer(request.threads);
     Framebuffer fb;
     fb.resize(request.width, request.height);
+    if (request.turntable.frames > 0)
+        return writeTurntable(request.turntable, renderer, scene, view, request.width,
+                              request.height, resources, fb, out, err);
     auto frame = [&] {
         renderFrame(renderer, scene, view, request.width, request.height, resources, fb);
     };

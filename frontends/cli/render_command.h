@@ -10,9 +10,11 @@
 // - runRender() loads the model (frontends/viewer/load_model.h: STL, VRML 1.0, VRML97, gzip;
 //   --no-inline reads no Inline / WWWInline files, for untrusted input), prints its warnings
 //   (grouped, or every one with --verbose: frontends/viewer/warning_summary.h), checks
-//   --viewpoint, and draws with frontends/viewer/frame.h renderFrame(): the pixels depend on the
-//   ViewSettings and the size only. Warnings also say when a shape is lit by more lights than
-//   GL has, and when headlight FALSE leaves lit shapes dark.
+//   --viewpoint (and warns about a file viewpoint that does not show the model:
+//   frontends/viewer/view_settings.h chooseViewpoint), and draws with frontends/viewer/frame.h
+//   renderFrame(): the pixels depend on the ViewSettings and the size only. --turntable writes
+//   its frames instead (frontends/cli/turntable_options.h). Warnings also say when a shape is lit
+//   by more lights than GL has, and when headlight FALSE leaves lit shapes dark.
 // - Exit codes: 0 success (and --help), 1 bad input (unreadable or unknown model, the PNG
 //   cannot be written; the message names the file), 2 bad command line (also a --viewpoint
 //   the file does not have, found after loading).
@@ -23,6 +25,10 @@
 #pragma once
 
 #include "formats/model_file.h"
+#include "frontends/cli/camera_options.h"
+#include "frontends/cli/fog_options.h"
+#include "frontends/cli/grid_options.h"
+#include "frontends/cli/turntable_options.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
@@ -68,6 +74,11 @@ struct RenderCommandLine {
     CLI::Option* cameraClippingRangeOption = nullptr;
     CLI::Option* materialOption = nullptr;
     CLI::Option* colorOption = nullptr;
+
+    CameraCommandLine cameraTurn;   // --camera-azimuth-angle, -elevation-angle, -orthographic
+    FogCommandLine fog;             // --fog*
+    GridCommandLine grid;           // --grid, --grid-color, --walk
+    TurntableCommandLine turntable; // --turntable, --turntable-delay
 };
 
 struct RenderRequest {
@@ -80,7 +91,8 @@ struct RenderRequest {
     bool allowInline = true;
     int threads = 0;
     int benchmark = 0;
-    bool verbose = false; // every warning, not grouped
+    bool verbose = false;       // every warning, not grouped
+    TurntableRequest turntable; // frames > 0: --turntable's frames instead of one picture
 };
 
 // The `render` subcommand; `line` must outlive the parse.

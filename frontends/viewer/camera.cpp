@@ -71,6 +71,42 @@ void applyClippingRange(Camera& camera, const CameraOverrides& o, const Bounds& 
     }
 }
 
+// The turn, then the projection (CameraOverrides): the last camera choices, before near/far.
+void turnAndProject(Camera& camera, const CameraOverrides& o, const Bounds& bounds, float aspect,
+                    bool explicitCamera) {
+    if (o.azimuthDegrees || o.elevationDegrees)
+        camera =
+            turnCamera(camera, o.azimuthDegrees.value_or(0.0f), o.elevationDegrees.value_or(0.0f));
+    if (!o.orthographic) return;
+    camera.orthographic = true;
+    if (explicitCamera)
+        camera.orthographicHalfHeight = focalPlaneHalfHeight(camera);
+    else
+        fitOrthographic(camera, bounds, aspect);
+}
+
+// sin and cos of an angle in degrees; exact for multiples of 90 degrees, so that a quarter turn
+// of a standard view gives exactly another standard view.
+void sinCosDegrees(double degrees, double& sine, double& cosine) {
+    double reduced = std::fmod(degrees, 360.0); // exact
+    if (reduced < 0) reduced += 360.0;
+    if (reduced == 0.0 || reduced == 90.0 || reduced == 180.0 || reduced == 270.0) {
+        const int quarter = static_cast<int>(reduced / 90.0);
+        constexpr double kSine[4] = {0, 1, 0, -1};
+        sine = kSine[quarter];
+        cosine = kSine[(quarter + 1) % 4];
+        return;
+    }
+    const double radians = reduced * (3.14159265358979323846 / 180.0);
+    sine = std::sin(radians);
+    cosine = std::cos(radians);
+}
+
+// v / |v|: exact for axis-aligned vectors, which glm::normalize's inverse square root is not.
+glm::vec3 unit(glm::vec3 v) {
+    return v / glm::length(v);
+}
+
 } // namespace
 
 std::optional<UpAxis> parseUpAxis(std::string_view text) {
@@ -275,6 +311,7 @@ Camera resolveCamera(const Bounds& bounds, ViewName view, UpAxis up, const Camer
                                 : viewDirection(ViewName::Top, up).viewUp;
     camera.viewUp = perpendicularUp(viewDir, wantedUp, alternative);
 
+    turnAndProject(camera, o, bounds, aspect, o.position || o.focalPoint || o.viewAngle);
     applyClippingRange(camera, o, bounds);
     return camera;
 }
@@ -319,8 +356,83 @@ Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOve
     glm::vec3 viewDir = glm::normalize(camera.focalPoint - camera.position);
     camera.viewUp = perpendicularUp(viewDir, o.viewUp.value_or(start.viewUp), start.viewUp);
     if (o.viewAngle) camera.viewAngle = *o.viewAngle;
+    turnAndProject(camera, o, bounds, 1.0f, true);
     applyClippingRange(camera, o, bounds);
     return camera;
+}
+
+glm::vec3 rotateAboutAxis(glm::vec3 v, glm::vec3 axis, float degrees) {
+    double s = 0, c = 1;
+    sinCosDegrees(degrees, s, c);
+    const glm::dvec3 k(axis), w(v);
+    // Rodrigues: v cos + (k x v) sin + k (k . v)(1 - cos), in double, rounded once.
+    return glm::vec3(w * c + glm::cross(k, w) * s + k * (glm::dot(k, w) * (1.0 - c)));
+}
+
+Camera turnCamera(const Camera& camera, float azimuthDegrees, float elevationDegrees) {
+    Camera out = camera;
+    const glm::vec3 up = unit(camera.viewUp);
+    glm::vec3 offset = rotateAboutAxis(camera.position - camera.focalPoint, up, azimuthDegrees);
+    // vtkCamera::Elevation turns about -right; the eye rises towards viewUp for positive angles.
+    const glm::vec3 left = unit(glm::cross(up, -offset));
+    offset = rotateAboutAxis(offset, left, elevationDegrees);
+    out.position = camera.focalPoint + offset;
+    out.viewUp = rotateAboutAxis(up, left, elevationDegrees);
+    return out;
+}
+
+float focalPlaneHalfHeight(const Camera& camera) {
+    return glm::length(camera.focalPoint - camera.position) *
+           std::tan(glm::radians(camera.viewAngle) * 0.5f);
+}
+
+void fitOrthographic(Camera& camera, const Bounds& bounds, float aspect) {
+    const glm::vec3 back = unit(camera.position - camera.focalPoint);
+    const glm::vec3 right = unit(glm::cross(camera.viewUp, back));
+    const glm::vec3 screenUp = glm::cross(back, right);
+    const glm::vec3 lo = bounds.empty ? glm::vec3(0) : bounds.min;
+    const glm::vec3 hi = bounds.empty ? glm::vec3(0) : bounds.max;
+    float minX = 0, maxX = 0, minY = 0, maxY = 0;
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+        const float x = glm::dot(corner - camera.focalPoint, right);
+        const float y = glm::dot(corner - camera.focalPoint, screenUp);
+        minX = k == 0 ? x : std::min(minX, x), maxX = k == 0 ? x : std::max(maxX, x);
+        minY = k == 0 ? y : std::min(minY, y), maxY = k == 0 ? y : std::max(maxY, y);
+    }
+    const glm::vec3 shift = right * (0.5f * (minX + maxX)) + screenUp * (0.5f * (minY + maxY));
+    camera.focalPoint += shift;
+    camera.position += shift;
+    constexpr float kMargin = 1.04f; // fitCamera's
+    float half = std::max(0.5f * (maxY - minY), 0.5f * (maxX - minX) / aspect) * kMargin;
+    if (!(half > 0)) half = boundingSphere(bounds).radius * kMargin; // a point or nothing
+    camera.orthographic = true;
+    camera.orthographicHalfHeight = half;
+}
+
+float boxCoverage(const Camera& camera, const Bounds& bounds, float aspect) {
+    const glm::mat4 view = viewMatrix(camera);
+    const glm::mat4 mvp = projectionMatrix(camera, aspect) * view;
+    const glm::vec3 lo = bounds.empty ? glm::vec3(0) : bounds.min;
+    const glm::vec3 hi = bounds.empty ? glm::vec3(0) : bounds.max;
+    int behind = 0;
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec4 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z, 1);
+        if (!((view * corner).z < 0)) ++behind;
+    }
+    if (behind == 8) return 0.0f; // all behind the eye
+    if (behind > 0) return 1.0f;  // the box reaches the eye's plane: the eye is at the model
+    float minX = 0, maxX = 0, minY = 0, maxY = 0;
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec4 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z, 1);
+        const glm::vec4 clip = mvp * corner;
+        const float x = clip.x / clip.w, y = clip.y / clip.w;
+        minX = k == 0 ? x : std::min(minX, x), maxX = k == 0 ? x : std::max(maxX, x);
+        minY = k == 0 ? y : std::min(minY, y), maxY = k == 0 ? y : std::max(maxY, y);
+    }
+    const float width = std::max(0.0f, std::min(maxX, 1.0f) - std::max(minX, -1.0f));
+    const float height = std::max(0.0f, std::min(maxY, 1.0f) - std::max(minY, -1.0f));
+    return width * height * 0.25f; // the picture is 2 x 2 in NDC
 }
 
 glm::mat4 viewMatrix(const Camera& camera) {
@@ -328,6 +440,10 @@ glm::mat4 viewMatrix(const Camera& camera) {
 }
 
 glm::mat4 projectionMatrix(const Camera& camera, float aspect) {
+    if (camera.orthographic) {
+        const float h = camera.orthographicHalfHeight;
+        return glm::ortho(-h * aspect, h * aspect, -h, h, camera.nearPlane, camera.farPlane);
+    }
     return glm::perspective(glm::radians(camera.viewAngle), aspect, camera.nearPlane,
                             camera.farPlane);
 }

@@ -24,6 +24,9 @@
 //       iso    normalize(R + U + F), up U      (front-right-top corner towards the viewer)
 // - Fitting (fitCamera, below) frames the bounding BOX as the view shows it, with a 4 % margin;
 //   near/far always enclose the box, so nothing of the model is cut by them.
+// - Turning (f3d's --camera-azimuth-angle / --camera-elevation-angle, turnCamera) and the
+//   orthographic projection (--camera-orthographic) come after every other camera choice; see
+//   CameraOverrides.
 // - Free functions, no state: thread-safe.
 #pragma once
 
@@ -65,6 +68,10 @@ struct Camera {
     float viewAngle = 30.0f; // vertical field of view, degrees, in (0, 180)
     float nearPlane = 0.1f;
     float farPlane = 100.0f;
+    // glOrtho(-h aspect, h aspect, -h, h, near, far) (2.11.1) instead of gluPerspective, with
+    // h = orthographicHalfHeight, the half height of the picture in model units.
+    bool orthographic = false;
+    float orthographicHalfHeight = 1.0f;
 };
 
 struct BoundingSphere {
@@ -100,6 +107,17 @@ struct CameraOverrides {
     std::optional<glm::vec3> viewUp;
     std::optional<float> viewAngle;
     std::optional<glm::vec2> clippingRange; // near, far
+    // After the five above, as f3d: the camera turned about its view-up by azimuthDegrees, then
+    // about its right axis by elevationDegrees (turnCamera).
+    std::optional<float> azimuthDegrees;
+    std::optional<float> elevationDegrees;
+    // Last: the projection made orthographic. With an explicit camera (position, focal point or
+    // view angle given, or a file viewpoint or --walk as the start) h = |focal point -
+    // position| tan(viewAngle / 2), so the focal plane shows what the perspective shows there;
+    // a fitted camera instead gets the h (and the focal point moved across the view) that
+    // frames the box as seen along the final view direction, with the fit's 4 % margin.
+    bool orthographic = false;
+    bool walk = false; // --walk: the start is frontends/viewer/walk.h walkCamera()
 };
 // Fitted camera, then the overrides. A focal point alone moves the fitted eye with it (same
 // direction and distance); a position alone looks at the box centre (or, placed at the centre,
@@ -128,7 +146,37 @@ Camera viewpointCamera(const SceneViewpoint& viewpoint, bool fovIsVertical, cons
 // (fitClippingRange).
 Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOverrides& o);
 
-glm::mat4 viewMatrix(const Camera& camera);                     // gluLookAt
-glm::mat4 projectionMatrix(const Camera& camera, float aspect); // gluPerspective
+// f3d's azimuth and elevation (vtkCamera::Azimuth, Elevation, OrthogonalizeViewUp): the
+// position turned about the axis through the focal point along viewUp by azimuthDegrees
+// (right-handed: positive moves the eye to its right, so the model seems to turn to the left),
+// then about the axis through the focal point along the camera's right vector, normalize(
+// (focal point - position) x viewUp), by elevationDegrees (positive raises the eye towards
+// viewUp); viewUp is turned by the elevation too, so it stays perpendicular. For the
+// front/back/left/right/iso views viewUp is the --up axis, so azimuth turns the eye about the
+// model's vertical; for top/bottom it is -F/+F (as f3d). Multiples of 90 degrees are exact.
+Camera turnCamera(const Camera& camera, float azimuthDegrees, float elevationDegrees);
+
+// `v` turned by `degrees` about the unit axis `axis` (right-handed, Rodrigues' formula); sine
+// and cosine of multiples of 90 degrees are exactly 0 and +-1.
+glm::vec3 rotateAboutAxis(glm::vec3 v, glm::vec3 axis, float degrees);
+
+// |focal point - position| tan(viewAngle / 2): the half height the perspective shows at the
+// focal plane.
+float focalPlaneHalfHeight(const Camera& camera);
+
+// The orthographic fit: the focal point and position moved together across the view so that the
+// box's 8 corners, projected along the view direction, are centred; h = the larger of their
+// half extent up the screen and across it / aspect, times 1.04.
+void fitOrthographic(Camera& camera, const Bounds& bounds, float aspect);
+
+// The fraction of the picture covered by the rectangle around the box's 8 projected corners,
+// clipped to the picture: 0 when the box is outside the view or wholly behind the eye; 1 when
+// some corners are in front of the eye and some not (the eye is inside or beside the model, as
+// in a walkthrough viewpoint: it is taken to fill the view).
+float boxCoverage(const Camera& camera, const Bounds& bounds, float aspect);
+
+glm::mat4 viewMatrix(const Camera& camera); // gluLookAt
+// gluPerspective, or the camera's glOrtho when camera.orthographic.
+glm::mat4 projectionMatrix(const Camera& camera, float aspect);
 
 } // namespace facet

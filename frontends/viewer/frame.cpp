@@ -12,14 +12,17 @@ FrameResources prepareFrameResources(const Scene& scene) {
 Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height) {
     float aspect = static_cast<float>(width) / static_cast<float>(height);
-    return renderCamera(scene, resources.bounds, settings, startViewpoint(scene, settings), aspect);
+    const ViewpointChoice start = chooseViewpoint(scene, resources.bounds, settings, aspect);
+    return renderCamera(scene, resources.bounds, settings, start.viewpoint, aspect);
 }
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
                  int height, FrameResources& resources, Framebuffer& fb) {
     if (fb.width != width || fb.height != height) fb.resize(width, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
-    const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    draw.fog = resolveFog(settings.fog, camera, resources.bounds, glm::vec3(draw.background));
+    draw.grid = prepareFloorGrid(settings.grid, resources.bounds, settings.up, resources.grid);
     renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 

@@ -261,7 +261,9 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
+    if (settings.fog) base.fog = *settings.fog;
     renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
+    drawFloorGrid(renderer, fb, base, settings.grid);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
     } else {

@@ -16,8 +16,9 @@
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
-// - renderScene() = clear + lights + fog + views (only for scenes with view nodes) + drawScene
-//   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end.
+// - renderScene() = clear + lights + fog (DrawSettings::fog, else the file's) + floor grid +
+//   views (only for scenes with view nodes) + drawScene + finish; frontends/viewer/frame.h gives it
+//   the camera and settings of a front end.
 // - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
 //   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
 // - Not thread-safe (one Renderer and DrawScratch per thread); the Scene is only read.
@@ -26,12 +27,14 @@
 #include "formats/scene.h"
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -47,6 +50,10 @@ struct DrawSettings {
     // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+    // --fog (frontends/viewer/fog_settings.h resolveFog): replaces the file's Fog when set.
+    std::optional<Fog> fog;
+    // --grid (frontends/viewer/floor_grid.h): drawn after the clear, before the shapes.
+    FloorGridDraw grid;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.

@@ -1,7 +1,10 @@
 #include "frontends/viewer/view_settings.h"
 
+#include "frontends/viewer/walk.h"
+
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 namespace facet {
 
@@ -24,6 +27,33 @@ std::optional<std::size_t> startViewpoint(const Scene& scene, const ViewSettings
     return std::nullopt;
 }
 
+ViewpointChoice chooseViewpoint(const Scene& scene, const Bounds& bounds,
+                                const ViewSettings& settings, float aspect) {
+    ViewpointChoice choice;
+    if (settings.camera.walk) return choice;
+    choice.viewpoint = startViewpoint(scene, settings);
+    if (!choice.viewpoint || *choice.viewpoint >= scene.viewpoints.size()) return choice;
+    const SceneViewpoint& vp = scene.viewpoints[*choice.viewpoint];
+    const Camera camera = viewpointCamera(vp, scene.format == "vrml1", bounds, aspect);
+    const float coverage = boxCoverage(camera, bounds, aspect);
+    if (coverage >= kMinViewpointCoverage) return choice;
+    char percent[64];
+    std::snprintf(percent, sizeof percent, "%.3g %%", double(coverage) * 100.0);
+    std::string text = "viewpoint " + std::to_string(*choice.viewpoint + 1) + " \"" +
+                       vp.description + "\" shows the model's bounding box on " + percent +
+                       " of the picture (" + (coverage > 0 ? "too small" : "outside the view") +
+                       "; a viewpoint in other units?): ";
+    if (settings.viewpoint) {
+        text += "drawn as --viewpoint asks";
+    } else {
+        text += "the fitted camera is used instead (--viewpoint " +
+                std::to_string(*choice.viewpoint + 1) + " uses it anyway)";
+        choice.viewpoint.reset();
+    }
+    choice.warning = text;
+    return choice;
+}
+
 Camera renderCamera(const Scene& scene, const ViewSettings& settings,
                     std::optional<std::size_t> viewpoint, float aspect) {
     return renderCamera(scene, sceneBounds(scene), settings, viewpoint, aspect);
@@ -31,13 +61,25 @@ Camera renderCamera(const Scene& scene, const ViewSettings& settings,
 
 Camera renderCamera(const Scene& scene, const Bounds& bounds, const ViewSettings& settings,
                     std::optional<std::size_t> viewpoint, float aspect) {
-    if (viewpoint && *viewpoint < scene.viewpoints.size()) {
+    Camera camera;
+    if (settings.camera.walk) {
+        const Camera start = walkCamera(bounds, settings.up, scene.avatarHeight,
+                                        settings.camera.viewAngle.value_or(30.0f));
+        camera = overrideCamera(start, bounds, settings.camera);
+    } else if (viewpoint && *viewpoint < scene.viewpoints.size()) {
         Camera start =
             viewpointCamera(scene.viewpoints[*viewpoint], scene.format == "vrml1", bounds, aspect);
-        return overrideCamera(start, bounds, settings.camera);
+        camera = overrideCamera(start, bounds, settings.camera);
+    } else {
+        camera = resolveCamera(bounds, settings.standardView.value_or(ViewName::Front), settings.up,
+                               settings.camera, aspect);
     }
-    return resolveCamera(bounds, settings.standardView.value_or(ViewName::Front), settings.up,
-                         settings.camera, aspect);
+    if (settings.grid.enabled && !settings.camera.clippingRange) {
+        Bounds drawn = floorGridBounds(floorGridLayout(bounds, settings.up));
+        drawn.extend(bounds);
+        fitClippingRange(camera, drawn);
+    }
+    return camera;
 }
 
 DrawSettings drawSettings(const Scene& scene, const ViewSettings& settings,

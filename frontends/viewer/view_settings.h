@@ -15,6 +15,14 @@
 //   vertical), then the overrides (overrideCamera); without one, the standard view (front when
 //   unset) fitted to the viewer-independent bounds (formats/scene.h sceneBounds), then the
 //   overrides. camera.viewAngle unset: the viewpoint's field of view, else 30 degrees.
+// - A file viewpoint the camera would start from without --viewpoint (the first one) is checked
+//   (chooseViewpoint()): when the model's box covers less than 1 % of the picture from it
+//   (frontends/viewer/camera.h boxCoverage: outside the view, or far too small, as FreeCAD's
+//   viewpoints in millimetres around a model in metres), the fitted camera is used instead and
+//   a warning says so; one asked for by --viewpoint is used as asked, with a warning. --walk
+//   replaces the viewpoint as --view does (frontends/viewer/walk.h, then the overrides).
+// - With --grid, near/far (unless --camera-clipping-range) enclose the grid's square too
+//   (frontends/viewer/floor_grid.h), so the floor in front of the model is not clipped.
 // - drawSettings(): the DrawSettings frontends/viewer/scene_draw.h draws with; the background
 //   is `background` when set, else the file's Background skyColor, else 0.2 grey.
 // - Plain data and pure functions: thread-safe.
@@ -22,6 +30,8 @@
 
 #include "formats/scene.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/floor_grid.h"
+#include "frontends/viewer/fog_settings.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/state.h"
@@ -51,6 +61,9 @@ struct ViewSettings {
 
     // Background.
     std::optional<glm::vec3> background; // wins over the file's Background when set
+
+    FogSettings fog;        // --fog*: frontends/viewer/fog_settings.h
+    FloorGridSettings grid; // --grid, --grid-color: frontends/viewer/floor_grid.h
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};
@@ -61,6 +74,16 @@ std::optional<std::size_t> findViewpoint(const Scene& scene, const std::string& 
 
 // The file viewpoint the camera starts from (see above); nullopt: a fitted camera.
 std::optional<std::size_t> startViewpoint(const Scene& scene, const ViewSettings& settings);
+
+// The viewpoint to start from and, when the check above fails, the warning ("viewpoint N
+// \"DESCRIPTION\" ..."; the caller prefixes the file name).
+struct ViewpointChoice {
+    std::optional<std::size_t> viewpoint;
+    std::optional<std::string> warning;
+};
+inline constexpr float kMinViewpointCoverage = 0.01f;
+ViewpointChoice chooseViewpoint(const Scene& scene, const Bounds& bounds,
+                                const ViewSettings& settings, float aspect);
 
 // The camera for `settings` starting from `viewpoint` (an index into scene.viewpoints, normally
 // startViewpoint()'s; nullopt or out of range: fitted). aspect = width / height. `bounds` is

@@ -5,6 +5,10 @@ facet_add_gtest(test_frontends unit
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
   LIBS facet_cli)
+# --fog*, --camera-azimuth/elevation/orthographic, --grid, --walk, --turntable.
+facet_add_gtest(test_camfog unit
+  SOURCES test_camera_turn.cpp test_fog_settings.cpp test_floor_grid.cpp test_render_camfog.cpp
+  LIBS facet_cli GIF::GIF)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
   LIBS facet_cli)

@@ -30,6 +30,21 @@ std::vector<GoldenScene> makeGoldenScenes() {
               {"--up", "+Z", "--view", "front", "--shading", "flat", "--material", "chrome"})},
         {"frontends_bracket_top_gold_culled", sample, false,
          with(small, {"--up", "+Z", "--view", "top", "--cull", "back", "--material", "gold"})},
+        // --fog, --camera-azimuth/elevation/orthographic, --grid, --walk
+        // (tests/frontends/test_render_camfog.cpp).
+        {"frontends_bracket_fog_linear", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--fog", "linear"})},
+        {"frontends_bracket_fog_exp2", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--fog", "exp2"})},
+        {"frontends_bracket_azimuth30_elevation20", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--camera-azimuth-angle", "30",
+                      "--camera-elevation-angle", "20"})},
+        {"frontends_bracket_orthographic", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--camera-orthographic"})},
+        {"frontends_bracket_grid", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--grid"})},
+        {"frontends_bracket_walk_grid_fog", sample, false,
+         with(small, {"--up", "+Z", "--walk", "--grid", "--fog", "linear"})},
         // The project's own VRML files (tests/frontends/test_info_convert.cpp).
         {"frontends_vrml_lights_overview", vrml + "lights_viewpoints_v2.wrl", false, vrmlSize},
         {"frontends_vrml_lights_top", vrml + "lights_viewpoints_v2.wrl", false,
