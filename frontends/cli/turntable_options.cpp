@@ -8,7 +8,9 @@
 
 #include <cctype>
 #include <cstdio>
+#include <optional>
 #include <ostream>
+#include <string_view>
 #include <vector>
 
 namespace facet {

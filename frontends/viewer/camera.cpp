@@ -363,7 +363,7 @@ Camera overrideCamera(const Camera& start, const Bounds& bounds, const CameraOve
 
 glm::vec3 rotateAboutAxis(glm::vec3 v, glm::vec3 axis, float degrees) {
     double s = 0, c = 1;
-    sinCosDegrees(degrees, s, c);
+    sinCosDegrees(double(degrees), s, c);
     const glm::dvec3 k(axis), w(v);
     // Rodrigues: v cos + (k x v) sin + k (k . v)(1 - cos), in double, rounded once.
     return glm::vec3(w * c + glm::cross(k, w) * s + k * (glm::dot(k, w) * (1.0 - c)));

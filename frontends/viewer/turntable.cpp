@@ -3,7 +3,7 @@
 namespace facet {
 
 float turntableAzimuth(const ViewSettings& settings, int frame, int frames) {
-    const double base = settings.camera.azimuthDegrees.value_or(0.0f);
+    const double base = double(settings.camera.azimuthDegrees.value_or(0.0f));
     return static_cast<float>(base + 360.0 * frame / frames);
 }
 

@@ -52,6 +52,12 @@ test::ReferenceScene viewerDrawCalls(const std::string& name, const Scene& scene
     PipelineState base = viewerPipelineState(camera, width, height, settings);
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
+    if (settings.fog) base.fog = *settings.fog; // --fog, as renderScene()
+    if (settings.grid.lines)                    // --grid, before the shapes as renderScene()
+        reference.draws.push_back({floorGridState(base, settings.grid.color),
+                                   {settings.grid.lines->positions, {}, {}},
+                                   settings.grid.lines->indices,
+                                   test::ReferencePrimitive::Lines});
     // Billboards and LODs resolved for the camera, as renderScene() does.
     const std::vector<ShapeView> views = resolveView(scene, sceneViewer(camera));
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
@@ -195,6 +201,11 @@ ViewerFrame viewerFrame(const RenderRequest& request) {
     frame.settings = drawSettings(frame.scene, request.view, &frame.resources->textures);
     frame.camera =
         frameCamera(frame.scene, *frame.resources, request.view, request.width, request.height);
+    // The camera-dependent parts renderFrame() adds: --fog and --grid.
+    frame.settings.fog = resolveFog(request.view.fog, frame.camera, frame.resources->bounds,
+                                    glm::vec3(frame.settings.background));
+    frame.settings.grid = prepareFloorGrid(request.view.grid, frame.resources->bounds,
+                                           request.view.up, frame.resources->grid);
     return frame;
 }
 
@@ -284,7 +295,24 @@ INSTANTIATE_TEST_SUITE_P(
         VrmlCase{"textured_extrusion", "../extrusion_texture_v2.wrl", {}},
         // VRML97 Fog, LINEAR and EXPONENTIAL (scene_draw.h applySceneFog).
         VrmlCase{"fog_linear", "fog_linear_v2.wrl", {}},
-        VrmlCase{"fog_exponential", "fog_exp_v2.wrl", {}}),
+        VrmlCase{"fog_exponential", "fog_exp_v2.wrl", {}},
+        // --fog with its defaults (frontends/viewer/fog_settings.h), --camera-orthographic,
+        // --camera-azimuth-angle / -elevation-angle, --grid (GL lines) fogged.
+        VrmlCase{"cli_fog_linear", "transforms_v2.wrl", {"--view", "iso", "--fog", "linear"}},
+        VrmlCase{"cli_fog_exp2", "transforms_v2.wrl", {"--view", "iso", "--fog", "exp2"}},
+        VrmlCase{"cli_fog_exp_colored",
+                 "lights_v2.wrl",
+                 {"--fog", "exp", "--fog-density", "0.05", "--fog-color", "0.6,0.7,0.9"}},
+        VrmlCase{
+            "cli_orthographic", "transforms_v2.wrl", {"--view", "iso", "--camera-orthographic"}},
+        VrmlCase{"cli_orthographic_viewpoint", "lights_v2.wrl", {"--camera-orthographic"}},
+        VrmlCase{
+            "cli_azimuth_elevation",
+            "transforms_v2.wrl",
+            {"--view", "iso", "--camera-azimuth-angle", "30", "--camera-elevation-angle", "20"}},
+        VrmlCase{
+            "cli_grid_fog", "transforms_v2.wrl", {"--view", "iso", "--grid", "--fog", "linear"}},
+        VrmlCase{"cli_walk_grid", "transforms_v2.wrl", {"--walk", "--grid"}}),
     [](const ::testing::TestParamInfo<VrmlCase>& p) { return std::string(p.param.name); });
 
 // The scenes exercise what they claim (else the comparison above proves less than it says).
