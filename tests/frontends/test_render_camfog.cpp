@@ -64,6 +64,10 @@ TEST(RenderCamFog, EveryBadValueExitsTwoNamingTheOption) {
         {{"--camera-elevation-angle", "10deg"}, "--camera-elevation-angle"},
         {{"--camera-orthographic=yes please"}, "--camera-orthographic"},
         {{"--grid-color", "1,2,3"}, "--grid-color"},
+        {{"--grid=yes please"}, "--grid"},
+        {{"--walk=maybe"}, "--walk"},
+        {{"--turntable", "2", "--turntable-delay", "x", "-o", scratch("t.gif")},
+         "--turntable-delay"},
         {{"--grid", "--grid-color", "a,b,c"}, "--grid-color"},
         {{"--grid-color", "1,1,1"}, "--grid-color"},
         {{"--walk", "--viewpoint", "1"}, "--walk"},
@@ -142,6 +146,32 @@ TEST(RenderCamFog, ViewpointInMillimetresFallsBackToTheFittedCamera) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("drawn as --viewpoint asks"), std::string::npos) << r.err;
     EXPECT_NE(test::readText(asked), test::readText(fitted));
+}
+
+TEST(RenderCamFog, FogOptionReplacesTheFilesFogNode) {
+    // The same world with and without its VRML Fog node: with --fog the pictures are equal (the
+    // option replaces the node entirely), without it they differ (the node is drawn).
+    const std::string withFog =
+        std::string(FACET_TEST_DATA_DIR) + "/vrml/conformance/fog_linear_v2.wrl";
+    std::string text = test::readText(withFog);
+    const std::size_t at = text.find("Fog { color");
+    ASSERT_NE(at, std::string::npos);
+    text.erase(at, text.find('}', at) + 1 - at);
+    const std::string withoutFog = scratch("fog_removed_v2.wrl");
+    test::writeText(withoutFog, text);
+    auto render = [&](const std::string& model, const std::string& png,
+                      std::vector<std::string> extra) {
+        std::vector<std::string> args{"render", model, "-o", png, "--resolution", "64,48"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        EXPECT_EQ(run(args).code, 0) << model;
+        return test::readText(png);
+    };
+    const std::vector<std::string> fog{"--fog", "exp",         "--fog-density",
+                                       "0.08",  "--fog-color", "1,0,0"};
+    EXPECT_EQ(render(withFog, scratch("fog_a.png"), fog),
+              render(withoutFog, scratch("fog_b.png"), fog));
+    EXPECT_NE(render(withFog, scratch("fog_c.png"), {}),
+              render(withoutFog, scratch("fog_d.png"), {}));
 }
 
 void expectGolden(const std::string& name) {
