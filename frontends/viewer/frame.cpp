@@ -23,7 +23,8 @@ DrawSettings frameDrawSettings(const Scene& scene, const ViewSettings& settings,
 Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height) {
     float aspect = static_cast<float>(width) / static_cast<float>(height);
-    return renderCamera(scene, resources.bounds, settings, startViewpoint(scene, settings), aspect);
+    const ViewpointChoice start = chooseViewpoint(scene, resources.bounds, settings, aspect);
+    return renderCamera(scene, resources.bounds, settings, start.viewpoint, aspect);
 }
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
@@ -31,7 +32,9 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
     const int imageWidth = stereoImageWidth(settings.stereo, width);
     if (fb.width != imageWidth || fb.height != height) fb.resize(imageWidth, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
-    const DrawSettings draw = frameDrawSettings(scene, settings, resources);
+    DrawSettings draw = frameDrawSettings(scene, settings, resources);
+    draw.fog = resolveFog(settings.fog, camera, resources.bounds, glm::vec3(draw.background));
+    draw.grid = prepareFloorGrid(settings.grid, resources.bounds, settings.up, resources.grid);
     if (needsFramePasses(settings.stereo))
         renderStereoFrame(renderer, scene, camera, draw, settings.stereo, resources.stereo,
                           resources.scratch, width, height, fb);

@@ -10,8 +10,9 @@
 //   that needs them) and the --texture image with its mapping
 //   (frontends/viewer/texture_mapping.h ModelTextureResources). The caller owns it; it must belong
 //   to the scene it was prepared for and outlive the frames drawn with it.
-// - frameCamera() is renderCamera(scene, resources.bounds, settings, startViewpoint(scene,
-//   settings), width / height) (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
+// - frameCamera() is renderCamera(scene, resources.bounds, settings, chooseViewpoint(scene,
+//   resources.bounds, settings, width / height).viewpoint, width / height)
+//   (frontends/viewer/view_settings.h); renderFrame() resizes `fb` to
 //   stereoImageWidth(settings.stereo, width) x height when it has another size (allocation only
 //   then) and draws renderScene() with that camera and frameDrawSettings(), or, for stereo and
 //   anti-aliasing, renderStereoFrame() (frontends/viewer/stereo.h) with them. The `facet render`
@@ -21,7 +22,9 @@
 //   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
 //   prepared on the first frame that asks for it, reused while settings.texture and settings.up
 //   stay the same; a front end that wants to report an unreadable image calls it first) and the
-//   display mode's geometry (prepareDisplayGeometry()).
+//   display mode's geometry (prepareDisplayGeometry()); renderFrame() adds the fog for the
+//   frame's camera (frontends/viewer/fog_settings.h resolveFog) and the floor grid
+//   (frontends/viewer/floor_grid.h prepareFloorGrid).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
@@ -31,8 +34,8 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
-#include "frontends/viewer/texture_mapping.h"
 #include "frontends/viewer/stereo.h"
+#include "frontends/viewer/texture_mapping.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -43,9 +46,10 @@ struct FrameResources {
     SceneTextures textures;
     Bounds bounds;
     DrawScratch scratch;
-    DisplayGeometry display; // what the display mode needs, filled on its first frame
+    DisplayGeometry display;            // what the display mode needs, filled on its first frame
     ModelTextureResources modelTexture; // ViewSettings::texture for this scene
     StereoResources stereo; // the passes' grey copies and eye picture (frontends/viewer/stereo.h)
+    FloorGridLines grid;    // --grid's lines, rebuilt per frame in place
 };
 
 FrameResources prepareFrameResources(const Scene& scene);

@@ -19,9 +19,9 @@
 // - View-dependent nodes (Billboard, LOD: formats/scene_view.h): `views` (resolveView() for the
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
-// - renderScene() = clear (DrawSettings::clearBits) + lights + fog + views (only for scenes with
-// view nodes) + drawScene
-//   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end.
+// - renderScene() = clear (DrawSettings::clearBits) + lights + fog (DrawSettings::fog, else the
+//   file's) + floor grid + views (only for scenes with view nodes) + drawScene + finish;
+//   frontends/viewer/frame.h gives it the camera and settings of a front end.
 // - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
 //   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
 // - Not thread-safe (one Renderer and DrawScratch per thread); the Scene is only read.
@@ -31,6 +31,7 @@
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/display_geometry.h"
+#include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/luma_colors.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/texture_mapping.h"
@@ -39,6 +40,7 @@
 #include "raster/state.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -66,6 +68,10 @@ struct DrawSettings {
     ColorMask colorMask{};
     unsigned clearBits = kClearColor | kClearDepth;
     const LumaSceneColors* luma = nullptr;
+    // --fog (frontends/viewer/fog_settings.h resolveFog): replaces the file's Fog when set.
+    std::optional<Fog> fog;
+    // --grid (frontends/viewer/floor_grid.h): drawn after the clear, before the shapes.
+    FloorGridDraw grid;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
