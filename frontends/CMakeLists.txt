@@ -4,6 +4,7 @@
 # warning summaries. No CLI11, no SDL: shared by `facet` and the window.
 add_library(facet_viewer
   viewer/camera.cpp
+  viewer/cut_sections.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
   viewer/materials.cpp
@@ -16,7 +17,7 @@ target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLU
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
+add_library(facet_cli cli/progress.cpp cli/cut_options.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

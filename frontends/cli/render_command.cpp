@@ -195,6 +195,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
     addVerboseFlag(*cmd, line.verbose);
+    addCutOptions(*cmd, line.cut);
     return cmd;
 }
 
@@ -250,6 +251,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
              : line.cull == "front" ? CullMode::Front
                                     : CullMode::None;
     if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
+    applyCutOptions(line.cut, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;

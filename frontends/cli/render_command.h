@@ -23,6 +23,7 @@
 #pragma once
 
 #include "formats/model_file.h"
+#include "frontends/cli/cut_options.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
@@ -57,6 +58,7 @@ struct RenderCommandLine {
     std::string viewpoint;
     bool noInline = false;
     bool verbose = false;
+    CutCommandLine cut; // --cut* (frontends/cli/cut_options.h)
 
     CLI::Option* backgroundColorOption = nullptr;
     CLI::Option* viewOption = nullptr;

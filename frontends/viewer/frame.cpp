@@ -1,5 +1,7 @@
 #include "frontends/viewer/frame.h"
 
+#include "frontends/viewer/cut_sections.h"
+
 namespace facet {
 
 FrameResources prepareFrameResources(const Scene& scene) {
@@ -19,7 +21,9 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
                  int height, FrameResources& resources, Framebuffer& fb) {
     if (fb.width != width || fb.height != height) fb.resize(width, height);
     const Camera camera = frameCamera(scene, resources, settings, width, height);
-    const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    draw.cut = resolveCutSections(settings.cut, scene, resources.bounds, draw.material,
+                                  draw.overrideFileMaterials);
     renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 

@@ -1,6 +1,7 @@
 #include "frontends/viewer/scene_draw.h"
 
 #include "formats/scene_lighting.h"
+#include "frontends/viewer/cut_sections.h"
 
 #include <algorithm>
 #include <cmath>
@@ -261,12 +262,15 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
+    applyCutPlanes(base, settings.cut);
     renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
+        drawCutCaps(renderer, fb, scene, base, settings);
     } else {
         const std::vector<ShapeView> views = resolveView(scene, sceneViewer(camera));
         drawScene(renderer, fb, scene, base, settings, scratch, views);
+        drawCutCaps(renderer, fb, scene, base, settings, views);
     }
     renderer.finish();
 }

@@ -26,6 +26,7 @@
 #include "formats/scene.h"
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/cut_settings.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -47,6 +48,8 @@ struct DrawSettings {
     // The scene's textures prepared once (frontends/viewer/scene_textures.h); null: draw
     // untextured. Must outlive the frames drawn with it.
     const SceneTextures* textures = nullptr;
+    // The cut planes and their caps (frontends/viewer/cut_sections.h); none by default.
+    CutSections cut;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.

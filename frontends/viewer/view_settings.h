@@ -22,6 +22,7 @@
 
 #include "formats/scene.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/cut_settings.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "raster/state.h"
@@ -51,6 +52,9 @@ struct ViewSettings {
 
     // Background.
     std::optional<glm::vec3> background; // wins over the file's Background when set
+
+    // Cut sections (--cut*, frontends/viewer/cut_settings.h): none by default.
+    CutSettings cut;
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};

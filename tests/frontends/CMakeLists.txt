@@ -3,7 +3,7 @@
 facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
     test_info_convert.cpp
-    test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
+    test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp test_render_cuts.cpp
   LIBS facet_cli)
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
@@ -64,6 +64,11 @@ facet_exit_test(info_verbose_help 0 "--verbose" info --help)
 facet_exit_test(info_verbose_with_value 2 "verbose" info --verbose=often ${repeated_vrml})
 facet_exit_test(convert_verbose_help 0 "--verbose" convert --help)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
+# Cut sections (frontends/cli/cut_options.h).
+facet_exit_test(cut_too_many 2 "--cut: at most 6" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy)
+facet_exit_test(cut_zero_normal 2 "--cut: '0,0,0,1'" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut 0,0,0,1)
+facet_exit_test(cut_bad_name 2 "--cut: 'xx'" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut xx)
+facet_exit_test(cut_cap_without_cut 2 "--cut-cap: needs a --cut" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut-cap)
 
 # The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).
 if(FACET_MESA AND NOT FACET_FUZZ)

@@ -40,6 +40,9 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_vrml_extrusion", vrml + "extrusion_v2.wrl", false, vrmlSize},
         {"frontends_vrml_extrusion_texture", vrml + "extrusion_texture_v2.wrl", false, vrmlSize},
         {"frontends_vrml_billboard_lod", vrml + "billboard_lod_v2.wrl", false, vrmlSize},
+        // Cut sections (tests/frontends/test_render_cuts.cpp).
+        {"frontends_bracket_cut_xz", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--cut", "xz"})},
     };
     // Corpus VRML files: their own viewpoint, lights, background and materials
     // (tests/frontends/test_render_corpus.cpp).

@@ -1,0 +1,176 @@
+#include "frontends/viewer/cut_sections.h"
+
+#include "frontends/viewer/camera.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace facet {
+
+namespace {
+
+// One finite float filling all of `text` (std::from_chars: no locale, no leading '+').
+std::optional<float> parseFloat(std::string_view text) {
+    while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+    while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+    float value = 0;
+    const char* end = text.data() + text.size();
+    auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+// The axis a named plane is perpendicular to: xy -> z (2), xz -> y (1), yz -> x (0).
+int namedAxis(CutPlaneKind kind) {
+    return kind == CutPlaneKind::XY ? 2 : kind == CutPlaneKind::XZ ? 1 : 0;
+}
+
+} // namespace
+
+std::optional<CutPlaneChoice> parseCutPlane(std::string_view text) {
+    CutPlaneChoice choice;
+    std::string_view name = text;
+    if (!name.empty() && name.front() == '-') {
+        choice.keepLarger = true;
+        name.remove_prefix(1);
+    }
+    if (name == "xy" || name == "xz" || name == "yz") {
+        choice.kind = name == "xy"   ? CutPlaneKind::XY
+                      : name == "xz" ? CutPlaneKind::XZ
+                                     : CutPlaneKind::YZ;
+        return choice;
+    }
+    choice = CutPlaneChoice{};
+    for (int i = 0; i < 4; ++i) {
+        const std::size_t comma = i < 3 ? text.find(',') : text.size();
+        if (comma == std::string_view::npos) return std::nullopt;
+        std::optional<float> value = parseFloat(text.substr(0, comma));
+        if (!value) return std::nullopt;
+        choice.coefficients[i] = *value;
+        text.remove_prefix(i < 3 ? comma + 1 : comma);
+    }
+    const glm::vec3 normal(choice.coefficients);
+    if (glm::dot(normal, normal) == 0) return std::nullopt;
+    return choice;
+}
+
+glm::vec4 worldCutPlane(const CutPlaneChoice& choice, const Bounds& bounds, float namedOffset) {
+    if (choice.kind == CutPlaneKind::Explicit) return choice.coefficients;
+    const int axis = namedAxis(choice.kind);
+    const float at = bounds.center()[axis] + namedOffset;
+    glm::vec4 plane(0.0f);
+    // Keep coordinate <= at: -coordinate + at >= 0; keepLarger: coordinate - at >= 0.
+    plane[axis] = choice.keepLarger ? 1.0f : -1.0f;
+    plane.w = choice.keepLarger ? -at : at;
+    return plane;
+}
+
+glm::vec3 capColorFor(const Scene& scene, const Material& viewerMaterial,
+                      bool overrideFileMaterials) {
+    glm::vec4 diffuse = viewerMaterial.diffuse;
+    if (!overrideFileMaterials && !scene.shapes.empty()) {
+        const Shape& first = scene.shapes.front();
+        if (first.material && *first.material < scene.materials.size())
+            diffuse = scene.materials[*first.material].diffuse;
+    }
+    return 0.6f * glm::vec3(diffuse);
+}
+
+float hatchSpacing(const Bounds& bounds) {
+    if (bounds.empty) return 0.0f;
+    const float target = glm::length(bounds.size()) / 20.0f;
+    if (!(target > 0) || !std::isfinite(target)) return 0.0f;
+    float decade = std::pow(10.0f, std::floor(std::log10(target)));
+    // log10 rounding may put the decade one step off; fix it so decade <= target < 10 decade.
+    if (decade > target) decade /= 10.0f;
+    if (decade * 10.0f <= target) decade *= 10.0f;
+    for (float step : {5.0f, 2.0f})
+        if (step * decade <= target) return step * decade;
+    return decade;
+}
+
+CutSections resolveCutSections(const CutSettings& settings, const Scene& scene,
+                               const Bounds& bounds, const Material& viewerMaterial,
+                               bool overrideFileMaterials) {
+    CutSections cut;
+    for (const CutPlaneChoice& choice : settings.planes) {
+        if (cut.planeCount == kMaxClipPlanes) break; // the front ends refuse more
+        cut.worldPlanes[std::size_t(cut.planeCount++)] =
+            worldCutPlane(choice, bounds, settings.namedOffset);
+    }
+    if (cut.planeCount == 0) return cut;
+    cut.cap = settings.cap || settings.hatch;
+    cut.hatch = settings.hatch;
+    cut.capColor =
+        settings.capColor.value_or(capColorFor(scene, viewerMaterial, overrideFileMaterials));
+    cut.hatchColor = 0.5f * cut.capColor;
+    cut.hatchSpacing = hatchSpacing(bounds);
+    cut.bounds = bounds;
+    return cut;
+}
+
+void applyCutPlanes(PipelineState& base, const CutSections& cut) {
+    for (int i = 0; i < cut.planeCount; ++i)
+        base.clipPlanes[std::size_t(i)] = {
+            true, eyeClipPlane(base.modelview, cut.worldPlanes[std::size_t(i)])};
+}
+
+CutPlaneFrame cutPlaneFrame(glm::vec4 worldPlane, const Bounds& bounds) {
+    CutPlaneFrame frame;
+    const glm::vec3 n(worldPlane);
+    const float length = glm::length(n);
+    frame.normal = n / length;
+    const BoundingSphere sphere = boundingSphere(bounds);
+    const float distance = (glm::dot(n, sphere.center) + worldPlane.w) / length;
+    frame.origin = sphere.center - distance * frame.normal;
+    frame.halfSize = sphere.radius;
+    int least = 0;
+    for (int axis = 1; axis < 3; ++axis)
+        if (std::fabs(frame.normal[axis]) < std::fabs(frame.normal[least])) least = axis;
+    glm::vec3 axisVector(0.0f);
+    axisVector[least] = 1.0f;
+    frame.u = glm::normalize(axisVector - glm::dot(axisVector, frame.normal) * frame.normal);
+    frame.v = glm::cross(frame.normal, frame.u);
+    return frame;
+}
+
+std::array<glm::vec3, 4> capQuad(const CutPlaneFrame& f) {
+    const glm::vec3 u = f.halfSize * f.u;
+    const glm::vec3 v = f.halfSize * f.v;
+    return {f.origin - u - v, f.origin + u - v, f.origin + u + v, f.origin - u + v};
+}
+
+int hatchLines(const CutPlaneFrame& frame, float spacing,
+               std::span<glm::vec3, 2 * kMaxHatchLines> endpoints) {
+    if (!(spacing > 0) || !(frame.halfSize > 0)) return 0;
+    const float reach =
+        std::sqrt(2.0f) * frame.halfSize; // the quad's corners along either diagonal
+    // Lines -k..k: 2k + 1 of them must fit.
+    while (std::floor(reach / spacing) > float((kMaxHatchLines - 1) / 2)) spacing *= 2.0f;
+    const int k = static_cast<int>(std::floor(reach / spacing));
+    const glm::vec3 along = (frame.u + frame.v) / std::sqrt(2.0f);
+    const glm::vec3 across = (frame.u - frame.v) / std::sqrt(2.0f);
+    int written = 0;
+    for (int i = -k; i <= k; ++i) {
+        const glm::vec3 middle = frame.origin + (float(i) * spacing) * across;
+        endpoints[std::size_t(written++)] = middle - reach * along;
+        endpoints[std::size_t(written++)] = middle + reach * along;
+    }
+    return written;
+}
+
+void drawCutCaps(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
+                 const DrawSettings& settings, std::span<const ShapeView> views) {
+    const CutSections& cut = settings.cut;
+    if (!cut.cap || cut.planeCount == 0 || cut.bounds.empty) return;
+    (void)renderer;
+    (void)fb;
+    (void)scene;
+    (void)base;
+    (void)views;
+}
+
+} // namespace facet
