@@ -62,7 +62,16 @@ struct VertexArrays {
     std::span<const std::uint8_t> edgeFlags = {};
 };
 
-enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u };
+enum ClearBits : unsigned { kClearColor = 1u, kClearDepth = 2u, kClearStencil = 4u };
+
+// glClearColor, glClearDepth and glClearStencil (4.2.3): what Renderer::clear writes. The colour
+// is quantised like a fragment's (packRgba8), the depth clamped to [0, 1], the stencil value
+// masked to its 8 bits.
+struct ClearValues {
+    glm::vec4 color{0, 0, 0, 0};
+    float depth = 1.0f;
+    int stencil = 0;
+};
 
 // Counters of the last frame (since the last finish()), for benchmarks and tests.
 struct RenderStats {
@@ -98,6 +107,14 @@ public:
     // other pipeline state. Depth is cleared whatever the colour mask.
     void clear(Framebuffer& fb, unsigned bits, glm::vec4 color, float depth = 1.0f,
                ColorMask colorMask = {});
+    // glClear (4.2.3) as GL does it under the current state: the colour through
+    // state.colorMask, the stencil plane (kClearStencil; allocated by the first such clear)
+    // through state.stencil.writeMask, and every buffer only inside state.scissor when it is
+    // enabled (4.1.2; an empty box clears nothing). No other member of `state` is read. A scissored
+    // or masked clear costs its own pass over the tiles it touches; the full clear stays the
+    // streaming fill.
+    void clear(Framebuffer& fb, unsigned bits, const ClearValues& values,
+               const PipelineState& state);
 
     // glDrawElements(GL_TRIANGLES) with `indices` (3 per triangle) into `vertices`.
     // Throws std::out_of_range if an index is not below positions.size().

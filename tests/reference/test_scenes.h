@@ -73,7 +73,8 @@ struct ReferenceDraw {
     std::span<const std::uint32_t> indices;
     ReferencePrimitive primitive = ReferencePrimitive::Triangles;
     // ClearBits cleared just before this draw (glClear, 4.2.3), with the scene's clear colour and
-    // depth, through this draw's state.colorMask: e.g. kClearDepth between an anaglyph's eyes.
+    // depth, through this draw's state.colorMask and inside its state.scissor when enabled: e.g.
+    // kClearDepth between an anaglyph's eyes.
     unsigned clearBefore = 0;
 };
 
@@ -83,6 +84,7 @@ struct ReferenceScene {
     int height = 0;
     glm::vec4 clearColor{0, 0, 0, 1};
     float clearDepth = 1.0f;
+    int clearStencil = 0; // the stencil plane is cleared to it first when a draw uses stencil
     std::vector<ReferenceDraw> draws;
 
     std::uint64_t triangleCount() const; // of the Triangles draws
