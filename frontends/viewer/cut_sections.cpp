@@ -162,15 +162,105 @@ int hatchLines(const CutPlaneFrame& frame, float spacing,
     return written;
 }
 
+namespace {
+
+// Cut plane `plane` off and the others on (only = false), or only `plane` on (only = true).
+void enableCutPlanes(PipelineState& state, const CutSections& cut, int plane, bool only) {
+    for (int j = 0; j < cut.planeCount; ++j)
+        state.clipPlanes[std::size_t(j)].enabled = (j == plane) == only;
+}
+
+// What no cap pass needs: lighting, texturing and texgen, colour material; polygons filled on
+// both sides and none culled.
+void flatFilled(PipelineState& state) {
+    state.lighting = false;
+    state.colorMaterial = false;
+    state.texture.enabled = false;
+    for (TexGen& g : state.texture.texGen) g.enabled = false;
+    state.cull = CullMode::None;
+    state.polygonModeFront = PolygonMode::Fill;
+    state.polygonModeBack = PolygonMode::Fill;
+}
+
+constexpr std::array<std::uint32_t, 6> kQuadIndices{0, 1, 2, 0, 2, 3};
+
+} // namespace
+
+PipelineState parityPassState(const PipelineState& shapeState, const CutSections& cut, int plane) {
+    PipelineState s = shapeState;
+    enableCutPlanes(s, cut, plane, true);
+    flatFilled(s);
+    s.fog.enabled = false;
+    s.colorMask = ColorMask{false, false, false, false};
+    s.depthMask = false;
+    s.depthTest = false;
+    s.stencil = StencilState{};
+    s.stencil.enabled = true;
+    s.stencil.func = CompareFunc::Always;
+    // The depth test is off, so every fragment takes the depth-pass action (4.1.5).
+    s.stencil.depthPass = StencilOp::Invert;
+    return s;
+}
+
+PipelineState capPassState(const PipelineState& base, const CutSections& cut, int plane) {
+    PipelineState s = base;
+    enableCutPlanes(s, cut, plane, false);
+    flatFilled(s);
+    s.currentColor = glm::vec4(cut.capColor, 1.0f);
+    s.depthMask = true;
+    s.depthTest = true;
+    s.depthFunc = CompareFunc::Less;
+    s.stencil = StencilState{};
+    s.stencil.enabled = true;
+    s.stencil.func = CompareFunc::NotEqual;
+    s.stencil.ref = 0;
+    // Marks the visible cap for the hatch: 0xff -> 0xfe where the cap won the depth test.
+    if (cut.hatch) s.stencil.depthPass = StencilOp::Decr;
+    return s;
+}
+
+PipelineState hatchPassState(const PipelineState& base, const CutSections& cut, int plane) {
+    PipelineState s = capPassState(base, cut, plane);
+    s.currentColor = glm::vec4(cut.hatchColor, 1.0f);
+    s.depthTest = false; // the stencil says where the cap is visible; no depth fight with it
+    s.depthMask = false;
+    s.lineWidth = 1.0f;
+    s.stencil.func = CompareFunc::Equal;
+    s.stencil.ref = kStencilCapDrawn;
+    s.stencil.depthPass = StencilOp::Keep;
+    return s;
+}
+
 void drawCutCaps(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
                  const DrawSettings& settings, std::span<const ShapeView> views) {
     const CutSections& cut = settings.cut;
     if (!cut.cap || cut.planeCount == 0 || cut.bounds.empty) return;
-    (void)renderer;
-    (void)fb;
-    (void)scene;
-    (void)base;
-    (void)views;
+    // Fixed-size arrays: the caps allocate nothing (the Renderer reads arrays during the call).
+    std::array<glm::vec3, 2 * kMaxHatchLines> hatch{};
+    std::array<std::uint32_t, 2 * kMaxHatchLines> hatchIndices{};
+    for (std::size_t k = 0; k < hatchIndices.size(); ++k) hatchIndices[k] = std::uint32_t(k);
+    ClearValues zero;
+    zero.stencil = 0;
+    PipelineState state;
+    VertexArrays arrays;
+    for (int plane = 0; plane < cut.planeCount; ++plane) {
+        renderer.clear(fb, kClearStencil, zero, base);
+        for (std::size_t i = 0; i < scene.shapes.size(); ++i)
+            if (shapeDraw(scene, i, base, settings, views, state, arrays))
+                renderer.drawTriangles(fb, parityPassState(state, cut, plane), arrays,
+                                       scene.meshes[scene.shapes[i].mesh].indices);
+        const CutPlaneFrame frame = cutPlaneFrame(cut.worldPlanes[std::size_t(plane)], cut.bounds);
+        const std::array<glm::vec3, 4> quad = capQuad(frame);
+        VertexArrays quadArrays;
+        quadArrays.positions = quad;
+        renderer.drawTriangles(fb, capPassState(base, cut, plane), quadArrays, kQuadIndices);
+        if (!cut.hatch) continue;
+        const int endpoints = hatchLines(frame, cut.hatchSpacing, hatch);
+        VertexArrays lineArrays;
+        lineArrays.positions = std::span(hatch).first(std::size_t(endpoints));
+        renderer.drawLines(fb, hatchPassState(base, cut, plane), lineArrays,
+                           std::span(hatchIndices).first(std::size_t(endpoints)));
+    }
 }
 
 } // namespace facet

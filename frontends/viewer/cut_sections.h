@@ -93,6 +93,19 @@ constexpr int kMaxHatchLines = 127;
 int hatchLines(const CutPlaneFrame& frame, float spacing,
                std::span<glm::vec3, 2 * kMaxHatchLines> endpoints);
 
+// The states of plane `plane`'s passes (see above). parityPassState() starts from a shape's
+// draw state (shapeDraw()), capPassState() and hatchPassState() from `base`; the colour mask of
+// the cap and the hatch is base's (an eye's mask in stereo), everything the cap does not set
+// (fog, viewport, scissor, matrices) stays base's.
+PipelineState parityPassState(const PipelineState& shapeState, const CutSections& cut, int plane);
+PipelineState capPassState(const PipelineState& base, const CutSections& cut, int plane);
+PipelineState hatchPassState(const PipelineState& base, const CutSections& cut, int plane);
+
+// The stencil values the passes leave (4.1.5, 8 bits): outside 0, inside 0xff, the visible cap
+// with hatch 0xfe.
+constexpr int kStencilInside = 0xff;
+constexpr int kStencilCapDrawn = 0xfe;
+
 // The caps of every plane (see above); nothing unless cut.cap. `base` is the state the model
 // was drawn from (after applyCutPlanes), `views` as drawScene's.
 void drawCutCaps(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,

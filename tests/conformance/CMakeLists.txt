@@ -8,3 +8,8 @@ facet_add_gtest(test_conformance conformance
 add_test(NAME test_conformance_softpipe COMMAND test_conformance)
 set_tests_properties(test_conformance_softpipe PROPERTIES LABELS conformance
   ENVIRONMENT "GALLIUM_DRIVER=softpipe")
+
+# Cut sections with caps: the viewer's frame against Mesa given the same calls.
+facet_add_gtest(test_conformance_cuts conformance
+  SOURCES conformance_cut_sections.cpp
+  LIBS facet_viewer facet_osmesa_reference facet_test_scenes)

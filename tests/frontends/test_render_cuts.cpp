@@ -249,6 +249,89 @@ TEST(CutCaps, HatchLinesRunAt45DegreesInThePlaneAndCrossTheQuad) {
     EXPECT_EQ(hatchLines(f, 0.0f, endpoints), 0);
 }
 
+CutSections threePlanes(bool hatch) {
+    CutSettings settings;
+    settings.planes = {*parseCutPlane("xy"), *parseCutPlane("-xz"), *parseCutPlane("1,1,0,3")};
+    settings.cap = true;
+    settings.hatch = hatch;
+    return resolveCutSections(settings, Scene{}, bracketBounds(), Material{}, false);
+}
+
+// The exact GL state of each pass (cut_sections.h; the interface).
+TEST(CutCaps, ParityPassStateIsStencilInvertWithNoColourNoDepthNoCulling) {
+    const CutSections cut = threePlanes(false);
+    PipelineState shape;
+    shape.modelview = glm::mat4(3.0f);
+    shape.lighting = true;
+    shape.depthTest = true;
+    shape.cull = CullMode::Back;
+    shape.polygonModeFront = PolygonMode::Line;
+    shape.texture.enabled = true;
+    shape.fog.enabled = true;
+    applyCutPlanes(shape, cut);
+    const PipelineState s = parityPassState(shape, cut, 1);
+    EXPECT_EQ(s.modelview, shape.modelview);
+    for (int j = 0; j < kMaxClipPlanes; ++j) {
+        EXPECT_EQ(s.clipPlanes[std::size_t(j)].enabled, j == 1) << j;
+        EXPECT_EQ(s.clipPlanes[std::size_t(j)].eyePlane, shape.clipPlanes[std::size_t(j)].eyePlane);
+    }
+    EXPECT_EQ(s.colorMask, (ColorMask{false, false, false, false}));
+    EXPECT_FALSE(s.depthMask);
+    EXPECT_FALSE(s.depthTest);
+    EXPECT_EQ(s.cull, CullMode::None);
+    EXPECT_EQ(s.polygonModeFront, PolygonMode::Fill);
+    EXPECT_EQ(s.polygonModeBack, PolygonMode::Fill);
+    EXPECT_FALSE(s.lighting);
+    EXPECT_FALSE(s.texture.enabled);
+    EXPECT_TRUE(s.stencil.enabled);
+    EXPECT_EQ(s.stencil.func, CompareFunc::Always);
+    EXPECT_EQ(s.stencil.depthPass, StencilOp::Invert);
+    EXPECT_EQ(s.stencil.fail, StencilOp::Keep);
+    EXPECT_EQ(s.stencil.writeMask, 0xff);
+}
+
+TEST(CutCaps, CapPassStateIsFlatDepthLessStencilNotEqualZeroWithTheOtherPlanes) {
+    const CutSections cut = threePlanes(false);
+    PipelineState base;
+    base.modelview = glm::mat4(2.0f);
+    base.lighting = true;
+    base.depthMask = false;
+    base.colorMask = ColorMask{true, false, false, true}; // an anaglyph eye's mask stays
+    base.fog.enabled = true;                              // fog as the scene
+    applyCutPlanes(base, cut);
+    const PipelineState s = capPassState(base, cut, 0);
+    EXPECT_EQ(s.modelview, base.modelview);
+    for (int j = 0; j < kMaxClipPlanes; ++j)
+        EXPECT_EQ(s.clipPlanes[std::size_t(j)].enabled, j == 1 || j == 2) << j;
+    EXPECT_EQ(s.colorMask, base.colorMask);
+    EXPECT_TRUE(s.depthMask);
+    EXPECT_TRUE(s.depthTest);
+    EXPECT_EQ(s.depthFunc, CompareFunc::Less);
+    EXPECT_FALSE(s.lighting);
+    EXPECT_FALSE(s.colorMaterial);
+    EXPECT_FALSE(s.texture.enabled);
+    EXPECT_TRUE(s.fog.enabled);
+    EXPECT_EQ(s.cull, CullMode::None);
+    EXPECT_EQ(s.currentColor, glm::vec4(cut.capColor, 1));
+    EXPECT_TRUE(s.stencil.enabled);
+    EXPECT_EQ(s.stencil.func, CompareFunc::NotEqual);
+    EXPECT_EQ(s.stencil.ref, 0);
+    EXPECT_EQ(s.stencil.depthPass, StencilOp::Keep);
+    // With the hatch the cap marks where it was drawn; the hatch draws only there, no depth.
+    const CutSections hatched = threePlanes(true);
+    EXPECT_EQ(capPassState(base, hatched, 2).stencil.depthPass, StencilOp::Decr);
+    const PipelineState h = hatchPassState(base, hatched, 2);
+    for (int j = 0; j < kMaxClipPlanes; ++j)
+        EXPECT_EQ(h.clipPlanes[std::size_t(j)].enabled, j == 0 || j == 1) << j;
+    EXPECT_FALSE(h.depthTest);
+    EXPECT_FALSE(h.depthMask);
+    EXPECT_EQ(h.stencil.func, CompareFunc::Equal);
+    EXPECT_EQ(h.stencil.ref, kStencilCapDrawn);
+    EXPECT_EQ(h.stencil.depthPass, StencilOp::Keep);
+    EXPECT_EQ(h.currentColor, glm::vec4(hatched.hatchColor, 1));
+    EXPECT_EQ(h.lineWidth, 1.0f);
+}
+
 TEST(CutOptions, EveryOptionReachesTheViewSettings) {
     RenderRequest none = parse({"m.stl", "-o", "x.png"});
     EXPECT_TRUE(none.view.cut.planes.empty());
@@ -337,6 +420,55 @@ void expectGolden(const std::string& name) {
 
 TEST(CutGolden, BracketCutXz) {
     expectGolden("frontends_bracket_cut_xz");
+}
+
+// xz keeps the half towards the iso viewer (-y), whose cut face looks away; -xz shows it.
+TEST(CutGolden, BracketBackHalfCapped) {
+    expectGolden("frontends_bracket_cut_back_half_cap");
+}
+
+TEST(CutGolden, BracketBackHalfCappedAndHatched) {
+    expectGolden("frontends_bracket_cut_back_half_hatch");
+}
+
+TEST(CutGolden, BracketTwoPlanesCapped) {
+    expectGolden("frontends_bracket_cut_two_planes_cap");
+}
+
+// Transformed VRML solids, the first shape's colour on every cap, a cut line set.
+TEST(CutGolden, VrmlCutCapped) {
+    expectGolden("frontends_vrml_cut_sections_cap");
+}
+
+// The caps are a pure function of the calls: 1 and 8 threads give the same bytes.
+TEST(CutGolden, CapsAreThreadCountInvariant) {
+    const test::GoldenScene& scene = test::goldenScene("frontends_bracket_cut_two_planes_cap");
+    const std::string one = test::scratchPath("frontends_cuts", "threads1.png");
+    const std::string eight = test::scratchPath("frontends_cuts", "threads8.png");
+    ASSERT_EQ(run(test::renderArguments(scene, one, {"--threads", "1", "--cut-hatch"})).code, 0);
+    ASSERT_EQ(run(test::renderArguments(scene, eight, {"--threads", "8", "--cut-hatch"})).code, 0);
+    EXPECT_EQ(test::readText(one), test::readText(eight));
+}
+
+// Without --cut-cap the cut model is all there is: the cap options change nothing else, and a
+// cap never draws where the model was not cut open (an uncut scene with --cut far outside).
+TEST(CutGolden, CapOutsideTheModelDrawsNothing) {
+    const test::GoldenScene& scene = test::goldenScene("frontends_bracket_iso");
+    const std::string plain = test::scratchPath("frontends_cuts", "plain.png");
+    const std::string far = test::scratchPath("frontends_cuts", "far.png");
+    ASSERT_EQ(run(test::renderArguments(scene, plain)).code, 0);
+    ASSERT_EQ(run(test::renderArguments(scene, far, {"--cut", "0,0,1,0.5", "--cut-hatch"})).code,
+              0);
+    EXPECT_EQ(test::readText(plain), test::readText(far));
+}
+
+// An open mesh (primitives_v2.wrl's Cylinder has no top) with caps: no crash, a picture.
+TEST(CutGolden, OpenMeshCapsDoNotFail) {
+    const std::string out = test::scratchPath("frontends_cuts", "open.png");
+    test::RunResult r =
+        run({"render", std::string(FACET_TEST_DATA_DIR) + "/vrml/primitives_v2.wrl", "-o", out,
+             "--resolution", "64,48", "--cut", "-yz", "--cut", "0,1,0,0.2", "--cut-hatch"});
+    EXPECT_EQ(r.code, 0) << r.err;
 }
 
 } // namespace

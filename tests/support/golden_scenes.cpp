@@ -43,6 +43,15 @@ std::vector<GoldenScene> makeGoldenScenes() {
         // Cut sections (tests/frontends/test_render_cuts.cpp).
         {"frontends_bracket_cut_xz", sample, false,
          with(small, {"--up", "+Z", "--view", "iso", "--cut", "xz"})},
+        {"frontends_bracket_cut_back_half_cap", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--cut=-xz", "--cut-cap"})},
+        {"frontends_bracket_cut_back_half_hatch", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--cut=-xz", "--cut-cap", "--cut-hatch"})},
+        {"frontends_bracket_cut_two_planes_cap", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--cut=-xz", "--cut", "yz", "--cut-offset",
+                      "5", "--cut-cap"})},
+        {"frontends_vrml_cut_sections_cap", vrml + "cut_sections_v2.wrl", false,
+         with(vrmlSize, {"--view", "iso", "--cut", "0,0,-1,0.3", "--cut-cap"})},
     };
     // Corpus VRML files: their own viewpoint, lights, background and materials
     // (tests/frontends/test_render_corpus.cpp).
