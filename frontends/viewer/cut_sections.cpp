@@ -83,10 +83,11 @@ float hatchSpacing(const Bounds& bounds) {
     if (bounds.empty) return 0.0f;
     const float target = glm::length(bounds.size()) / 20.0f;
     if (!(target > 0) || !std::isfinite(target)) return 0.0f;
-    float decade = std::pow(10.0f, std::floor(std::log10(target)));
-    // log10 rounding may put the decade one step off; fix it so decade <= target < 10 decade.
-    if (decade > target) decade /= 10.0f;
-    if (decade * 10.0f <= target) decade *= 10.0f;
+    // Powers of ten by IEEE multiplications and divisions, the same on every CPU (libm's pow
+    // and log10 may differ between CPUs).
+    float decade = 1.0f;
+    while (decade * 10.0f <= target) decade *= 10.0f;
+    while (decade > target) decade /= 10.0f;
     for (float step : {5.0f, 2.0f})
         if (step * decade <= target) return step * decade;
     return decade;

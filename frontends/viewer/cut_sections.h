@@ -13,21 +13,23 @@
 //   coordinates whatever its own transform.
 // - Caps (drawCutCaps, after the model, before finish): for each plane i, the stencil is cleared
 //   to 0; every drawn shape again with only plane i on, colour and depth writes off, depth test
-//   and culling off, polygons filled, stencil op INVERT: a pixel is odd (0xff) where the kept
-//   part of its ray behind plane i enters the solid an odd number of times, i.e. where plane i
-//   is inside the solid (4.1.5). Then, plane i off and the other cut planes on, colour and depth
-//   writes on, lighting and texture off (fog as the scene), depth test LESS, stencil test
-//   NOTEQUAL 0, capQuad(i) in the cap colour. With hatch, the cap also decrements the stencil
-//   where it was drawn (0xff -> 0xfe), and the hatch lines (hatchLines, width 1, in
-//   hatchColor = 0.5 x the cap colour) are drawn with depth test and depth writes off where the
-//   stencil is 0xfe: exactly on the visible cap, with no depth fight against it.
+//   and culling off, polygons filled, stencil op INVERT (4.1.5): a pixel ends odd (0xff) where
+//   its ray crosses the kept surfaces an odd number of times, i.e. where the point of plane i
+//   on that ray lies inside the solid (the kept part of the ray starts there). Then, plane i off
+//   and the other cut planes on, colour and depth writes on, lighting and texture off (fog as the
+//   scene), depth test LESS, stencil test NOTEQUAL 0, capQuad(i) in the cap colour. With hatch, the
+//   cap also decrements the stencil where it was drawn (0xff -> 0xfe), and the hatch lines
+//   (hatchLines, width 1, in hatchColor = 0.5 x the cap colour) are drawn with depth test and depth
+//   writes off where the stencil is 0xfe: exactly on the visible cap, with no depth fight against
+//   it.
 // - The cap of an open mesh may be partial or spill (parity needs a closed surface); nothing
 //   crashes. Lines and points are cut but not capped; they take no part in the parity.
 // - Cap colour (capColorFor): --cut-cap-color, else 0.6 x the front diffuse of the material the
-//   first drawn shape is drawn with (the viewer's material when it overrides the file's or the
-//   shape has none; a VRML file with many materials: the first shape's in file order).
-// - Pure functions but drawCutCaps (which draws through the Renderer: not thread-safe); no
-//   allocation per frame.
+//   first shape of the file (Scene::shapes[0]) is drawn with: the viewer's material when it
+//   overrides the file's or the shape has none; a VRML file with many materials gets the first
+//   shape's on every cap.
+// - Pure functions but drawCutCaps (which draws through the Renderer: not thread-safe). No
+//   allocation per frame (the raster allocates its stencil plane once, at the first cap).
 #pragma once
 
 #include "formats/scene.h"
@@ -51,7 +53,7 @@ std::optional<CutPlaneChoice> parseCutPlane(std::string_view text);
 
 glm::vec4 worldCutPlane(const CutPlaneChoice& choice, const Bounds& bounds, float namedOffset);
 
-// 0.6 x the diffuse of the first drawn shape's front material (see above), alpha dropped.
+// 0.6 x the diffuse of the first shape's front material (see above), alpha dropped.
 glm::vec3 capColorFor(const Scene& scene, const Material& viewerMaterial,
                       bool overrideFileMaterials);
 
