@@ -9,6 +9,7 @@ add_library(facet_viewer
   viewer/feature_edges.cpp
   viewer/floor_grid.cpp
   viewer/fog_settings.cpp
+  viewer/cut_sections.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
   viewer/luma_colors.cpp
@@ -28,7 +29,7 @@ target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_optio
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
 add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp
-  cli/option_checks.cpp cli/camera_options.cpp cli/display_options.cpp cli/fog_options.cpp
+  cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
   cli/grid_options.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)

@@ -202,6 +202,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     addDisplayOptions(*cmd, line.display);
     addTextureOptions(*cmd, line.texture);
     addStereoOptions(*cmd, line.stereo);
+    addCutOptions(*cmd, line.cut);
     return cmd;
 }
 
@@ -263,6 +264,7 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     applyCameraOptions(line.cameraTurn, v);
     applyFogOptions(line.fog, v);
     applyGridOptions(line.grid, v);
+    applyCutOptions(line.cut, v);
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;

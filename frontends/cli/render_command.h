@@ -32,6 +32,7 @@
 #include "frontends/cli/fog_options.h"
 #include "frontends/cli/grid_options.h"
 #include "frontends/cli/turntable_options.h"
+#include "frontends/cli/cut_options.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
@@ -69,6 +70,7 @@ struct RenderCommandLine {
     DisplayCommandLine display; // --mode, --edges, --line-width, --point-size, --edge-color
     TextureCommandLine texture; // --texture* (frontends/cli/texture_options.h)
     StereoCommandLine stereo; // --stereo*, --anti-aliasing (frontends/cli/stereo_options.h)
+    CutCommandLine cut; // --cut* (frontends/cli/cut_options.h)
 
     CLI::Option* backgroundColorOption = nullptr;
     CLI::Option* viewOption = nullptr;

@@ -1,5 +1,7 @@
 #include "frontends/viewer/frame.h"
 
+#include "frontends/viewer/cut_sections.h"
+
 namespace facet {
 
 FrameResources prepareFrameResources(const Scene& scene) {
@@ -35,6 +37,8 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
     DrawSettings draw = frameDrawSettings(scene, settings, resources);
     draw.fog = resolveFog(settings.fog, camera, resources.bounds, glm::vec3(draw.background));
     draw.grid = prepareFloorGrid(settings.grid, resources.bounds, settings.up, resources.grid);
+    draw.cut = resolveCutSections(settings.cut, scene, resources.bounds, draw.material,
+                                  draw.overrideFileMaterials);
     if (needsFramePasses(settings.stereo))
         renderStereoFrame(renderer, scene, camera, draw, settings.stereo, resources.stereo,
                           resources.scratch, width, height, fb);

@@ -1,6 +1,7 @@
 #include "frontends/viewer/scene_draw.h"
 
 #include "formats/scene_lighting.h"
+#include "frontends/viewer/cut_sections.h"
 #include "frontends/viewer/display_draw.h"
 
 #include <algorithm>
@@ -279,12 +280,15 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     applySceneFog(base, scene);
     if (settings.fog) base.fog = *settings.fog;
     if (settings.clearBits != 0) renderer.clear(fb, settings.clearBits, settings.background, 1.0f);
-    drawFloorGrid(renderer, fb, base, settings.grid);
+    drawFloorGrid(renderer, fb, base, settings.grid); // before the cut: the grid is never cut
+    applyCutPlanes(base, settings.cut);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
+        drawCutCaps(renderer, fb, scene, base, settings);
     } else {
         const std::vector<ShapeView> views = resolveView(scene, sceneViewer(camera));
         drawScene(renderer, fb, scene, base, settings, scratch, views);
+        drawCutCaps(renderer, fb, scene, base, settings, views);
     }
     renderer.finish();
 }

@@ -30,6 +30,7 @@
 #include "formats/scene.h"
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/cut_settings.h"
 #include "frontends/viewer/display_geometry.h"
 #include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/luma_colors.h"
@@ -72,6 +73,8 @@ struct DrawSettings {
     std::optional<Fog> fog;
     // --grid (frontends/viewer/floor_grid.h): drawn after the clear, before the shapes.
     FloorGridDraw grid;
+    // The cut planes and their caps (frontends/viewer/cut_sections.h); none by default.
+    CutSections cut;
 };
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.

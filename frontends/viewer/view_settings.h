@@ -35,6 +35,7 @@
 #include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/fog_settings.h"
+#include "frontends/viewer/cut_settings.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/stereo_settings.h"
@@ -73,6 +74,8 @@ struct ViewSettings {
     StereoSettings stereo;
     FogSettings fog;        // --fog*: frontends/viewer/fog_settings.h
     FloorGridSettings grid; // --grid, --grid-color: frontends/viewer/floor_grid.h
+    // Cut sections (--cut*, frontends/viewer/cut_settings.h): none by default.
+    CutSettings cut;
 };
 
 inline constexpr glm::vec3 kDefaultBackground{0.2f, 0.2f, 0.2f};

@@ -4,7 +4,7 @@ facet_add_gtest(test_frontends unit
   SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
-    test_feature_edges.cpp test_render_display.cpp test_render_stereo.cpp
+    test_feature_edges.cpp test_render_display.cpp test_render_stereo.cpp test_render_cuts.cpp
   LIBS facet_cli)
 # --fog*, --camera-azimuth/elevation/orthographic, --grid, --walk, --turntable.
 facet_add_gtest(test_camfog unit
@@ -71,6 +71,11 @@ facet_exit_test(convert_verbose_help 0 "--verbose" convert --help)
 facet_exit_test(render_bad_mode 2 "--mode: hidden not in" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode hidden)
 facet_exit_test(render_bad_line_width 2 "--line-width" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode wireframe --line-width 0)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
+# Cut sections (frontends/cli/cut_options.h).
+facet_exit_test(cut_too_many 2 "--cut: at most 6" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy)
+facet_exit_test(cut_zero_normal 2 "--cut: '0,0,0,1'" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut 0,0,0,1)
+facet_exit_test(cut_bad_name 2 "--cut: 'xx'" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut xx)
+facet_exit_test(cut_cap_without_cut 2 "--cut-cap: needs a --cut" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut-cap)
 
 # The viewer's draw calls on the sample model, facet against Mesa (OSMesa llvmpipe).
 if(FACET_MESA AND NOT FACET_FUZZ)
