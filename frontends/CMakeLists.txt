@@ -4,15 +4,19 @@
 # warning summaries. No CLI11, no SDL: shared by `facet` and the window.
 add_library(facet_viewer
   viewer/camera.cpp
+  viewer/caption.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
   viewer/materials.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
+  viewer/tiling.cpp
   viewer/view_settings.cpp
   viewer/warning_summary.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+# stb_easy_font (libstb-dev) for the captions of frontends/viewer/caption.cpp.
+target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
