@@ -10,6 +10,7 @@ add_library(facet_viewer
   viewer/materials.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
+  viewer/sheet.cpp
   viewer/tiling.cpp
   viewer/view_settings.cpp
   viewer/warning_summary.cpp
@@ -20,7 +21,8 @@ target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp
+  cli/tiling_options.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

@@ -4,6 +4,7 @@
 #include "formats/load_error.h"
 #include "frontends/cli/cli.h"
 #include "frontends/cli/progress.h"
+#include "frontends/cli/render_sheet.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/materials.h"
@@ -91,8 +92,9 @@ double median(std::vector<double> v) {
 
 CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     CLI::App* cmd = app.add_subcommand("render", "Render a model to a PNG file, without a GPU");
-    cmd->add_option("model", line.model,
-                    "The model file: STL, VRML 1.0 or VRML97 (.wrl), gzip-compressed or not")
+    cmd->add_option("model", line.models,
+                    "The model file: STL, VRML 1.0 or VRML97 (.wrl), gzip-compressed or not; "
+                    "several: one picture with a cell for each (--tile)")
         ->required();
     cmd->add_option("-o,--output", line.output,
                     "The PNG file to write (required unless --benchmark)");
@@ -195,12 +197,13 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
     addVerboseFlag(*cmd, line.verbose);
+    addTilingOptions(*cmd, line.tiling);
     return cmd;
 }
 
 RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     RenderRequest r;
-    r.model = line.model;
+    r.models = line.models;
     r.output = line.output;
     if (r.output.empty() && line.benchmark == 0)
         throw CLI::ValidationError("--output", "an output file is required (-o OUT.png)");
@@ -260,55 +263,72 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     r.threads = line.threads;
     r.benchmark = line.benchmark;
     r.verbose = line.verbose;
+    applyTilingOptions(line.tiling, r);
     return r;
 }
 
-int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err) {
-    ProgressLine progress;
-    Scene scene;
+std::optional<Scene> loadRenderModel(const std::string& model, const RenderRequest& request,
+                                     ProgressLine& progress, std::ostream& err,
+                                     std::string& error) {
     try {
-        progress.show("loading " + request.model + " ...", true);
         ModelOptions options;
         options.stl = request.stl;
         options.vrml.allowInline = request.allowInline;
-        scene = loadModel(request.model, options);
+        Scene scene = loadModel(model, options);
         progress.clear();
+        return scene;
     } catch (const LoadError& e) {
-        progress.clear();
-        err << e.what() << "\n";
-        return 1;
+        error = e.what();
     } catch (const std::exception& e) {
-        progress.clear();
-        err << errorNamingFile(request.model, e) << "\n";
-        return 1;
+        error = errorNamingFile(model, e);
     }
-    printWarnings(scene.warnings, request.verbose, err);
+    progress.clear();
+    err << error << "\n";
+    return std::nullopt;
+}
+
+void printEmptySceneWarning(const Scene& scene, const std::string& model, std::ostream& err) {
     const bool drawsLines = std::any_of(scene.lines.begin(), scene.lines.end(),
                                         [](const SceneLines& l) { return !l.positions.empty(); });
     if (scene.triangleCount() == 0 && !drawsLines)
-        err << request.model
+        err << model
             << ": warning: the model has no triangles, lines or points; the picture is empty\n";
+}
+
+void printLightingNotes(const Scene& scene, const std::string& model, std::ostream& err) {
+    SceneLighting lighting = lightingSummary(scene);
+    if (lighting.dropped > 0)
+        err << model << ": warning: " << lighting.dropped << " lights dropped: GL has "
+            << kMaxLights << " lights (for " << lighting.shapesDropping
+            << " shape(s); kept: the headlight, then the file's lights in file order)\n";
+    if (lighting.dark && scene.triangleCount() > 0)
+        err << model
+            << ": note: headlight FALSE and no lights: lit shapes show only their emissive "
+               "colour (VRML97 4.14.4)\n";
+}
+
+int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err) {
+    if (request.tile) return runSheet(request, out, err);
+    ProgressLine progress;
+    const std::string& model = request.models.front();
+    progress.show("loading " + model + " ...", true);
+    std::string error;
+    std::optional<Scene> loaded = loadRenderModel(model, request, progress, err, error);
+    if (!loaded) return 1;
+    const Scene& scene = *loaded;
+    printWarnings(scene.warnings, request.verbose, err);
+    printEmptySceneWarning(scene, model, err);
 
     const ViewSettings& view = request.view;
     if (view.viewpoint && !findViewpoint(scene, *view.viewpoint)) {
-        err << request.model << ": error: --viewpoint " << *view.viewpoint
+        err << model << ": error: --viewpoint " << *view.viewpoint
             << ": no such viewpoint; the file has " << scene.viewpoints.size();
         for (std::size_t i = 0; i < scene.viewpoints.size(); ++i)
             err << (i ? ", " : ": ") << i + 1 << " \"" << scene.viewpoints[i].description << "\"";
         err << "\n";
         return 2;
     }
-    {
-        SceneLighting lighting = lightingSummary(scene);
-        if (lighting.dropped > 0)
-            err << request.model << ": warning: " << lighting.dropped << " lights dropped: GL has "
-                << kMaxLights << " lights (for " << lighting.shapesDropping
-                << " shape(s); kept: the headlight, then the file's lights in file order)\n";
-        if (lighting.dark && scene.triangleCount() > 0)
-            err << request.model
-                << ": note: headlight FALSE and no lights: lit shapes show only their emissive "
-                   "colour (VRML97 4.14.4)\n";
-    }
+    printLightingNotes(scene, model, err);
 
     FrameResources resources = prepareFrameResources(scene);
     Renderer renderer(request.threads);
@@ -342,7 +362,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
         }
     } catch (const std::exception& e) {
         progress.clear();
-        err << request.model << ": error: rendering failed: " << e.what() << "\n";
+        err << model << ": error: rendering failed: " << e.what() << "\n";
         return 1;
     }
 

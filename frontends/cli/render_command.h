@@ -1,4 +1,5 @@
-// frontends/cli/render_command.h: `facet render MODEL -o OUT.png`, an offscreen picture of a model.
+// frontends/cli/render_command.h: `facet render MODEL... -o OUT.png`, an offscreen picture of a
+// model, or of several models side by side (frontends/cli/tiling_options.h).
 //
 // Contract
 // - addRenderCommand() registers the `render` subcommand on a CLI11 app; the option names
@@ -12,7 +13,10 @@
 //   (grouped, or every one with --verbose: frontends/viewer/warning_summary.h), checks
 //   --viewpoint, and draws with frontends/viewer/frame.h renderFrame(): the pixels depend on the
 //   ViewSettings and the size only. Warnings also say when a shape is lit by more lights than
-//   GL has, and when headlight FALSE leaves lit shapes dark.
+//   GL has, and when headlight FALSE leaves lit shapes dark. With several models (or --tile)
+//   it draws a sheet instead (frontends/cli/render_sheet.h), with its own exit-code rule: a
+//   model that cannot be read gets a cell with its message, the sheet is still written, and
+//   the exit code is 1.
 // - Exit codes: 0 success (and --help), 1 bad input (unreadable or unknown model, the PNG
 //   cannot be written; the message names the file), 2 bad command line (also a --viewpoint
 //   the file does not have, found after loading).
@@ -23,18 +27,23 @@
 #pragma once
 
 #include "formats/model_file.h"
+#include "frontends/cli/progress.h"
+#include "frontends/cli/tiling_options.h"
+#include "frontends/viewer/tiling.h"
 #include "frontends/viewer/view_settings.h"
 
 #include <CLI/CLI.hpp>
 #include <array>
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace facet {
 
 // What CLI11 writes into; the CLI::Option pointers tell which options were given.
 struct RenderCommandLine {
-    std::string model;
+    std::vector<std::string> models;
     std::string output;
     std::array<int, 2> resolution{1000, 600};
     std::array<float, 3> backgroundColor{0.2f, 0.2f, 0.2f};
@@ -57,6 +66,7 @@ struct RenderCommandLine {
     std::string viewpoint;
     bool noInline = false;
     bool verbose = false;
+    TilingCommandLine tiling;
 
     CLI::Option* backgroundColorOption = nullptr;
     CLI::Option* viewOption = nullptr;
@@ -71,7 +81,7 @@ struct RenderCommandLine {
 };
 
 struct RenderRequest {
-    std::string model;
+    std::vector<std::string> models; // one, or a sheet
     std::string output; // empty only with benchmark > 0
     int width = 1000;
     int height = 600;
@@ -81,6 +91,7 @@ struct RenderRequest {
     int threads = 0;
     int benchmark = 0;
     bool verbose = false; // every warning, not grouped
+    std::optional<TileChoice> tile; // set: a sheet of the models (tiling_options.h)
 };
 
 // The `render` subcommand; `line` must outlive the parse.
@@ -92,5 +103,15 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line);
 // Loads, renders, writes; returns the exit code (0, 1 or 2, see above) and prints messages to
 // out / err.
 int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err);
+
+// The steps runRender() and the sheet share. loadRenderModel(): the model read with the
+// request's options; on failure the message is printed on err, returned in `error`, and the
+// result is nullopt. printEmptySceneWarning() and printLightingNotes(): the warnings about what
+// the scene will look like (no geometry; lights dropped, dark), each naming `model`.
+std::optional<Scene> loadRenderModel(const std::string& model, const RenderRequest& request,
+                                     ProgressLine& progress, std::ostream& err,
+                                     std::string& error);
+void printEmptySceneWarning(const Scene& scene, const std::string& model, std::ostream& err);
+void printLightingNotes(const Scene& scene, const std::string& model, std::ostream& err);
 
 } // namespace facet

@@ -23,4 +23,11 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
     renderScene(renderer, fb, scene, camera, draw, resources.scratch);
 }
 
+void renderFrameInCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
+                       const CellRect& cell, FrameResources& resources, Framebuffer& fb) {
+    const Camera camera = frameCamera(scene, resources, settings, cell.width, cell.height);
+    const DrawSettings draw = drawSettings(scene, settings, &resources.textures);
+    renderScene(renderer, fb, scene, camera, draw, resources.scratch, &cell);
+}
+
 } // namespace facet

@@ -12,6 +12,11 @@
 //   width x height when it has another size (allocation only then) and draws renderScene() with
 //   that camera and drawSettings(scene, settings, &resources.textures). The `facet render` command
 //   draws with it, so a window that fills the same ViewSettings gets byte-identical pixels.
+// - renderFrameInCell(): the frame of cell.width x cell.height drawn into `cell` of fb, a sheet
+//   (frontends/viewer/tiling.h): renderScene() with the cell; fb keeps its size (it must
+//   contain the cell) and nothing outside the cell changes. At cell (0, 0) of a framebuffer of
+//   the cell's size the pixels are renderFrame()'s; elsewhere window coordinates differ by the
+//   cell's offset, which can move a vertex's 1/256-pixel snap (a few edge pixels differ).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
@@ -21,6 +26,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/tiling.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -40,5 +46,8 @@ Camera frameCamera(const Scene& scene, const FrameResources& resources,
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
                  int height, FrameResources& resources, Framebuffer& fb);
+
+void renderFrameInCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
+                       const CellRect& cell, FrameResources& resources, Framebuffer& fb);
 
 } // namespace facet

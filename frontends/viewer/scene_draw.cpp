@@ -257,11 +257,16 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
 }
 
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings, DrawScratch& scratch) {
-    PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
+                 const DrawSettings& settings, DrawScratch& scratch, const CellRect* cell) {
+    PipelineState base = cell ? viewerPipelineState(camera, cell->width, cell->height, settings)
+                              : viewerPipelineState(camera, fb.width, fb.height, settings);
+    if (cell) {
+        base.viewport.x = cell->x;
+        base.viewport.y = cell->y;
+    }
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
-    renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
+    if (!cell) renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
     } else {

@@ -17,7 +17,10 @@
 //   camera) says which shapes are drawn and with which transform; without views, those
 //   drawnWithoutViewer() with Shape::transform.
 // - renderScene() = clear + lights + fog + views (only for scenes with view nodes) + drawScene
-//   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end.
+//   + finish; frontends/viewer/frame.h gives it the camera and settings of a front end. Given
+//   a cell (a sheet, frontends/viewer/tiling.h), the same in that rectangle of fb: viewport =
+//   the cell (the projection's aspect its own) and the scissor test on it (4.1.2), so that the
+//   clear and every draw stay inside it.
 // - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
 //   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
 // - Not thread-safe (one Renderer and DrawScratch per thread); the Scene is only read.
@@ -27,6 +30,7 @@
 #include "formats/scene_view.h"
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_textures.h"
+#include "frontends/viewer/tiling.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
@@ -150,8 +154,9 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
                const DrawSettings& settings, DrawScratch& scratch,
                std::span<const ShapeView> views = {});
 
-// fb must already have the wanted size.
+// fb must already have the wanted size; `cell` (null: the whole framebuffer) lies inside it.
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings, DrawScratch& scratch);
+                 const DrawSettings& settings, DrawScratch& scratch,
+                 const CellRect* cell = nullptr);
 
 } // namespace facet

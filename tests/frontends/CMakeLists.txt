@@ -10,7 +10,7 @@ facet_add_corpus_gtest(test_frontends_corpus
   LIBS facet_cli)
 # Several models in one picture: the sheet's layout, captions and `facet render a b c`.
 facet_add_gtest(test_tiling unit
-  SOURCES test_tiling.cpp
+  SOURCES test_tiling.cpp test_render_tiling.cpp
   LIBS facet_cli)
 # `facet convert` keeps the look (tests/frontends/convert_look.h).
 facet_add_gtest(test_convert_look unit

@@ -190,7 +190,7 @@ ViewerFrame viewerFrame(const RenderRequest& request) {
     ModelOptions options;
     options.stl = request.stl;
     options.vrml.allowInline = request.allowInline;
-    frame.scene = loadModel(request.model, options);
+    frame.scene = loadModel(request.models.front(), options);
     frame.resources = std::make_unique<FrameResources>(prepareFrameResources(frame.scene));
     frame.settings = drawSettings(frame.scene, request.view, &frame.resources->textures);
     frame.camera =

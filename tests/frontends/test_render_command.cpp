@@ -48,7 +48,8 @@ RenderRequest parse(std::vector<std::string> args) {
 
 TEST(RenderCommand, DefaultsFollowGlAndF3d) {
     RenderRequest r = parse({"m.stl", "-o", "x.png"});
-    EXPECT_EQ(r.model, "m.stl");
+    EXPECT_EQ(r.models, std::vector<std::string>{"m.stl"});
+    EXPECT_FALSE(r.tile); // one model: no sheet
     EXPECT_EQ(r.output, "x.png");
     EXPECT_EQ(r.width, 1000);
     EXPECT_EQ(r.height, 600);

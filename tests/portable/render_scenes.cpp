@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
             const int code = facet::runFacetCommandLine(
                 facet::test::renderArguments(scene, out, {"--threads", threads}), messages,
                 messages);
-            if (code != 0) {
+            if (code != scene.exitCode) {
                 std::cerr << scene.name << " (" << threads << " threads) failed with exit " << code
                           << ":\n"
                           << messages.str();

@@ -77,7 +77,10 @@ std::string modelPath(const GoldenScene& scene) {
 
 std::vector<std::string> renderArguments(const GoldenScene& scene, const std::string& out,
                                          const std::vector<std::string>& extra) {
-    std::vector<std::string> args{"render", modelPath(scene), "-o", out};
+    std::vector<std::string> args{"render", modelPath(scene)};
+    for (const std::string& more : scene.moreModels)
+        args.push_back(std::string(FACET_SOURCE_DIR) + "/" + more);
+    args.insert(args.end(), {"-o", out});
     args.insert(args.end(), scene.options.begin(), scene.options.end());
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
