@@ -82,7 +82,7 @@ struct RenderCommandLine {
 
 struct RenderRequest {
     std::vector<std::string> models; // one, or a sheet
-    std::string output; // empty only with benchmark > 0
+    std::string output;              // empty only with benchmark > 0
     int width = 1000;
     int height = 600;
     ViewSettings view; // camera, material, shading, lighting, background
@@ -90,7 +90,7 @@ struct RenderRequest {
     bool allowInline = true;
     int threads = 0;
     int benchmark = 0;
-    bool verbose = false; // every warning, not grouped
+    bool verbose = false;           // every warning, not grouped
     std::optional<TileChoice> tile; // set: a sheet of the models (tiling_options.h)
 };
 
@@ -109,8 +109,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
 // result is nullopt. printEmptySceneWarning() and printLightingNotes(): the warnings about what
 // the scene will look like (no geometry; lights dropped, dark), each naming `model`.
 std::optional<Scene> loadRenderModel(const std::string& model, const RenderRequest& request,
-                                     ProgressLine& progress, std::ostream& err,
-                                     std::string& error);
+                                     ProgressLine& progress, std::ostream& err, std::string& error);
 void printEmptySceneWarning(const Scene& scene, const std::string& model, std::ostream& err);
 void printLightingNotes(const Scene& scene, const std::string& model, std::ostream& err);
 

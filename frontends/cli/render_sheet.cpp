@@ -32,7 +32,8 @@ int runSheet(const RenderRequest& request, std::ostream& out, std::ostream& err)
     for (int i = 0; i < count; ++i) {
         const std::string& model = request.models[std::size_t(i)];
         const std::string name = captionName(model);
-        const std::string counter = " (" + std::to_string(i + 1) + "/" + std::to_string(count) + ")";
+        const std::string counter =
+            " (" + std::to_string(i + 1) + "/" + std::to_string(count) + ")";
         const CellRect& cell = cells[std::size_t(i)];
         progress.show("loading " + name + counter + " ...", true);
         std::string error;
@@ -69,7 +70,8 @@ int runSheet(const RenderRequest& request, std::ostream& out, std::ostream& err)
         return 1;
     }
     out << "wrote " << request.output << " (" << fb.width << "x" << fb.height << ", " << count
-        << (count == 1 ? " model in " : " models in ") << grid.columns << "x" << grid.rows << " cells";
+        << (count == 1 ? " model in " : " models in ") << grid.columns << "x" << grid.rows
+        << " cells";
     if (failed > 0) out << ", " << failed << " failed";
     out << ")\n";
     return failed > 0 ? 1 : 0;

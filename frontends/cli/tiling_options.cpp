@@ -43,9 +43,9 @@ void applyTilingOptions(const TilingCommandLine& line, RenderRequest& request) {
     } else {
         const TileGrid g = choice.grid;
         if (std::int64_t(g.columns) * g.rows < models)
-            throw CLI::ValidationError(
-                "--tile", line.tile + " has " + std::to_string(g.columns * g.rows) +
-                              " cells for " + std::to_string(models) + " models");
+            throw CLI::ValidationError("--tile",
+                                       line.tile + " has " + std::to_string(g.columns * g.rows) +
+                                           " cells for " + std::to_string(models) + " models");
         if (g.columns > request.width || g.rows > request.height)
             throw CLI::ValidationError("--tile", line.tile + " needs at least " +
                                                      std::to_string(g.columns) + "x" +

@@ -263,10 +263,14 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     if (cell) {
         base.viewport.x = cell->x;
         base.viewport.y = cell->y;
+        base.scissor = Scissor{true, cell->x, cell->y, cell->width, cell->height};
     }
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
-    if (!cell) renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
+    if (cell)
+        renderer.clear(fb, kClearColor | kClearDepth, ClearValues{settings.background, 1.0f}, base);
+    else
+        renderer.clear(fb, kClearColor | kClearDepth, settings.background, 1.0f);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);
     } else {

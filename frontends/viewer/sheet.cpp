@@ -6,12 +6,11 @@ namespace facet {
 
 namespace {
 
-// The rectangle cleared to `color` (and depth 1).
+// glClear of colour and depth under a scissor box on the cell (4.1.2, 4.2.3).
 void clearCell(Renderer& renderer, Framebuffer& fb, const CellRect& cell, glm::vec3 color) {
-    if (cell.width <= 0 || cell.height <= 0) return;
-    (void)renderer;
-    (void)fb;
-    (void)color;
+    PipelineState state;
+    state.scissor = Scissor{true, cell.x, cell.y, cell.width, cell.height};
+    renderer.clear(fb, kClearColor | kClearDepth, ClearValues{glm::vec4(color, 1.0f), 1.0f}, state);
 }
 
 } // namespace
@@ -28,8 +27,7 @@ glm::vec3 sheetBackground(const ViewSettings& settings) {
 }
 
 void clearSheet(Renderer& renderer, Framebuffer& fb, const ViewSettings& settings) {
-    renderer.clear(fb, kClearColor | kClearDepth, glm::vec4(sheetBackground(settings), 1.0f),
-                   1.0f);
+    renderer.clear(fb, kClearColor | kClearDepth, glm::vec4(sheetBackground(settings), 1.0f), 1.0f);
     renderer.finish();
 }
 
@@ -45,8 +43,7 @@ void drawModelCell(Renderer& renderer, const Scene& scene, const ViewSettings& s
 }
 
 void drawMessageCell(Renderer& renderer, Framebuffer& fb, const CellRect& cell,
-                     const std::string& caption, const std::string& message,
-                     glm::vec3 background) {
+                     const std::string& caption, const std::string& message, glm::vec3 background) {
     const CellLayout layout = cellLayout(cell);
     clearCell(renderer, fb, cell, background);
     const glm::vec3 ink = contrastingColor(background);

@@ -45,8 +45,7 @@ void drawModelCell(Renderer& renderer, const Scene& scene, const ViewSettings& s
                    Framebuffer& fb);
 
 void drawMessageCell(Renderer& renderer, Framebuffer& fb, const CellRect& cell,
-                     const std::string& caption, const std::string& message,
-                     glm::vec3 background);
+                     const std::string& caption, const std::string& message, glm::vec3 background);
 
 std::string captionName(const std::string& path);
 std::string messageForCell(const std::string& message, const std::string& path);

@@ -61,6 +61,8 @@ facet_exit_test(convert_unwritable 1 "${FACET_CLI_SCRATCH}/no_dir/x.stl" convert
 facet_exit_test(convert_to_stl_no_color 0 "wrote ${FACET_CLI_SCRATCH}/tiny_nc.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny_nc.stl --no-color)
 facet_exit_test(convert_to_stl 0 "wrote ${FACET_CLI_SCRATCH}/tiny.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny.stl)
 facet_exit_test(render_vrml_bad_viewpoint 2 "no such viewpoint" render ${tiny_vrml} -o ${FACET_CLI_SCRATCH}/v.png --resolution 8,6 --viewpoint 7)
+facet_exit_test(tile_too_few_cells 2 "--tile: 1x1 has 1 cells for 2 models" render ${sample} ${sample} -o ${FACET_CLI_SCRATCH}/sheet.png --tile 1x1)
+facet_exit_test(tile_failing_model 1 "wrote ${FACET_CLI_SCRATCH}/sheet.png \\(40x20, 2 models in 2x1 cells, 1 failed\\)" render ${sample} ${FACET_CLI_SCRATCH}/missing.stl -o ${FACET_CLI_SCRATCH}/sheet.png --resolution 40,20)
 set(repeated_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml/warnings_repeated_v1.wrl")
 facet_exit_test(render_warnings_grouped 0 "reflSpecular' of Material ignored \\(3 times, first at line 5\\)" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6)
 facet_exit_test(render_verbose 0 "warnings_repeated_v1.wrl:11:33: warning: unknown field 'reflSpecular'" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6 --verbose)

@@ -67,10 +67,10 @@ TEST(RenderTiling, BadValuesExitTwoNamingTheOption) {
         {{kCube, "--tile", "0x1"}, "--tile"},
         {{kCube, "--tile", "2x"}, "--tile"},
         {{kCube, "--tile", "many"}, "--tile"},
-        {{kCube, kCube, "--tile", "2x1"}, "--tile"},                            // 2 cells, 3 models
-        {{kCube, "--tile", "5x1", "--resolution", "4,4"}, "--tile"},           // 5 columns, 4 px
-        {{kCube, "--tile", "1x9", "--resolution", "4,8"}, "--tile"},           // 9 rows, 8 px
-        {{kCube, kCube, "--resolution", "1,2"}, "--tile"},                     // auto: nothing fits
+        {{kCube, kCube, "--tile", "2x1"}, "--tile"},                 // 2 cells, 3 models
+        {{kCube, "--tile", "5x1", "--resolution", "4,4"}, "--tile"}, // 5 columns, 4 px
+        {{kCube, "--tile", "1x9", "--resolution", "4,8"}, "--tile"}, // 9 rows, 8 px
+        {{kCube, kCube, "--resolution", "1,2"}, "--tile"},           // auto: nothing fits
         {{kCube, "--viewpoint", "1"}, "--viewpoint"},
         {{kCube, "--benchmark", "2"}, "--benchmark"},
         {{"--tile", "1x1", "--benchmark", "2"}, "--benchmark"},
@@ -93,9 +93,10 @@ Image cellOf(const Image& image, const CellRect& cell) {
     for (int y = 0; y < cell.height; ++y)
         for (int x = 0; x < cell.width; ++x)
             for (int k = 0; k < 4; ++k)
-                out.rgba.push_back(
-                    image.rgba[(std::size_t(top + y) * std::size_t(image.width) + std::size_t(cell.x + x)) * 4 +
-                               std::size_t(k)]);
+                out.rgba.push_back(image.rgba[(std::size_t(top + y) * std::size_t(image.width) +
+                                               std::size_t(cell.x + x)) *
+                                                  4 +
+                                              std::size_t(k)]);
     return out;
 }
 
@@ -111,9 +112,8 @@ std::size_t pixelsOf(const Image& image, glm::u8vec4 color) {
 // picture part) with its caption; the empty cell keeps the background.
 TEST(RenderTiling, EachCellHoldsItsModelFittedAndCaptioned) {
     const std::string out = scratch("three.png");
-    test::RunResult r =
-        run({"render", kSample, kCube, kTwoSolids, "-o", out, "--resolution", "300,200",
-             "--up", "+Z", "--threads", "2"});
+    test::RunResult r = run({"render", kSample, kCube, kTwoSolids, "-o", out, "--resolution",
+                             "300,200", "--up", "+Z", "--threads", "2"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out, "wrote " + out + " (300x200, 3 models in 2x2 cells)\n");
     const Image sheet = readImage(out);
@@ -140,7 +140,8 @@ TEST(RenderTiling, EachCellHoldsItsModelFittedAndCaptioned) {
             test::compareImages(cellOf(sheet, cells[i]), cellOf(alone, cells[i]), 0);
         EXPECT_EQ(d.differingPixels, 0u) << i << d.firstDifferences;
         // Nothing outside the cell changed.
-        EXPECT_EQ(pixelsOf(alone, {51, 51, 51, 255}) - pixelsOf(cellOf(alone, cells[i]), {51, 51, 51, 255}),
+        EXPECT_EQ(pixelsOf(alone, {51, 51, 51, 255}) -
+                      pixelsOf(cellOf(alone, cells[i]), {51, 51, 51, 255}),
                   std::size_t(300 * 200 - cells[i].width * cells[i].height))
             << i;
         // The caption is there: white on the 0.2 grey background, in the strip.
@@ -158,8 +159,8 @@ TEST(RenderTiling, AFileThatFailsGetsItsMessageAndTheSheetIsWrittenWithExitOne) 
     const std::string out = scratch("failing.png");
     std::filesystem::remove(out);
     const std::string missing = scratch("no_such_model.stl");
-    test::RunResult r = run({"render", kSample, kBroken, missing, "-o", out, "--resolution",
-                             "300,200", "--up", "+Z"});
+    test::RunResult r = run(
+        {"render", kSample, kBroken, missing, "-o", out, "--resolution", "300,200", "--up", "+Z"});
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.out, "wrote " + out + " (300x200, 3 models in 2x2 cells, 2 failed)\n");
     EXPECT_NE(r.err.find(kBroken + ":"), std::string::npos) << r.err;
@@ -169,8 +170,7 @@ TEST(RenderTiling, AFileThatFailsGetsItsMessageAndTheSheetIsWrittenWithExitOne) 
     const std::vector<CellRect> cells = tileCells({2, 2}, 300, 200);
     // The failing cells hold white text in their picture part, the message.
     for (std::size_t i : {1u, 2u})
-        EXPECT_GT(pixelsOf(cellOf(sheet, cellLayout(cells[i]).picture), {255, 255, 255, 255}),
-                  100u)
+        EXPECT_GT(pixelsOf(cellOf(sheet, cellLayout(cells[i]).picture), {255, 255, 255, 255}), 100u)
             << i;
     // The good model is drawn as in a sheet without the failures.
     const std::string good = scratch("good.png");
@@ -178,9 +178,39 @@ TEST(RenderTiling, AFileThatFailsGetsItsMessageAndTheSheetIsWrittenWithExitOne) 
                    "--tile", "2x2"})
                   .code,
               0);
-    test::ImageDiff d = test::compareImages(cellOf(sheet, cells[0]),
-                                            cellOf(readImage(good), cells[0]), 0);
+    test::ImageDiff d =
+        test::compareImages(cellOf(sheet, cells[0]), cellOf(readImage(good), cells[0]), 0);
     EXPECT_EQ(d.differingPixels, 0u) << d.firstDifferences;
+}
+
+// frame.h: at cell (0, 0) of a framebuffer of the cell's size, renderFrameInCell() gives
+// renderFrame()'s pixels (the scissored clear and draws of a cell change nothing there); at an
+// offset, the same picture moved, but for a few edge pixels whose snapped vertices moved.
+TEST(RenderTiling, FrameInACellIsTheFrameOfTheCellsSize) {
+    const Scene scene = loadModel(kSample, StlOptions{});
+    FrameResources resources = prepareFrameResources(scene);
+    ViewSettings view;
+    view.up = UpAxis::PosZ;
+    view.standardView = ViewName::Iso;
+    Renderer renderer(2);
+    Framebuffer whole, cell;
+    renderFrame(renderer, scene, view, 90, 70, resources, whole);
+    cell.resize(90, 70);
+    renderFrameInCell(renderer, scene, view, {0, 0, 90, 70}, resources, cell);
+    test::ImageDiff d = test::compareImages(test::toImage(cell), test::toImage(whole), 0);
+    EXPECT_EQ(d.differingPixels, 0u) << d.firstDifferences;
+
+    Framebuffer sheet;
+    sheet.resize(200, 150);
+    renderer.clear(sheet, kClearColor | kClearDepth, glm::vec4(1, 0, 0, 1));
+    renderer.finish();
+    const CellRect at{37, 51, 90, 70};
+    renderFrameInCell(renderer, scene, view, at, resources, sheet);
+    const Image moved = cellOf(test::toImage(sheet), at);
+    d = test::compareImages(moved, test::toImage(whole), 0);
+    EXPECT_LT(d.differingPixels, 20u) << d.firstDifferences;
+    // Outside the cell the red clear is untouched.
+    EXPECT_EQ(pixelsOf(test::toImage(sheet), {255, 0, 0, 255}), std::size_t(200 * 150 - 90 * 70));
 }
 
 TEST(RenderTiling, MessagesInCellsNameTheFileNotItsFolder) {
@@ -204,12 +234,30 @@ TEST(RenderTiling, AnUnwritableSheetExitsOne) {
 TEST(RenderTiling, SheetIsTheSameForEveryThreadCount) {
     const std::string one = scratch("t1.png"), three = scratch("t3.png");
     for (auto [path, threads] : {std::pair{one, "1"}, std::pair{three, "3"}})
-        ASSERT_EQ(run({"render", kSample, kCube, kTwoSolids, "-o", path, "--resolution",
-                       "200,120", "--view", "iso", "--threads", threads})
+        ASSERT_EQ(run({"render", kSample, kCube, kTwoSolids, "-o", path, "--resolution", "200,120",
+                       "--view", "iso", "--threads", threads})
                       .code,
                   0);
     test::ImageDiff d = test::compareImages(readImage(three), readImage(one), 0);
     EXPECT_EQ(d.differingPixels, 0u) << d.firstDifferences;
+}
+
+// The goldens (their command lines: tests/support/golden_scenes.cpp). Regenerate one with
+// FACET_UPDATE_GOLDEN=1 and this test's filter only, and look at it.
+void expectGoldenSheet(const std::string& name) {
+    const test::GoldenScene& scene = test::goldenScene(name);
+    const std::string out = scratch(name + ".png");
+    test::RunResult r = run(test::renderArguments(scene, out));
+    ASSERT_EQ(r.code, scene.exitCode) << r.err;
+    EXPECT_TRUE(test::matchesGolden(readImage(out), name));
+}
+
+TEST(RenderTilingGolden, ThreeModels) {
+    expectGoldenSheet("frontends_tiling_three_models");
+}
+
+TEST(RenderTilingGolden, FailingFile) {
+    expectGoldenSheet("frontends_tiling_failing_file");
 }
 
 } // namespace

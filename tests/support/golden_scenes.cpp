@@ -40,6 +40,18 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_vrml_extrusion", vrml + "extrusion_v2.wrl", false, vrmlSize},
         {"frontends_vrml_extrusion_texture", vrml + "extrusion_texture_v2.wrl", false, vrmlSize},
         {"frontends_vrml_billboard_lod", vrml + "billboard_lod_v2.wrl", false, vrmlSize},
+        // Sheets: several models in one picture (tests/frontends/test_render_tiling.cpp).
+        {"frontends_tiling_three_models",
+         sample,
+         false,
+         {"--resolution", "360,240", "--up", "+Z", "--view", "iso"},
+         {"tests/data/stl/cube_viscam_binary.stl", vrml + "primitives_v2.wrl"}},
+        {"frontends_tiling_failing_file",
+         sample,
+         false,
+         {"--resolution", "360,240", "--tile", "3x1", "--background-color", "0.9,0.9,0.8"},
+         {vrml + "tiling_broken_v2.wrl", "tests/data/stl/two_solids_ascii.stl"},
+         1},
     };
     // Corpus VRML files: their own viewpoint, lights, background and materials
     // (tests/frontends/test_render_corpus.cpp).
