@@ -91,6 +91,61 @@ struct Scissor {
     int x = 0, y = 0, width = 0, height = 0;
 };
 
+// glStencilOp's actions (4.1.5, with GL 1.4's INCR_WRAP / DECR_WRAP) on the 8-bit stored value s:
+// KEEP s, ZERO 0, REPLACE the reference, INCR min(s + 1, 255), DECR max(s - 1, 0), INVERT ~s,
+// INCR_WRAP (s + 1) mod 256, DECR_WRAP (s - 1) mod 256.
+enum class StencilOp : std::uint8_t { Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap };
+
+// The stencil test (4.1.5; tables 6.21-6.22 defaults) on the framebuffer's 8-bit stencil plane.
+// A fragment passes when (ref & valueMask) func (stored & valueMask), e.g. Less: ref < stored; ref
+// is clamped to [0, 255]. Its stored value then changes by `fail` (stencil test failed),
+// `depthFail` (passed, depth test failed) or `depthPass` (both passed, or the depth test is
+// disabled), written through writeMask (glStencilMask, which glClear honours too, 4.2.3).
+struct StencilState {
+    bool enabled = false;                   // glEnable(GL_STENCIL_TEST)
+    CompareFunc func = CompareFunc::Always; // glStencilFunc(func, ref, valueMask)
+    int ref = 0;
+    std::uint8_t valueMask = 0xff;
+    StencilOp fail = StencilOp::Keep; // glStencilOp(sfail, dpfail, dppass)
+    StencilOp depthFail = StencilOp::Keep;
+    StencilOp depthPass = StencilOp::Keep;
+    std::uint8_t writeMask = 0xff; // glStencilMask
+};
+
+// glBlendFunc factors (4.1.8, table 4.1/4.2 with GL 1.4's constant colour ones).
+enum class BlendFactor : std::uint8_t {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha
+};
+// glBlendEquation (GL 1.4 imaging subset, 4.1.8): Add s*Sf + d*Df, Subtract s*Sf - d*Df,
+// ReverseSubtract d*Df - s*Sf, Min min(s, d), Max max(s, d) (factors unused), clamped to [0, 1].
+enum class BlendEquation : std::uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+
+// Blending (4.1.8): with `enabled`, a fragment's colour (after texturing and fog, quantised to
+// RGBA8) is combined with the framebuffer's by `equation` with the factors src and dst (the same
+// for RGB and alpha, glBlendFunc), then written through the colour mask. `color` is
+// glBlendColor, quantised to RGBA8 like the framebuffer. Arithmetic: raster/blend.h.
+struct Blend {
+    bool enabled = false;
+    BlendFactor src = BlendFactor::One;
+    BlendFactor dst = BlendFactor::Zero;
+    BlendEquation equation = BlendEquation::Add;
+    glm::vec4 color{0, 0, 0, 0};
+};
+
 // glClipPlane (2.12): a point is kept where dot(eyePlane, eyePosition) >= 0.
 struct ClipPlane {
     bool enabled = false;
@@ -112,8 +167,10 @@ struct PipelineState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
     bool depthMask = true;
-    ColorMask colorMask; // glColorMask (4.2.2): channels a fragment or a clear may write
-    Scissor scissor;     // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
+    ColorMask colorMask;  // glColorMask (4.2.2): channels a fragment or a clear may write
+    Scissor scissor;      // 4.1.2, also read by Renderer::clear(fb, bits, values, state)
+    StencilState stencil; // 4.1.5; its writeMask is read by clears too
+    Blend blend;          // 4.1.8
 
     // Primitive assembly (3.5.1).
     CullMode cull = CullMode::None;
