@@ -12,6 +12,7 @@ add_library(facet_viewer
   viewer/scene_textures.cpp
   viewer/sheet.cpp
   viewer/tiling.cpp
+  viewer/transparency.cpp
   viewer/view_settings.cpp
   viewer/warning_summary.cpp
 )

@@ -152,27 +152,44 @@ PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
 
 namespace {
 
+// PointSet indices 0, 1, 2, ..., n - 1, grown (allocating) only for a larger set than before.
+std::span<const std::uint32_t> pointIndices(DrawScratch& scratch, std::size_t n) {
+    std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
+    if (allPoints.size() < n) {
+        const std::size_t from = allPoints.size();
+        allPoints.resize(n);
+        for (std::size_t i = from; i < allPoints.size(); ++i)
+            allPoints[i] = static_cast<std::uint32_t>(i);
+    }
+    return std::span(allPoints).first(n);
+}
+
+void drawOneLines(Renderer& renderer, Framebuffer& fb, const SceneLines& lines,
+                  const PipelineState& state, const DrawSettings& settings, DrawScratch& scratch) {
+    VertexArrays arrays;
+    arrays.positions = lines.positions;
+    if (!settings.overrideFileMaterials) arrays.colors = lines.colors;
+    if (lines.points)
+        renderer.drawPoints(fb, state, arrays, pointIndices(scratch, lines.positions.size()));
+    else if (!lines.indices.empty())
+        renderer.drawLines(fb, state, arrays, lines.indices);
+}
+
+// The opaque lines now; the transparent ones (linesAlpha < 1, no colour array) join the
+// transparent pass.
 void drawSceneLines(Renderer& renderer, Framebuffer& fb, const Scene& scene,
                     const PipelineState& base, const DrawSettings& settings, DrawScratch& scratch) {
-    std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
-    for (const SceneLines& lines : scene.lines) {
+    for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+        const SceneLines& lines = scene.lines[i];
         if (lines.positions.empty()) continue;
         const PipelineState state = linesPipelineState(base, scene, lines, settings);
-        VertexArrays arrays;
-        arrays.positions = lines.positions;
-        if (!settings.overrideFileMaterials) arrays.colors = lines.colors;
-        if (lines.points) {
-            if (allPoints.size() < lines.positions.size()) {
-                const std::size_t from = allPoints.size();
-                allPoints.resize(lines.positions.size());
-                for (std::size_t i = from; i < allPoints.size(); ++i)
-                    allPoints[i] = static_cast<std::uint32_t>(i);
-            }
-            renderer.drawPoints(fb, state, arrays,
-                                std::span(allPoints).first(lines.positions.size()));
-        } else if (!lines.indices.empty()) {
-            renderer.drawLines(fb, state, arrays, lines.indices);
+        const bool colored = !settings.overrideFileMaterials && !lines.colors.empty();
+        if (!colored && linesAlpha(scene, lines, settings) < 1.0f) {
+            scratch.transparent.push_back(
+                {eyeDepthOfCentre(state.modelview, lines.positions), true, std::uint32_t(i)});
+            continue;
         }
+        drawOneLines(renderer, fb, lines, state, settings, scratch);
     }
 }
 
@@ -250,10 +267,33 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
                std::span<const ShapeView> views) {
     PipelineState state;
     VertexArrays arrays;
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i)
-        if (shapeDraw(scene, i, base, settings, views, state, arrays))
-            renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
+    std::vector<TransparentDraw>& transparent = scratch.transparent;
+    transparent.clear();
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        if (!shapeDraw(scene, i, base, settings, views, state, arrays)) continue;
+        if (isTransparent(state)) {
+            transparent.push_back(
+                {eyeDepthOfCentre(state.modelview, arrays.positions), false, std::uint32_t(i)});
+            continue;
+        }
+        renderer.drawTriangles(fb, state, arrays, scene.meshes[scene.shapes[i].mesh].indices);
+    }
     drawSceneLines(renderer, fb, scene, base, settings, scratch);
+    if (transparent.empty()) return;
+
+    sortBackToFront(transparent);
+    for (const TransparentDraw& draw : transparent) {
+        if (draw.lines) {
+            const SceneLines& lines = scene.lines[draw.index];
+            PipelineState linesState = linesPipelineState(base, scene, lines, settings);
+            linesState.currentColor.a = linesAlpha(scene, lines, settings);
+            drawOneLines(renderer, fb, lines, transparentPassState(linesState), settings, scratch);
+        } else {
+            shapeDraw(scene, draw.index, base, settings, views, state, arrays);
+            renderer.drawTriangles(fb, transparentPassState(state), arrays,
+                                   scene.meshes[scene.shapes[draw.index].mesh].indices);
+        }
+    }
 }
 
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,

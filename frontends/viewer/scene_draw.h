@@ -9,6 +9,8 @@
 //   DrawSettings::material when overrideFileMaterials is set or the shape has none, else the
 //   file's (lit == false: lighting off, its diffuse colour); per-vertex colours through
 //   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE). Then Scene::lines, unlit (linesPipelineState).
+//   Transparent shapes and lines (VRML Material transparency: frontends/viewer/transparency.h)
+//   wait for a last pass: sorted back to front, blended, depth writes off.
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
 //   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
 //   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
@@ -31,6 +33,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/tiling.h"
+#include "frontends/viewer/transparency.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
@@ -55,7 +58,8 @@ struct DrawSettings {
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
 struct DrawScratch {
-    std::vector<std::uint32_t> pointIndices; // PointSet: 0, 1, 2, ... as many as the largest
+    std::vector<std::uint32_t> pointIndices;  // PointSet: 0, 1, 2, ... as many as the largest
+    std::vector<TransparentDraw> transparent; // frontends/viewer/transparency.h: the later pass
 };
 
 Material toMaterial(const SceneMaterial& m);

@@ -12,6 +12,10 @@ facet_add_corpus_gtest(test_frontends_corpus
 facet_add_gtest(test_tiling unit
   SOURCES test_tiling.cpp test_render_tiling.cpp
   LIBS facet_cli)
+# VRML Material transparency: the sorted, blended pass of frontends/viewer/transparency.h.
+facet_add_gtest(test_transparency unit
+  SOURCES test_transparency.cpp
+  LIBS facet_cli)
 # `facet convert` keeps the look (tests/frontends/convert_look.h).
 facet_add_gtest(test_convert_look unit
   SOURCES test_convert_look.cpp

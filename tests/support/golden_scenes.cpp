@@ -40,6 +40,11 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_vrml_extrusion", vrml + "extrusion_v2.wrl", false, vrmlSize},
         {"frontends_vrml_extrusion_texture", vrml + "extrusion_texture_v2.wrl", false, vrmlSize},
         {"frontends_vrml_billboard_lod", vrml + "billboard_lod_v2.wrl", false, vrmlSize},
+        // Material transparency, sorted and blended (tests/frontends/test_transparency.cpp).
+        {"frontends_vrml_transparency",
+         vrml + "transparency_v2.wrl",
+         false,
+         {"--resolution", "240,150"}},
         // Sheets: several models in one picture (tests/frontends/test_render_tiling.cpp).
         {"frontends_tiling_three_models",
          sample,
