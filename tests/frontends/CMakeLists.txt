@@ -80,4 +80,8 @@ if(FACET_MESA AND NOT FACET_FUZZ)
   facet_add_gtest(test_frontends_mesa conformance
     SOURCES test_frontends_mesa.cpp
     LIBS facet_cli facet_osmesa_reference)
+  # VRML transparency's sorted, blended pass against Mesa given the same draws.
+  facet_add_gtest(test_transparency_mesa conformance
+    SOURCES test_transparency_mesa.cpp
+    LIBS facet_viewer facet_osmesa_reference)
 endif()
