@@ -28,10 +28,9 @@ void applyTilingOptions(const TilingCommandLine& line, RenderRequest& request) {
     const bool given = line.tileOption && line.tileOption->count() > 0;
     const int models = static_cast<int>(request.models.size());
     if (models < 2 && !given) return;
-    if (request.view.viewpoint && models > 1)
-        throw CLI::ValidationError("--viewpoint",
-                                   "a viewpoint belongs to one file; a sheet of several models "
-                                   "draws each from --view, fitted to its cell");
+    if (request.view.viewpoint)
+        throw CLI::ValidationError("--viewpoint", "a viewpoint belongs to one file; a sheet draws "
+                                                  "every model from --view, fitted to its cell");
     if (request.benchmark > 0)
         throw CLI::ValidationError("--benchmark", "times the frame of one model; give one model "
                                                   "and no --tile");

@@ -8,9 +8,9 @@
 //   or with --tile, the request draws a sheet (RenderRequest::tile set; auto without --tile).
 //   It throws CLI::ValidationError naming the option (exit 2) for: a COLSxROWS grid with
 //   fewer cells than models (--tile), a grid with more columns than the image has pixels
-//   across or more rows than it has rows (--tile; auto: no grid fits), --viewpoint with
-//   several models (a viewpoint belongs to one file; a sheet draws every model from --view,
-//   fitted to its cell), --benchmark with a sheet (it times one model's frame).
+//   across or more rows than it has rows (--tile; auto: no grid fits), --viewpoint with a
+//   sheet (a viewpoint belongs to one file; a sheet draws every model from --view, fitted to
+//   its cell), --benchmark with a sheet (it times one model's frame).
 // - Not thread-safe (CLI11 parsing state).
 #pragma once
 

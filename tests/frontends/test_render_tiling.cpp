@@ -72,6 +72,7 @@ TEST(RenderTiling, BadValuesExitTwoNamingTheOption) {
         {{kCube, "--tile", "1x9", "--resolution", "4,8"}, "--tile"}, // 9 rows, 8 px
         {{kCube, kCube, "--resolution", "1,2"}, "--tile"},           // auto: nothing fits
         {{kCube, "--viewpoint", "1"}, "--viewpoint"},
+        {{"--tile", "1x1", "--viewpoint", "1"}, "--viewpoint"},
         {{kCube, "--benchmark", "2"}, "--benchmark"},
         {{"--tile", "1x1", "--benchmark", "2"}, "--benchmark"},
     };
