@@ -10,6 +10,7 @@ add_library(facet_viewer
   viewer/floor_grid.cpp
   viewer/fog_settings.cpp
   viewer/cut_sections.cpp
+  viewer/caption.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
   viewer/luma_colors.cpp
@@ -20,17 +21,22 @@ add_library(facet_viewer
   viewer/texture_mapping.cpp
   viewer/stereo.cpp
   viewer/turntable.cpp
+  viewer/sheet.cpp
+  viewer/tiling.cpp
+  viewer/transparency.cpp
   viewer/view_settings.cpp
   viewer/walk.cpp
   viewer/warning_summary.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+# stb_easy_font (libstb-dev) for the captions of frontends/viewer/caption.cpp.
+target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp
   cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
-  cli/grid_options.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/turntable_options.cpp)
+  cli/grid_options.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

@@ -22,9 +22,16 @@
 //   texture of settings.texture (frontends/viewer/texture_mapping.h prepareModelTexture():
 //   prepared on the first frame that asks for it, reused while settings.texture and settings.up
 //   stay the same; a front end that wants to report an unreadable image calls it first) and the
-//   display mode's geometry (prepareDisplayGeometry()); renderFrame() adds the fog for the
-//   frame's camera (frontends/viewer/fog_settings.h resolveFog) and the floor grid
-//   (frontends/viewer/floor_grid.h prepareFloorGrid).
+//   display mode's geometry (prepareDisplayGeometry()); cameraDrawSettings() adds what depends
+//   on the frame's camera: the fog (frontends/viewer/fog_settings.h resolveFog), the floor grid
+//   (frontends/viewer/floor_grid.h prepareFloorGrid) and the cut planes
+//   (frontends/viewer/cut_sections.h resolveCutSections). renderFrame() and renderFrameInCell()
+//   draw with it.
+// - renderFrameInCell(): the frame of cell.width x cell.height drawn into `cell` of fb, a sheet
+//   (frontends/viewer/tiling.h): renderScene() with the cell; fb keeps its size (it must
+//   contain the cell) and nothing outside the cell changes. At cell (0, 0) of a framebuffer of
+//   the cell's size the pixels are renderFrame()'s; elsewhere window coordinates differ by the
+//   cell's offset, which can move a vertex's 1/256-pixel snap (a few edge pixels differ).
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
@@ -36,6 +43,7 @@
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/stereo.h"
 #include "frontends/viewer/texture_mapping.h"
+#include "frontends/viewer/tiling.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -54,6 +62,9 @@ struct FrameResources {
 
 FrameResources prepareFrameResources(const Scene& scene);
 
+DrawSettings cameraDrawSettings(const Scene& scene, const ViewSettings& settings,
+                                const Camera& camera, FrameResources& resources);
+
 DrawSettings frameDrawSettings(const Scene& scene, const ViewSettings& settings,
                                FrameResources& resources);
 
@@ -62,5 +73,8 @@ Camera frameCamera(const Scene& scene, const FrameResources& resources,
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
                  int height, FrameResources& resources, Framebuffer& fb);
+
+void renderFrameInCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
+                       const CellRect& cell, FrameResources& resources, Framebuffer& fb);
 
 } // namespace facet

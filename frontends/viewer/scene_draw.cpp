@@ -160,29 +160,46 @@ PipelineState linesPipelineState(const PipelineState& base, const Scene& scene,
 
 namespace {
 
+// PointSet indices 0, 1, 2, ..., n - 1, grown (allocating) only for a larger set than before.
+std::span<const std::uint32_t> pointIndices(DrawScratch& scratch, std::size_t n) {
+    std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
+    if (allPoints.size() < n) {
+        const std::size_t from = allPoints.size();
+        allPoints.resize(n);
+        for (std::size_t i = from; i < allPoints.size(); ++i)
+            allPoints[i] = static_cast<std::uint32_t>(i);
+    }
+    return std::span(allPoints).first(n);
+}
+
+// Scene::lines[set], which is `lines`.
+void drawOneLines(Renderer& renderer, Framebuffer& fb, const SceneLines& lines, std::size_t set,
+                  const PipelineState& state, const DrawSettings& settings, DrawScratch& scratch) {
+    VertexArrays arrays;
+    arrays.positions = lines.positions;
+    if (!settings.overrideFileMaterials)
+        arrays.colors = settings.luma ? settings.luma->lineColors[set] : lines.colors;
+    if (lines.points)
+        renderer.drawPoints(fb, state, arrays, pointIndices(scratch, lines.positions.size()));
+    else if (!lines.indices.empty())
+        renderer.drawLines(fb, state, arrays, lines.indices);
+}
+
+// The opaque lines now; the transparent ones (linesAlpha < 1, no colour array) join the
+// transparent pass.
 void drawSceneLines(Renderer& renderer, Framebuffer& fb, const Scene& scene,
                     const PipelineState& base, const DrawSettings& settings, DrawScratch& scratch) {
-    std::vector<std::uint32_t>& allPoints = scratch.pointIndices;
-    for (std::size_t set = 0; set < scene.lines.size(); ++set) {
-        const SceneLines& lines = scene.lines[set];
+    for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+        const SceneLines& lines = scene.lines[i];
         if (lines.positions.empty()) continue;
         const PipelineState state = linesPipelineState(base, scene, lines, settings);
-        VertexArrays arrays;
-        arrays.positions = lines.positions;
-        if (!settings.overrideFileMaterials)
-            arrays.colors = settings.luma ? settings.luma->lineColors[set] : lines.colors;
-        if (lines.points) {
-            if (allPoints.size() < lines.positions.size()) {
-                const std::size_t from = allPoints.size();
-                allPoints.resize(lines.positions.size());
-                for (std::size_t i = from; i < allPoints.size(); ++i)
-                    allPoints[i] = static_cast<std::uint32_t>(i);
-            }
-            renderer.drawPoints(fb, state, arrays,
-                                std::span(allPoints).first(lines.positions.size()));
-        } else if (!lines.indices.empty()) {
-            renderer.drawLines(fb, state, arrays, lines.indices);
+        const bool colored = !settings.overrideFileMaterials && !lines.colors.empty();
+        if (!colored && linesAlpha(scene, lines, settings) < 1.0f) {
+            scratch.transparent.push_back(
+                {eyeDepthOfCentre(state.modelview, lines.positions), true, std::uint32_t(i)});
+            continue;
         }
+        drawOneLines(renderer, fb, lines, i, state, settings, scratch);
     }
 }
 
@@ -266,20 +283,61 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
     PipelineState state;
     VertexArrays arrays;
     std::span<const std::uint32_t> indices;
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i)
-        if (shapeDraw(scene, i, base, settings, views, state, arrays, indices))
-            drawShapeInMode(renderer, fb, scene, i, state, arrays, indices, settings.display);
+    std::vector<TransparentDraw>& transparent = scratch.transparent;
+    transparent.clear();
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        if (!shapeDraw(scene, i, base, settings, views, state, arrays, indices)) continue;
+        if (isTransparent(state)) {
+            transparent.push_back(
+                {eyeDepthOfCentre(state.modelview, arrays.positions), false, std::uint32_t(i)});
+            continue;
+        }
+        drawShapeInMode(renderer, fb, scene, i, state, arrays, indices, settings.display);
+    }
     drawDisplayEdges(renderer, fb, scene, base, settings, views);
     drawSceneLines(renderer, fb, scene, base, settings, scratch);
+    if (transparent.empty()) return;
+
+    sortBackToFront(transparent);
+    for (const TransparentDraw& draw : transparent) {
+        if (draw.lines) {
+            const SceneLines& lines = scene.lines[draw.index];
+            PipelineState linesState = linesPipelineState(base, scene, lines, settings);
+            linesState.currentColor.a = linesAlpha(scene, lines, settings);
+            drawOneLines(renderer, fb, lines, draw.index, transparentPassState(linesState),
+                         settings, scratch);
+        } else {
+            shapeDraw(scene, draw.index, base, settings, views, state, arrays, indices);
+            PipelineState blended = transparentPassState(state);
+            drawShapeInMode(renderer, fb, scene, draw.index, blended, arrays, indices,
+                            settings.display);
+        }
+    }
 }
 
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings, DrawScratch& scratch) {
-    PipelineState base = viewerPipelineState(camera, fb.width, fb.height, settings);
+                 const DrawSettings& settings, DrawScratch& scratch, const CellRect* cell) {
+    PipelineState base = cell ? viewerPipelineState(camera, cell->width, cell->height, settings)
+                              : viewerPipelineState(camera, fb.width, fb.height, settings);
+    if (cell) {
+        base.viewport.x = cell->x;
+        base.viewport.y = cell->y;
+        base.scissor = Scissor{true, cell->x, cell->y, cell->width, cell->height};
+    }
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
     if (settings.fog) base.fog = *settings.fog;
-    if (settings.clearBits != 0) renderer.clear(fb, settings.clearBits, settings.background, 1.0f);
+    if (settings.clearBits != 0) {
+        // The clear is never colour-masked (a stereo frame masks only its draws); in a cell,
+        // only the cell is cleared.
+        PipelineState clearState = base;
+        clearState.colorMask = ColorMask{};
+        if (cell)
+            renderer.clear(fb, settings.clearBits, ClearValues{settings.background, 1.0f},
+                           clearState);
+        else
+            renderer.clear(fb, settings.clearBits, settings.background, 1.0f);
+    }
     drawFloorGrid(renderer, fb, base, settings.grid); // before the cut: the grid is never cut
     applyCutPlanes(base, settings.cut);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation

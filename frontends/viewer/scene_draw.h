@@ -11,6 +11,8 @@
 //   GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE), in DrawSettings::display's mode (drawShapeInMode,
 //   then drawDisplayEdges: frontends/viewer/display_draw.h). Then Scene::lines, unlit
 //   (linesPipelineState).
+//   Transparent shapes and lines (VRML Material transparency: frontends/viewer/transparency.h)
+//   wait for a last pass: sorted back to front, blended, depth writes off.
 // - Scene lights become GL lights in eye space, the headlight first, at most kMaxLights per
 //   shape (applySceneLights: the VRML97 4.14.4 / 6.29 rules); the light-model ambient is
 //   formats/scene_lighting.h's sceneGlobalAmbient() (VRML97: none; STL, VRML 1.0: GL's 0.2).
@@ -22,6 +24,9 @@
 // - renderScene() = clear (DrawSettings::clearBits) + lights + fog (DrawSettings::fog, else the
 //   file's) + floor grid + views (only for scenes with view nodes) + drawScene + finish;
 //   frontends/viewer/frame.h gives it the camera and settings of a front end.
+//   Given a cell (a sheet, frontends/viewer/tiling.h), the same in that rectangle of fb:
+//   viewport = the cell (the projection's aspect its own) and the scissor test on it (4.1.2),
+//   so that the clear and every draw stay inside it.
 // - Memory: what drawScene() reuses between frames lives in a DrawScratch the caller owns, so a
 //   steady loop does not allocate (a scene with view nodes allocates its ShapeView list).
 // - Not thread-safe (one Renderer and DrawScratch per thread); the Scene is only read.
@@ -36,6 +41,8 @@
 #include "frontends/viewer/luma_colors.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/texture_mapping.h"
+#include "frontends/viewer/tiling.h"
+#include "frontends/viewer/transparency.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 #include "raster/state.h"
@@ -79,7 +86,8 @@ struct DrawSettings {
 
 // What drawScene() reuses from frame to frame; one per thread that draws, owned by the caller.
 struct DrawScratch {
-    std::vector<std::uint32_t> pointIndices; // PointSet: 0, 1, 2, ... as many as the largest
+    std::vector<std::uint32_t> pointIndices;  // PointSet: 0, 1, 2, ... as many as the largest
+    std::vector<TransparentDraw> transparent; // frontends/viewer/transparency.h: the later pass
 };
 
 Material toMaterial(const SceneMaterial& m);
@@ -179,8 +187,9 @@ void drawScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Pi
                const DrawSettings& settings, DrawScratch& scratch,
                std::span<const ShapeView> views = {});
 
-// fb must already have the wanted size.
+// fb must already have the wanted size; `cell` (null: the whole framebuffer) lies inside it.
 void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const Camera& camera,
-                 const DrawSettings& settings, DrawScratch& scratch);
+                 const DrawSettings& settings, DrawScratch& scratch,
+                 const CellRect* cell = nullptr);
 
 } // namespace facet

@@ -31,11 +31,11 @@
 
 #include "formats/scene.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/cut_settings.h"
 #include "frontends/viewer/display_mode.h"
-#include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/fog_settings.h"
-#include "frontends/viewer/cut_settings.h"
+#include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/scene_textures.h"
 #include "frontends/viewer/stereo_settings.h"

@@ -13,6 +13,14 @@ facet_add_gtest(test_camfog unit
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
   LIBS facet_cli)
+# Several models in one picture: the sheet's layout, captions and `facet render a b c`.
+facet_add_gtest(test_tiling unit
+  SOURCES test_tiling.cpp test_render_tiling.cpp
+  LIBS facet_cli)
+# VRML Material transparency: the sorted, blended pass of frontends/viewer/transparency.h.
+facet_add_gtest(test_transparency unit
+  SOURCES test_transparency.cpp
+  LIBS facet_cli)
 # `facet convert` keeps the look (tests/frontends/convert_look.h).
 facet_add_gtest(test_convert_look unit
   SOURCES test_convert_look.cpp
@@ -62,6 +70,8 @@ facet_exit_test(convert_unwritable 1 "${FACET_CLI_SCRATCH}/no_dir/x.stl" convert
 facet_exit_test(convert_to_stl_no_color 0 "wrote ${FACET_CLI_SCRATCH}/tiny_nc.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny_nc.stl --no-color)
 facet_exit_test(convert_to_stl 0 "wrote ${FACET_CLI_SCRATCH}/tiny.stl \\(stl-binary, 4 triangles\\)" convert ${tiny_vrml} ${FACET_CLI_SCRATCH}/tiny.stl)
 facet_exit_test(render_vrml_bad_viewpoint 2 "no such viewpoint" render ${tiny_vrml} -o ${FACET_CLI_SCRATCH}/v.png --resolution 8,6 --viewpoint 7)
+facet_exit_test(tile_too_few_cells 2 "--tile: 1x1 has 1 cells for 2 models" render ${sample} ${sample} -o ${FACET_CLI_SCRATCH}/sheet.png --tile 1x1)
+facet_exit_test(tile_failing_model 1 "wrote ${FACET_CLI_SCRATCH}/sheet.png \\(40x20, 2 models in 2x1 cells, 1 failed\\)" render ${sample} ${FACET_CLI_SCRATCH}/missing.stl -o ${FACET_CLI_SCRATCH}/sheet.png --resolution 40,20)
 set(repeated_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml/warnings_repeated_v1.wrl")
 facet_exit_test(render_warnings_grouped 0 "reflSpecular' of Material ignored \\(3 times, first at line 5\\)" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6)
 facet_exit_test(render_verbose 0 "warnings_repeated_v1.wrl:11:33: warning: unknown field 'reflSpecular'" render ${repeated_vrml} -o ${FACET_CLI_SCRATCH}/w.png --resolution 8,6 --verbose)
@@ -82,6 +92,10 @@ if(FACET_MESA AND NOT FACET_FUZZ)
   facet_add_gtest(test_frontends_mesa conformance
     SOURCES test_frontends_mesa.cpp
     LIBS facet_cli facet_osmesa_reference)
+  # VRML transparency's sorted, blended pass against Mesa given the same draws.
+  facet_add_gtest(test_transparency_mesa conformance
+    SOURCES test_transparency_mesa.cpp
+    LIBS facet_viewer facet_osmesa_reference)
 endif()
 
 # --texture on any model: the mapping formulas and resources, the options, the goldens

@@ -354,7 +354,7 @@ TEST(CutOptions, EveryOptionReachesTheViewSettings) {
     // A value starting with '-' after a space, and the model after the --cut value.
     RenderRequest dash = parse({"--cut", "-xy", "--cut", "-1,0,0,30", "m.stl", "-o", "x.png"});
     ASSERT_EQ(dash.view.cut.planes.size(), 2u);
-    EXPECT_EQ(dash.model, "m.stl");
+    EXPECT_EQ(dash.models, std::vector<std::string>{"m.stl"});
     EXPECT_TRUE(dash.view.cut.planes[0].keepLarger);
     EXPECT_EQ(dash.view.cut.planes[1].coefficients, glm::vec4(-1, 0, 0, 30));
     RenderRequest cap = parse({"m.stl", "-o", "x.png", "--cut", "xy", "--cut-cap"});

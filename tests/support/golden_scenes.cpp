@@ -108,6 +108,23 @@ std::vector<GoldenScene> makeGoldenScenes() {
                       "5", "--cut-cap"})},
         {"frontends_vrml_cut_sections_cap", vrml + "cut_sections_v2.wrl", false,
          with(vrmlSize, {"--view", "iso", "--cut", "0,0,-1,0.3", "--cut-cap"})},
+        // Material transparency, sorted and blended (tests/frontends/test_transparency.cpp).
+        {"frontends_vrml_transparency",
+         vrml + "transparency_v2.wrl",
+         false,
+         {"--resolution", "240,150"}},
+        // Sheets: several models in one picture (tests/frontends/test_render_tiling.cpp).
+        {"frontends_tiling_three_models",
+         sample,
+         false,
+         {"--resolution", "360,240", "--up", "+Z", "--view", "iso"},
+         {"tests/data/stl/cube_viscam_binary.stl", vrml + "primitives_v2.wrl"}},
+        {"frontends_tiling_failing_file",
+         sample,
+         false,
+         {"--resolution", "360,240", "--tile", "3x1", "--background-color", "0.9,0.9,0.8"},
+         {vrml + "tiling_broken_v2.wrl", "tests/data/stl/two_solids_ascii.stl"},
+         1},
     };
     // Corpus VRML files: their own viewpoint, lights, background and materials
     // (tests/frontends/test_render_corpus.cpp).
@@ -145,7 +162,10 @@ std::string modelPath(const GoldenScene& scene) {
 
 std::vector<std::string> renderArguments(const GoldenScene& scene, const std::string& out,
                                          const std::vector<std::string>& extra) {
-    std::vector<std::string> args{"render", modelPath(scene), "-o", out};
+    std::vector<std::string> args{"render", modelPath(scene)};
+    for (const std::string& more : scene.moreModels)
+        args.push_back(std::string(FACET_SOURCE_DIR) + "/" + more);
+    args.insert(args.end(), {"-o", out});
     args.insert(args.end(), scene.options.begin(), scene.options.end());
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
