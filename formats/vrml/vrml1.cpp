@@ -271,11 +271,11 @@ struct Reader1 {
         const int seg = std::max(3, b.options.circleSegments);
         const std::string& t = n.type;
         if (t == "Cube") // width 2 height 2 depth 2
-            return b.addMesh(soupToMesh(
-                boxSoup(glm::max(glm::vec3(getFloat(b, n, "width", 2), getFloat(b, n, "height", 2),
+            return b.addMesh(
+                boxMesh(glm::max(glm::vec3(getFloat(b, n, "width", 2), getFloat(b, n, "height", 2),
                                            getFloat(b, n, "depth", 2)),
-                                 glm::vec3(0))),
-                textured));
+                                 glm::vec3(0)),
+                        textured));
         if (t == "Sphere")
             return b.addMesh(soupToMesh(sphereSoup(getFloat(b, n, "radius", 1), seg), textured));
         if (t == "Cone") // parts ALL (SIDES, BOTTOM), bottomRadius 1, height 2

@@ -257,7 +257,7 @@ struct Reader2 {
         if (g.type == "Box") {
             // 6.4: size 2 2 2.
             glm::vec3 size = getVec3(b, g, "size", glm::vec3(2));
-            return b.addMesh(soupToMesh(boxSoup(glm::max(size, glm::vec3(0))), textured));
+            return b.addMesh(boxMesh(glm::max(size, glm::vec3(0)), textured));
         }
         if (g.type == "Sphere") // 6.44: radius 1.
             return b.addMesh(soupToMesh(sphereSoup(getFloat(b, g, "radius", 1.0f), seg), textured));

@@ -555,6 +555,18 @@ TriangleSoup boxSoup(glm::vec3 size) {
     return s;
 }
 
+Mesh boxMesh(glm::vec3 size, bool withTexCoords) {
+    Mesh mesh = soupToMesh(boxSoup(size), withTexCoords);
+    // addQuad splits a b c d into a b c and a c d: the diagonal a-c is the last edge of the
+    // first triangle and the first of the second. A flat box may lose degenerate triangles in
+    // the mesh builder; then every edge stays (no flags).
+    if (mesh.triangleCount() == 12) {
+        mesh.polygonEdges.resize(12);
+        for (std::size_t t = 0; t < 12; ++t) mesh.polygonEdges[t] = t % 2 == 0 ? 0b011 : 0b110;
+    }
+    return mesh;
+}
+
 // VRML97 6.43 Sphere: centred at the origin. `segments` around the Y axis, half as many rings.
 // t runs from 0 at the south pole to 1 at the north pole; a pole corner takes the s of the
 // middle of its segment.

@@ -151,6 +151,9 @@ struct TriangleSoup {
 Mesh soupToMesh(const TriangleSoup& soup, bool withTexCoords = false);
 
 TriangleSoup boxSoup(glm::vec3 size);
+// boxSoup(size) as a Mesh whose six faces are the file's polygons (VRML97 6.7 Box, VRML 1.0
+// Cube): Mesh::polygonEdges keeps each face's diagonal out of a wireframe.
+Mesh boxMesh(glm::vec3 size, bool withTexCoords);
 TriangleSoup sphereSoup(float radius, int segments);
 TriangleSoup coneSoup(float bottomRadius, float height, bool side, bool bottom, int segments);
 TriangleSoup cylinderSoup(float radius, float height, bool side, bool top, bool bottom,

@@ -1,6 +1,7 @@
 #include "frontends/viewer/cut_sections.h"
 
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/luma_colors.h"
 
 #include <charconv>
 #include <cmath>
@@ -234,8 +235,13 @@ PipelineState hatchPassState(const PipelineState& base, const CutSections& cut, 
 
 void drawCutCaps(Renderer& renderer, Framebuffer& fb, const Scene& scene, const PipelineState& base,
                  const DrawSettings& settings, std::span<const ShapeView> views) {
-    const CutSections& cut = settings.cut;
-    if (!cut.cap || cut.planeCount == 0 || cut.bounds.empty) return;
+    if (!settings.cut.cap || settings.cut.planeCount == 0 || settings.cut.bounds.empty) return;
+    // An anaglyph greys every colour (DrawSettings::luma), the caps' too.
+    CutSections cut = settings.cut;
+    if (settings.luma) {
+        cut.capColor = glm::vec3(rec601Luma(cut.capColor));
+        cut.hatchColor = glm::vec3(rec601Luma(cut.hatchColor));
+    }
     // Fixed-size arrays: the caps allocate nothing (the Renderer reads arrays during the call).
     std::array<glm::vec3, 2 * kMaxHatchLines> hatch{};
     std::array<std::uint32_t, 2 * kMaxHatchLines> hatchIndices{};

@@ -69,6 +69,7 @@ void drawDisplayEdges(Renderer& renderer, Framebuffer& fb, const Scene& scene,
         state.lighting = false;
         state.colorMaterial = false;
         state.currentColor = glm::vec4(display.mode.edgeColor, 1.0f);
+        if (settings.luma) state.currentColor = lumaColor(state.currentColor); // anaglyph grey
         state.texture.enabled = false;
         state.depthTest = true;
         state.depthFunc = CompareFunc::Less;

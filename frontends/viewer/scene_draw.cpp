@@ -327,6 +327,7 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
     applySceneLights(base, scene, base.modelview);
     applySceneFog(base, scene);
     if (settings.fog) base.fog = *settings.fog;
+    if (settings.luma) base.fog.color = lumaColor(base.fog.color); // an anaglyph's grey
     if (settings.clearBits != 0) {
         // The clear is never colour-masked (a stereo frame masks only its draws); in a cell,
         // only the cell is cleared.

@@ -71,7 +71,8 @@ struct DrawSettings {
     // The passes of one picture (frontends/viewer/stereo.h): every draw's glColorMask (4.2.2),
     // what renderScene() clears first (ClearBits; the colour with every channel on), and the
     // grey copies of an anaglyph (frontends/viewer/luma_colors.h; null: the scene's colours):
-    // with them every material and unlit colour is lumaMaterial()/lumaColor() of itself and
+    // with them every material and unlit colour, the fog colour, the edge colour of the display
+    // modes and the cut caps' colours are lumaMaterial()/lumaColor() of themselves and
     // vertex colours and textures come from the copies.
     ColorMask colorMask{};
     unsigned clearBits = kClearColor | kClearDepth;

@@ -153,6 +153,35 @@ TEST(DisplayGeometry, VrmlPolygonsCarryEdgeFlagsWithoutDiagonals) {
     EXPECT_TRUE(edgeFlagMesh(cube(60.0f)).positions.empty());
 }
 
+// VRML97 Box and VRML 1.0 Cube: six quad faces, so a wireframe shows 12 edges, no diagonals.
+TEST(DisplayGeometry, BoxAndCubeFacesAreQuads) {
+    const std::string v2 = test::scratchPath("frontends_display", "box_v2.wrl");
+    test::writeText(v2, "#VRML V2.0 utf8\nShape { geometry Box { size 2 3 4 } }\n");
+    const std::string v1 = test::scratchPath("frontends_display", "cube_v1.wrl");
+    test::writeText(v1, "#VRML V1.0 ascii\nSeparator { Cube { width 2 height 3 depth 4 } }\n");
+    for (const std::string& path : {v2, v1}) {
+        SCOPED_TRACE(path);
+        const Scene scene = loadModel(path, ModelOptions{});
+        ASSERT_EQ(scene.meshes.size(), 1u);
+        const Mesh& box = scene.meshes[0];
+        ASSERT_EQ(box.triangleCount(), 12u);
+        ASSERT_EQ(box.polygonEdges.size(), 12u);
+        const auto& p = box.positions;
+        const auto& i = box.indices;
+        for (std::size_t t = 0; t < 12; t += 2) {
+            EXPECT_EQ(box.polygonEdges[t], 0b011);
+            EXPECT_EQ(box.polygonEdges[t + 1], 0b110);
+            // The cleared edges (2 -> 0 of the first, 0 -> 1 of the second) are one diagonal.
+            EXPECT_EQ(p[i[3 * t + 2]], p[i[3 * t + 4]]);
+            EXPECT_EQ(p[i[3 * t]], p[i[3 * t + 3]]);
+        }
+        int drawn = 0;
+        for (std::uint8_t bits : box.polygonEdges)
+            for (int k = 0; k < 3; ++k) drawn += (bits >> k) & 1;
+        EXPECT_EQ(drawn, 24); // 12 edges, each from both of its faces
+    }
+}
+
 TEST(DisplayGeometry, ElevationGridCellsAreQuads) {
     const std::string path = test::scratchPath("frontends_display", "grid_v2.wrl");
     test::writeText(path, "#VRML V2.0 utf8\nShape { geometry ElevationGrid { xDimension 3 "

@@ -6,6 +6,7 @@
 #include "frontends/cli/cli.h"
 #include "frontends/cli/render_command.h"
 #include "frontends/cli/stereo_options.h"
+#include "frontends/viewer/cut_sections.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/luma_colors.h"
@@ -268,6 +269,35 @@ TEST(StereoFrame, SurfacesAreGreyUnlessAnaglyphColors) {
     EXPECT_NE(grey.color, coloured.color);
     for (std::size_t i = 0; i < coloured.color.size(); ++i)
         ASSERT_EQ(coloured.color[i] & 0xffu, colouredLeft[i] & 0xffu) << i; // red: left eye
+}
+
+// The colours the frame adds to the scene's are grey in an anaglyph too: the fog colour, the
+// edge colour of a display mode, the cut caps' colour. Red-cyan's right eye is green and blue:
+// grey everywhere means green == blue in every pixel.
+TEST(StereoFrame, FogEdgeAndCapColoursAreGreyed) {
+    const Scene scene = loadModel(kSample, StlOptions{});
+    ViewSettings view = anaglyphView(AnaglyphGlasses::RedCyan, StereoPop::In);
+    view.fog.mode = FogMode::Linear;
+    view.fog.color = glm::vec3(0.1f, 0.8f, 0.2f);
+    view.display.style = DisplayStyle::SolidEdges;
+    view.display.edgeColor = glm::vec3(0.1f, 0.3f, 0.9f);
+    view.cut.planes.push_back(*parseCutPlane("-xz"));
+    view.cut.cap = true;
+    view.cut.capColor = glm::vec3(0.2f, 0.9f, 0.3f);
+    const Rendered anaglyph = render(scene, view);
+    std::size_t differ = 0;
+    for (std::uint32_t p : anaglyph.color) {
+        const glm::u8vec4 c = unpackRgba8(p);
+        differ += c.g != c.b;
+    }
+    EXPECT_EQ(differ, 0u);
+    view.stereo.keepColors = true; // the colours do reach the picture: the test can fail
+    differ = 0;
+    for (std::uint32_t p : render(scene, view).color) {
+        const glm::u8vec4 c = unpackRgba8(p);
+        differ += c.g != c.b;
+    }
+    EXPECT_GT(differ, anaglyph.color.size() / 20);
 }
 
 // The grey copies of vertex colours and textures: a textured VRML scene's anaglyph has no
