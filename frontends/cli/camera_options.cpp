@@ -2,6 +2,8 @@
 
 #include "frontends/cli/option_checks.h"
 
+#include <CLI/CLI.hpp>
+
 namespace facet {
 
 void addCameraOptions(CLI::App& render, CameraCommandLine& line) {
@@ -26,9 +28,8 @@ void addCameraOptions(CLI::App& render, CameraCommandLine& line) {
 }
 
 void applyCameraOptions(const CameraCommandLine& line, ViewSettings& settings) {
-    auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
-    if (given(line.azimuthOption)) settings.camera.azimuthDegrees = line.azimuthDegrees;
-    if (given(line.elevationOption)) settings.camera.elevationDegrees = line.elevationDegrees;
+    if (optionGiven(line.azimuthOption)) settings.camera.azimuthDegrees = line.azimuthDegrees;
+    if (optionGiven(line.elevationOption)) settings.camera.elevationDegrees = line.elevationDegrees;
     settings.camera.orthographic = line.orthographic;
 }
 

@@ -11,9 +11,8 @@
 // - Not thread-safe (CLI11 parsing state).
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
-
-#include <CLI/CLI.hpp>
 
 namespace facet {
 

@@ -5,6 +5,7 @@
 #include "frontends/cli/render_command.h"
 #include "frontends/viewer/warning_summary.h"
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 
 namespace facet {

@@ -12,7 +12,8 @@
 // - Not thread-safe (CLI11 state is per call, but the commands print as they go).
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "frontends/cli/cli11_fwd.h"
+
 #include <exception>
 #include <functional>
 #include <iosfwd>

@@ -7,6 +7,7 @@
 #include "frontends/cli/cli.h"
 #include "frontends/viewer/load_model.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <filesystem>

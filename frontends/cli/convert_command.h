@@ -18,7 +18,8 @@
 //   2 bad command line.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "frontends/cli/cli11_fwd.h"
+
 #include <iosfwd>
 #include <optional>
 #include <string>

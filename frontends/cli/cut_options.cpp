@@ -1,31 +1,11 @@
 #include "frontends/cli/cut_options.h"
 
+#include "frontends/cli/option_checks.h"
 #include "frontends/viewer/cut_sections.h"
 
-#include <cmath>
-#include <sstream>
+#include <CLI/CLI.hpp>
 
 namespace facet {
-
-namespace {
-
-// A finite number, and with `unitRange` one in [0, 1] (CLI::Range lets NaN through).
-CLI::Validator finiteNumber(bool unitRange) {
-    return CLI::Validator(
-        [unitRange](std::string& text) -> std::string {
-            std::istringstream in(text);
-            float value = 0;
-            in >> value;
-            const bool number =
-                in && in.peek() == std::char_traits<char>::eof() && std::isfinite(value);
-            if (number && (!unitRange || (value >= 0 && value <= 1))) return {};
-            return "'" + text + "' is not " +
-                   (unitRange ? "a number in [0, 1]" : "a finite number");
-        },
-        "", "");
-}
-
-} // namespace
 
 void addCutOptions(CLI::App& command, CutCommandLine& line) {
     command
@@ -41,7 +21,7 @@ void addCutOptions(CLI::App& command, CutCommandLine& line) {
         command
             .add_option("--cut-offset", line.offset,
                         "Move every named --cut plane by D along +z (xy), +y (xz) or +x (yz)")
-            ->check(finiteNumber(false));
+            ->check(finiteNumber());
     command.add_flag("--cut-cap", line.cap,
                      "Fill the cut faces in a flat colour so a section looks solid (stencil "
                      "parity: closed meshes; an open mesh's cap may be partial or spill)");
@@ -51,7 +31,7 @@ void addCutOptions(CLI::App& command, CutCommandLine& line) {
                         "Cap colour R,G,B, each 0..1 (default: 0.6 x the diffuse colour of the "
                         "first shape's front material; implies --cut-cap)")
             ->delimiter(',')
-            ->check(finiteNumber(true));
+            ->check(finiteNumberIn(0, 1, false, false));
     command.add_flag("--cut-hatch", line.hatch,
                      "Hatch the caps: 45-degree lines in the cut plane (between its two axes), "
                      "1 pixel wide, in 0.5 x the cap colour, every S model units, S the largest "
@@ -61,8 +41,8 @@ void addCutOptions(CLI::App& command, CutCommandLine& line) {
 
 void applyCutOptions(const CutCommandLine& line, ViewSettings& settings) {
     CutSettings& cut = settings.cut;
-    const bool capColorGiven = line.capColorOption && line.capColorOption->count() > 0;
-    const bool offsetGiven = line.offsetOption && line.offsetOption->count() > 0;
+    const bool capColorGiven = optionGiven(line.capColorOption);
+    const bool offsetGiven = optionGiven(line.offsetOption);
     if (line.cuts.size() > std::size_t(kMaxClipPlanes))
         throw CLI::ValidationError("--cut", "at most " + std::to_string(kMaxClipPlanes) +
                                                 " planes (GL's user clip planes), got " +

@@ -13,9 +13,9 @@
 // - --cut-cap-color and --cut-hatch imply --cut-cap (both are drawn on the cap).
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 #include <vector>

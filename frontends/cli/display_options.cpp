@@ -1,27 +1,14 @@
 #include "frontends/cli/display_options.h"
 
-#include <cmath>
-#include <sstream>
+#include "frontends/cli/option_checks.h"
+
+#include <CLI/CLI.hpp>
 
 namespace facet {
 
 namespace {
 
 constexpr const char* kModes[] = {"solid", "wireframe", "points", "solid+edges", "solid+wireframe"};
-
-// "'VALUE' is not WHAT" unless ok(the value parsed as a finite float).
-CLI::Validator numberWhere(bool (*ok)(float), const char* what) {
-    return CLI::Validator(
-        [ok, what](std::string& value) -> std::string {
-            std::istringstream in(value);
-            float v = 0;
-            in >> v;
-            if (in && in.peek() == std::char_traits<char>::eof() && std::isfinite(v) && ok(v))
-                return {};
-            return "'" + value + "' is not " + what;
-        },
-        "", "");
-}
 
 DisplayStyle styleOf(const std::string& mode) {
     if (mode == "wireframe") return DisplayStyle::Wireframe;
@@ -55,24 +42,24 @@ void addDisplayOptions(CLI::App& command, DisplayCommandLine& line) {
                     "Width in pixels of the lines the mode draws (wireframe and edges), in "
                     "(0, 255], rounded to an integer, at least 1")
         ->capture_default_str()
-        ->check(numberWhere([](float v) { return v > 0 && v <= 255; }, "a number in (0, 255]"));
+        ->check(finiteNumberIn(0, 255, true, false));
     command
         .add_option("--point-size", line.pointSize,
                     "Size in pixels of the points of --mode points, in (0, 255], rounded to an "
                     "integer, at least 1")
         ->capture_default_str()
-        ->check(numberWhere([](float v) { return v > 0 && v <= 255; }, "a number in (0, 255]"));
+        ->check(finiteNumberIn(0, 255, true, false));
     command
         .add_option("--edge-color", line.edgeColor,
                     "Colour R,G,B (each 0..1) of the edges of solid+edges and solid+wireframe "
                     "(default: black)")
         ->delimiter(',')
-        ->check(numberWhere([](float v) { return v >= 0 && v <= 1; }, "a number in [0, 1]"));
+        ->check(finiteNumberIn(0, 1, false, false));
 }
 
 void applyDisplayOptions(const DisplayCommandLine& line, ViewSettings& settings) {
     DisplayMode& mode = settings.display;
-    const bool modeGiven = line.modeOption && line.modeOption->count() > 0;
+    const bool modeGiven = optionGiven(line.modeOption);
     if (line.edges && modeGiven && line.mode != "solid+edges")
         throw CLI::ValidationError("--edges", "-e/--edges is --mode solid+edges; it contradicts "
                                               "--mode " +

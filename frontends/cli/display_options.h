@@ -12,9 +12,9 @@
 //   CLI::ValidationError naming the option for what CLI11 does not check. Exit code 2 either way.
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 

@@ -2,6 +2,8 @@
 
 #include "frontends/cli/option_checks.h"
 
+#include <CLI/CLI.hpp>
+
 namespace facet {
 
 void addFogOptions(CLI::App& render, FogCommandLine& line) {
@@ -37,11 +39,10 @@ void addFogOptions(CLI::App& render, FogCommandLine& line) {
 }
 
 void applyFogOptions(const FogCommandLine& line, ViewSettings& settings) {
-    auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
-    const bool fog = given(line.modeOption);
+    const bool fog = optionGiven(line.modeOption);
     for (const CLI::Option* o :
          {line.startOption, line.endOption, line.densityOption, line.colorOption})
-        if (given(o) && !fog)
+        if (optionGiven(o) && !fog)
             throw CLI::ValidationError(o->get_name(), "needs --fog linear|exp|exp2");
     if (!fog) return;
     FogSettings& f = settings.fog;
@@ -50,16 +51,17 @@ void applyFogOptions(const FogCommandLine& line, ViewSettings& settings) {
                                    : FogMode::Exp2;
     const bool linear = *f.mode == FogMode::Linear;
     for (const CLI::Option* o : {line.startOption, line.endOption})
-        if (given(o) && !linear)
+        if (optionGiven(o) && !linear)
             throw CLI::ValidationError(o->get_name(), "applies to --fog linear only");
-    if (given(line.densityOption) && linear)
+    if (optionGiven(line.densityOption) && linear)
         throw CLI::ValidationError("--fog-density", "applies to --fog exp and exp2 only");
-    if (given(line.startOption)) f.start = line.start;
-    if (given(line.endOption)) f.end = line.end;
+    if (optionGiven(line.startOption)) f.start = line.start;
+    if (optionGiven(line.endOption)) f.end = line.end;
     if (f.start && f.end && !(*f.end > *f.start))
         throw CLI::ValidationError("--fog-end", "must be greater than --fog-start");
-    if (given(line.densityOption)) f.density = line.density;
-    if (given(line.colorOption)) f.color = glm::vec3(line.color[0], line.color[1], line.color[2]);
+    if (optionGiven(line.densityOption)) f.density = line.density;
+    if (optionGiven(line.colorOption))
+        f.color = glm::vec3(line.color[0], line.color[1], line.color[2]);
 }
 
 } // namespace facet

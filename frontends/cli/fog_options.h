@@ -14,9 +14,9 @@
 // - Not thread-safe (CLI11 parsing state).
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 

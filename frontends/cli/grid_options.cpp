@@ -2,6 +2,8 @@
 
 #include "frontends/cli/option_checks.h"
 
+#include <CLI/CLI.hpp>
+
 namespace facet {
 
 void addGridOptions(CLI::App& render, GridCommandLine& line) {
@@ -22,7 +24,7 @@ void addGridOptions(CLI::App& render, GridCommandLine& line) {
 }
 
 void applyGridOptions(const GridCommandLine& line, ViewSettings& settings) {
-    if (line.colorOption && line.colorOption->count() > 0 && !line.grid)
+    if (optionGiven(line.colorOption) && !line.grid)
         throw CLI::ValidationError("--grid-color", "needs --grid");
     settings.grid.enabled = line.grid;
     settings.grid.color = glm::vec3(line.color[0], line.color[1], line.color[2]);

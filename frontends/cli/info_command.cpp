@@ -4,6 +4,7 @@
 #include "frontends/cli/cli.h"
 #include "frontends/viewer/warning_summary.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -18,8 +18,8 @@
 
 #include "formats/model_file.h"
 #include "formats/model_usage.h"
+#include "frontends/cli/cli11_fwd.h"
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 #include <vector>

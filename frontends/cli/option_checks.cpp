@@ -1,5 +1,6 @@
 #include "frontends/cli/option_checks.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <sstream>
 
@@ -7,7 +8,8 @@ namespace facet {
 
 namespace {
 
-bool parsesAsFinite(const std::string& text, double& value) {
+// One float and nothing after it: std::istream refuses what a float cannot hold.
+bool parsesAsFiniteFloat(const std::string& text, float& value) {
     std::istringstream in(text);
     in >> value;
     return in && in.peek() == std::char_traits<char>::eof() && std::isfinite(value);
@@ -15,29 +17,38 @@ bool parsesAsFinite(const std::string& text, double& value) {
 
 } // namespace
 
-CLI::Validator finiteNumberIn(double lo, double hi, bool openLow, bool openHigh) {
-    std::ostringstream range;
-    range << (openLow ? "(" : "[") << lo << ", " << hi << (openHigh ? ")" : "]");
-    const std::string what = range.str();
+CLI::Validator textCheck(std::function<bool(const std::string&)> ok, std::string what) {
     return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            double v = 0;
-            if (parsesAsFinite(text, v) && (openLow ? v > lo : v >= lo) &&
-                (openHigh ? v < hi : v <= hi))
-                return {};
-            return "'" + text + "' is not a number in " + what;
+        [ok = std::move(ok), what = std::move(what)](std::string& text) -> std::string {
+            if (ok(text)) return {};
+            return "'" + text + "' is not " + what;
         },
         "", "");
 }
 
-CLI::Validator finiteNumber() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            double v = 0;
-            if (parsesAsFinite(text, v)) return {};
-            return "'" + text + "' is not a finite number";
+CLI::Validator finiteNumberIn(float lo, float hi, bool openLow, bool openHigh) {
+    std::ostringstream range;
+    range << "a number in " << (openLow ? "(" : "[") << lo << ", " << hi << (openHigh ? ")" : "]");
+    return textCheck(
+        [=](const std::string& text) {
+            float v = 0;
+            return parsesAsFiniteFloat(text, v) && (openLow ? v > lo : v >= lo) &&
+                   (openHigh ? v < hi : v <= hi);
         },
-        "", "");
+        range.str());
+}
+
+CLI::Validator finiteNumber() {
+    return textCheck(
+        [](const std::string& text) {
+            float v = 0;
+            return parsesAsFiniteFloat(text, v);
+        },
+        "a finite number");
+}
+
+bool optionGiven(const CLI::Option* option) {
+    return option && option->count() > 0;
 }
 
 } // namespace facet

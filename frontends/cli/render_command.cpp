@@ -3,6 +3,7 @@
 #include "formats/io/image_io.h"
 #include "formats/load_error.h"
 #include "frontends/cli/cli.h"
+#include "frontends/cli/option_checks.h"
 #include "frontends/cli/progress.h"
 #include "frontends/cli/render_sheet.h"
 #include "frontends/viewer/frame.h"
@@ -11,14 +12,13 @@
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <vector>
 
 namespace facet {
@@ -31,51 +31,13 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
     return s;
 }
 
-// A CLI11 validator from a predicate; `what` completes "must be ...".
-CLI::Validator validatorFrom(std::function<bool(const std::string&)> ok, std::string what,
-                             std::string name) {
-    return CLI::Validator(
-        [ok, what](std::string& value) -> std::string {
-            if (ok(value)) return {};
-            return "'" + value + "' is not " + what;
-        },
-        "", name);
-}
-
 CLI::Validator oneOf(std::vector<std::string> names) {
     std::string list = joined(names, ", ");
-    return validatorFrom(
+    return textCheck(
         [names](const std::string& v) {
             return std::find(names.begin(), names.end(), v) != names.end();
         },
-        "one of: " + list, "");
-}
-
-bool parsesAsFloat(const std::string& s, float& v) {
-    std::istringstream in(s);
-    in >> v;
-    return in && in.peek() == std::char_traits<char>::eof() && std::isfinite(v);
-}
-
-CLI::Validator floatIn(float lo, float hi, bool openLow, bool openHigh) {
-    std::ostringstream what;
-    what << "a number in " << (openLow ? "(" : "[") << lo << ", " << hi << (openHigh ? ")" : "]");
-    return validatorFrom(
-        [=](const std::string& s) {
-            float v = 0;
-            if (!parsesAsFloat(s, v)) return false;
-            return (openLow ? v > lo : v >= lo) && (openHigh ? v < hi : v <= hi);
-        },
-        what.str(), "");
-}
-
-CLI::Validator finiteFloat() {
-    return validatorFrom(
-        [](const std::string& s) {
-            float v = 0;
-            return parsesAsFloat(s, v);
-        },
-        "a finite number", "");
+        "one of: " + list);
 }
 
 glm::vec3 vec(const std::array<float, 3>& a) {
@@ -108,51 +70,51 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
                         "skyColor, else this)")
             ->delimiter(',')
             ->capture_default_str()
-            ->check(floatIn(0, 1, false, false));
+            ->check(finiteNumberIn(0, 1, false, false));
 
     const char* fitted = " (default: fitted to the model's bounding box)";
     line.cameraPositionOption =
         cmd->add_option("--camera-position", line.cameraPosition,
                         std::string("Camera position X,Y,Z in model coordinates") + fitted)
             ->delimiter(',')
-            ->check(finiteFloat());
+            ->check(finiteNumber());
     line.cameraFocalPointOption =
         cmd->add_option("--camera-focal-point", line.cameraFocalPoint,
                         std::string("The point X,Y,Z the camera looks at") +
                             " (default: the bounding-box centre)")
             ->delimiter(',')
-            ->check(finiteFloat());
+            ->check(finiteNumber());
     line.cameraViewUpOption =
         cmd->add_option("--camera-view-up", line.cameraViewUp,
                         "The direction X,Y,Z that points up on the screen (default: from --up "
                         "and --view)")
             ->delimiter(',')
-            ->check(finiteFloat());
+            ->check(finiteNumber());
     line.cameraViewAngleOption =
         cmd->add_option("--camera-view-angle", line.cameraViewAngle,
                         "Vertical field of view in degrees, as gluPerspective")
             ->capture_default_str()
-            ->check(floatIn(0, 180, true, true));
+            ->check(finiteNumberIn(0, 180, true, true));
     line.cameraClippingRangeOption =
         cmd->add_option("--camera-clipping-range", line.cameraClippingRange,
                         "Near and far clipping distances NEAR,FAR, 0 < NEAR < FAR (default: "
                         "fitted to the model's bounding box)")
             ->delimiter(',')
-            ->check(floatIn(0, 3.0e38f, true, false));
+            ->check(finiteNumberIn(0, 3.0e38f, true, false));
 
     cmd->add_option("--up", line.up,
                     "The model axis pointing up on the screen: +X, -X, +Y, -Y, +Z, -Z")
         ->capture_default_str()
-        ->check(validatorFrom([](const std::string& s) { return parseUpAxis(s).has_value(); },
-                              "one of +X, -X, +Y, -Y, +Z, -Z", ""));
+        ->check(textCheck([](const std::string& s) { return parseUpAxis(s).has_value(); },
+                          "one of +X, -X, +Y, -Y, +Z, -Z"));
     line.viewOption =
         cmd->add_option(
                "--view", line.view,
                "Camera direction: front, back, top, bottom, left, right, iso (see "
                "frontends/viewer/camera.h for the axes); given, it replaces the file's viewpoint")
             ->capture_default_str()
-            ->check(validatorFrom([](const std::string& s) { return parseViewName(s).has_value(); },
-                                  "one of front, back, top, bottom, left, right, iso", ""));
+            ->check(textCheck([](const std::string& s) { return parseViewName(s).has_value(); },
+                              "one of front, back, top, bottom, left, right, iso"));
     line.materialOption =
         cmd->add_option("--material", line.material,
                         "Material: " + joined(materialNames(), ", ") +
@@ -163,7 +125,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         cmd->add_option("--color", line.color,
                         "Ambient and diffuse colour R,G,B, each 0..1 (default: the material's)")
             ->delimiter(',')
-            ->check(floatIn(0, 1, false, false));
+            ->check(finiteNumberIn(0, 1, false, false));
     cmd->add_option("--shading", line.shading, "smooth (Gouraud) or flat (one colour per facet)")
         ->capture_default_str()
         ->check(oneOf({"smooth", "flat"}));
@@ -178,7 +140,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
                     "STL: edges whose facets differ by less than DEG degrees are smoothed "
                     "(0: flat facets)")
         ->capture_default_str()
-        ->check(floatIn(0, 180, false, false));
+        ->check(finiteNumberIn(0, 180, false, false));
     cmd->add_option("--stl-color", line.stlColor, "STL facet colours: auto, viscam, magics or off")
         ->capture_default_str()
         ->check(oneOf({"auto", "viscam", "magics", "off"}));
@@ -218,14 +180,13 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     r.width = line.resolution[0];
     r.height = line.resolution[1];
 
-    auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
     ViewSettings& v = r.view;
     v.up = *parseUpAxis(line.up);
-    if (given(line.viewOption)) v.standardView = *parseViewName(line.view);
-    if (given(line.viewpointOption)) v.viewpoint = line.viewpoint;
-    if (given(line.cameraPositionOption)) v.camera.position = vec(line.cameraPosition);
-    if (given(line.cameraFocalPointOption)) v.camera.focalPoint = vec(line.cameraFocalPoint);
-    if (given(line.cameraViewUpOption)) {
+    if (optionGiven(line.viewOption)) v.standardView = *parseViewName(line.view);
+    if (optionGiven(line.viewpointOption)) v.viewpoint = line.viewpoint;
+    if (optionGiven(line.cameraPositionOption)) v.camera.position = vec(line.cameraPosition);
+    if (optionGiven(line.cameraFocalPointOption)) v.camera.focalPoint = vec(line.cameraFocalPoint);
+    if (optionGiven(line.cameraViewUpOption)) {
         glm::vec3 u = vec(line.cameraViewUp);
         if (glm::dot(u, u) == 0)
             throw CLI::ValidationError("--camera-view-up", "the view-up vector must not be zero");
@@ -235,8 +196,8 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
         throw CLI::ValidationError("--camera-position",
                                    "the camera position equals the focal point");
     // Unset, a file viewpoint keeps its own field of view; the fitted camera uses the default.
-    if (given(line.cameraViewAngleOption)) v.camera.viewAngle = line.cameraViewAngle;
-    if (given(line.cameraClippingRangeOption)) {
+    if (optionGiven(line.cameraViewAngleOption)) v.camera.viewAngle = line.cameraViewAngle;
+    if (optionGiven(line.cameraClippingRangeOption)) {
         float n = line.cameraClippingRange[0], f = line.cameraClippingRange[1];
         if (!(n > 0 && f > n))
             throw CLI::ValidationError("--camera-clipping-range", "needs 0 < NEAR < FAR, got " +
@@ -249,18 +210,18 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     if (!material) // the validator has caught this already; keep the invariant visible
         throw CLI::ValidationError("--material", "unknown material '" + line.material + "'");
     v.material = *material;
-    if (given(line.colorOption)) {
+    if (optionGiven(line.colorOption)) {
         glm::vec4 c(vec(line.color), 1.0f);
         v.material.ambient = c;
         v.material.diffuse = c;
     }
-    v.overrideFileMaterials = given(line.materialOption) || given(line.colorOption);
+    v.overrideFileMaterials = optionGiven(line.materialOption) || optionGiven(line.colorOption);
     v.shading = line.shading == "flat" ? ShadeModel::Flat : ShadeModel::Smooth;
     v.twoSidedLighting = line.lighting == "two-sided";
     v.cull = line.cull == "back"    ? CullMode::Back
              : line.cull == "front" ? CullMode::Front
                                     : CullMode::None;
-    if (given(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
+    if (optionGiven(line.backgroundColorOption)) v.background = vec(line.backgroundColor);
     applyDisplayOptions(line.display, v);
     applyTextureOptions(line.texture, v);
     applyStereoOptions(line.stereo, v);
@@ -268,6 +229,9 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     applyFogOptions(line.fog, v);
     applyGridOptions(line.grid, v);
     applyCutOptions(line.cut, v);
+    if (v.stereo.mode != StereoMode::Off && v.camera.orthographic)
+        throw CLI::ValidationError("--stereo", "cannot be used with --camera-orthographic (the "
+                                               "eyes' frustums are perspective)");
 
     r.allowInline = !line.noInline;
     r.stl.creaseAngleDegrees = line.creaseAngle;

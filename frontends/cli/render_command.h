@@ -30,6 +30,7 @@
 
 #include "formats/model_file.h"
 #include "frontends/cli/camera_options.h"
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/cli/cut_options.h"
 #include "frontends/cli/display_options.h"
 #include "frontends/cli/fog_options.h"
@@ -42,7 +43,6 @@
 #include "frontends/viewer/tiling.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <iosfwd>
 #include <optional>

@@ -1,19 +1,13 @@
 #include "frontends/cli/stereo_options.h"
 
+#include "frontends/cli/option_checks.h"
+
+#include <CLI/CLI.hpp>
 #include <cmath>
 
 namespace facet {
 
-namespace {
-
-bool given(const CLI::Option* o) {
-    return o && o->count() > 0;
-}
-
-} // namespace
-
 void addStereoOptions(CLI::App& cmd, StereoCommandLine& line) {
-    line.command = &cmd;
     line.stereoOption =
         cmd.add_option("--stereo", line.stereo,
                        "Stereo picture: anaglyph (both eyes in one image, through coloured "
@@ -62,25 +56,26 @@ void addStereoOptions(CLI::App& cmd, StereoCommandLine& line) {
 void applyStereoOptions(const StereoCommandLine& line, ViewSettings& settings) {
     StereoSettings& s = settings.stereo;
     s.antiAliasing = line.antiAliasing;
-    const bool stereo = given(line.stereoOption);
+    const bool stereo = optionGiven(line.stereoOption);
     const bool anaglyph = stereo && line.stereo == "anaglyph";
     auto requireAnaglyph = [&](const CLI::Option* o, const char* name) {
-        if (given(o) && !anaglyph) throw CLI::ValidationError(name, "needs --stereo anaglyph");
+        if (optionGiven(o) && !anaglyph)
+            throw CLI::ValidationError(name, "needs --stereo anaglyph");
     };
     requireAnaglyph(line.anaglyphOption, "--anaglyph");
     requireAnaglyph(line.popOption, "--pop");
     requireAnaglyph(line.anaglyphColorsOption, "--anaglyph-colors");
     requireAnaglyph(line.methodOption, "--stereo-method");
-    if (given(line.crossEyedOption) && !(stereo && line.stereo == "side-by-side"))
+    if (optionGiven(line.crossEyedOption) && !(stereo && line.stereo == "side-by-side"))
         throw CLI::ValidationError("--cross-eyed", "needs --stereo side-by-side");
-    if (given(line.eyeSeparationOption)) {
+    if (optionGiven(line.eyeSeparationOption)) {
         if (!stereo) throw CLI::ValidationError("--eye-separation", "needs --stereo");
         if (!std::isfinite(line.eyeSeparation) || line.eyeSeparation < 0)
             throw CLI::ValidationError("--eye-separation", "must be a finite number >= 0, got " +
                                                                std::to_string(line.eyeSeparation));
         s.eyeSeparation = line.eyeSeparation;
     }
-    if (given(line.focalDistanceOption)) {
+    if (optionGiven(line.focalDistanceOption)) {
         if (!stereo) throw CLI::ValidationError("--focal-distance", "needs --stereo");
         if (!std::isfinite(line.focalDistance) || !(line.focalDistance > 0))
             throw CLI::ValidationError("--focal-distance", "must be a finite number > 0, got " +
@@ -88,11 +83,6 @@ void applyStereoOptions(const StereoCommandLine& line, ViewSettings& settings) {
         s.focalDistance = line.focalDistance;
     }
     if (!stereo) return;
-    const CLI::Option* orthographic =
-        line.command ? line.command->get_option_no_throw("--camera-orthographic") : nullptr;
-    if (given(orthographic))
-        throw CLI::ValidationError("--stereo", "cannot be used with --camera-orthographic (the "
-                                               "eyes' frustums are perspective)");
     s.mode = anaglyph ? StereoMode::Anaglyph : StereoMode::SideBySide;
     s.glasses = line.anaglyph == "red-cyan"        ? AnaglyphGlasses::RedCyan
                 : line.anaglyph == "green-magenta" ? AnaglyphGlasses::GreenMagenta

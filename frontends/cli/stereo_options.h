@@ -11,13 +11,14 @@
 //   naming the option (exit 2) for: S negative or not finite, F not positive or not finite;
 //   --anaglyph, --pop, --anaglyph-colors or --stereo-method without --stereo anaglyph;
 //   --cross-eyed without --stereo side-by-side; --eye-separation or --focal-distance without
-//   --stereo; --stereo with --camera-orthographic (when that option is registered on `cmd`).
+//   --stereo. (--stereo with --camera-orthographic is refused by makeRenderRequest, which sees
+//   both settings.)
 //   Out-of-range N and unknown names are CLI11's own errors, naming the option too.
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <string>
 
 namespace facet {
@@ -33,7 +34,6 @@ struct StereoCommandLine {
     bool crossEyed = false;
     int antiAliasing = 1;
 
-    const CLI::App* command = nullptr; // for --camera-orthographic, registered elsewhere
     CLI::Option* stereoOption = nullptr;
     CLI::Option* anaglyphOption = nullptr;
     CLI::Option* popOption = nullptr;

@@ -1,11 +1,11 @@
 #include "frontends/cli/texture_options.h"
 
+#include "frontends/cli/option_checks.h"
 #include "frontends/viewer/model_texture.h"
 #include "frontends/viewer/texture_mapping.h"
 
-#include <cmath>
+#include <CLI/CLI.hpp>
 #include <ostream>
-#include <sstream>
 
 namespace facet {
 
@@ -51,28 +51,19 @@ void addTextureOptions(CLI::App& command, TextureCommandLine& line) {
             .add_option("--texture-repeat", line.repeat,
                         "K: the image repeats K times across the mapping (0 < K <= 10000)")
             ->capture_default_str()
-            ->check(CLI::Validator(
-                [](std::string& value) -> std::string {
-                    std::istringstream in(value);
-                    float k = 0;
-                    in >> k;
-                    const bool ok = in && in.peek() == std::char_traits<char>::eof() &&
-                                    std::isfinite(k) && k > 0 && k <= kMaxRepeat;
-                    return ok ? std::string() : "'" + value + "' is not a number in (0, 10000]";
-                },
-                "", ""));
+            ->check(finiteNumberIn(0, kMaxRepeat, true, false));
 }
 
 void applyTextureOptions(const TextureCommandLine& line, ViewSettings& settings) {
-    auto given = [](const CLI::Option* o) { return o && o->count() > 0; };
-    if (!given(line.imageOption)) {
+    if (!optionGiven(line.imageOption)) {
         for (const CLI::Option* o : {line.mappingOption, line.repeatOption})
-            if (given(o)) throw CLI::ValidationError(o->get_name(), "needs --texture IMAGE");
+            if (optionGiven(o)) throw CLI::ValidationError(o->get_name(), "needs --texture IMAGE");
         return;
     }
     if (line.image.empty()) throw CLI::ValidationError("--texture", "needs an image file");
     settings.texture.image = line.image;
-    if (given(line.mappingOption)) settings.texture.mapping = parseTextureMapping(line.mapping);
+    if (optionGiven(line.mappingOption))
+        settings.texture.mapping = parseTextureMapping(line.mapping);
     settings.texture.repeat = line.repeat;
 }
 

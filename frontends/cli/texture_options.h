@@ -16,10 +16,10 @@
 #pragma once
 
 #include "formats/scene.h"
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 

@@ -1,7 +1,10 @@
 #include "frontends/cli/tiling_options.h"
 
+#include "frontends/cli/option_checks.h"
 #include "frontends/cli/render_command.h"
 #include "frontends/viewer/tiling.h"
+
+#include <CLI/CLI.hpp>
 
 namespace facet {
 
@@ -15,17 +18,13 @@ void addTilingOptions(CLI::App& command, TilingCommandLine& line) {
                         "one whose cells are closest to square (smallest max(a, 1/a), a = cell "
                         "width / height), then the fewest empty cells, then the most columns")
             ->capture_default_str()
-            ->check(CLI::Validator(
-                [](std::string& value) -> std::string {
-                    if (parseTileChoice(value)) return {};
-                    return "'" + value + "' is not auto or COLSxROWS (e.g. 3x2, each 1.." +
-                           std::to_string(kMaxTileCount) + ")";
-                },
-                "", ""));
+            ->check(textCheck(
+                [](const std::string& value) { return parseTileChoice(value).has_value(); },
+                "auto or COLSxROWS (e.g. 3x2, each 1.." + std::to_string(kMaxTileCount) + ")"));
 }
 
 void applyTilingOptions(const TilingCommandLine& line, RenderRequest& request) {
-    const bool given = line.tileOption && line.tileOption->count() > 0;
+    const bool given = optionGiven(line.tileOption);
     const int models = static_cast<int>(request.models.size());
     if (models < 2 && !given) return;
     if (request.view.viewpoint)

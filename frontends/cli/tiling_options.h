@@ -14,7 +14,8 @@
 // - Not thread-safe (CLI11 parsing state).
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "frontends/cli/cli11_fwd.h"
+
 #include <string>
 
 namespace facet {

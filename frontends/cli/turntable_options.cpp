@@ -3,9 +3,11 @@
 #include "formats/io/ascii_case.h"
 #include "formats/io/gif_writer.h"
 #include "formats/io/image_io.h"
+#include "frontends/cli/option_checks.h"
 #include "frontends/cli/progress.h"
 #include "frontends/viewer/turntable.h"
 
+#include <CLI/CLI.hpp>
 #include <cctype>
 #include <cstdio>
 #include <optional>
@@ -80,8 +82,8 @@ std::string framePath(const std::string& pattern, int frame) {
 TurntableRequest makeTurntableRequest(const TurntableCommandLine& line, const std::string& output,
                                       int benchmark) {
     TurntableRequest r;
-    const bool turntable = line.framesOption && line.framesOption->count() > 0;
-    const bool delay = line.delayOption && line.delayOption->count() > 0;
+    const bool turntable = optionGiven(line.framesOption);
+    const bool delay = optionGiven(line.delayOption);
     if (!turntable) {
         if (delay) throw CLI::ValidationError("--turntable-delay", "needs --turntable");
         return r;

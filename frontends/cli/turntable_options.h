@@ -22,12 +22,12 @@
 #pragma once
 
 #include "formats/scene.h"
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/view_settings.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 

@@ -5,7 +5,7 @@ facet_add_gtest(test_frontends unit
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
     test_feature_edges.cpp test_render_display.cpp test_render_stereo.cpp test_render_cuts.cpp
-  LIBS facet_cli)
+  LIBS facet_test_cli)
 # --fog*, --camera-azimuth/elevation/orthographic, --grid, --walk, --turntable.
 facet_add_gtest(test_camfog unit
   SOURCES test_camera_turn.cpp test_fog_settings.cpp test_floor_grid.cpp test_render_camfog.cpp
@@ -16,7 +16,7 @@ facet_add_corpus_gtest(test_frontends_corpus
 # Several models in one picture: the sheet's layout, captions and `facet render a b c`.
 facet_add_gtest(test_tiling unit
   SOURCES test_tiling.cpp test_render_tiling.cpp
-  LIBS facet_cli)
+  LIBS facet_test_cli)
 # VRML Material transparency: the sorted, blended pass of frontends/viewer/transparency.h.
 facet_add_gtest(test_transparency unit
   SOURCES test_transparency.cpp
@@ -91,7 +91,7 @@ facet_exit_test(cut_cap_without_cut 2 "--cut-cap: needs a --cut" render ${sample
 if(FACET_MESA AND NOT FACET_FUZZ)
   facet_add_gtest(test_frontends_mesa conformance
     SOURCES test_frontends_mesa.cpp
-    LIBS facet_cli facet_osmesa_reference)
+    LIBS facet_test_cli facet_osmesa_reference)
   # VRML transparency's sorted, blended pass against Mesa given the same draws.
   facet_add_gtest(test_transparency_mesa conformance
     SOURCES test_transparency_mesa.cpp
@@ -102,7 +102,7 @@ endif()
 # (frontends/viewer/texture_mapping.h, frontends/cli/texture_options.h).
 facet_add_gtest(test_frontends_texture unit
   SOURCES test_texture_mapping.cpp test_render_texture.cpp
-  LIBS facet_cli)
+  LIBS facet_test_cli)
 target_include_directories(test_frontends_texture PRIVATE ${STB_INCLUDE_DIR})
 facet_exit_test(render_texture_missing 1 "${FACET_CLI_SCRATCH}/missing_texture.png" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --resolution 8,6 --texture ${FACET_CLI_SCRATCH}/missing_texture.png)
 facet_exit_test(render_texture_bad_mapping 2 "--texture-mapping" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --texture ${PROJECT_SOURCE_DIR}/tests/data/images/wood.png --texture-mapping cube)

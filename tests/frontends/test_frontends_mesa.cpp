@@ -20,6 +20,7 @@
 #include "frontends/viewer/scene_draw.h"
 #include "tests/reference/osmesa_renderer.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/parse_args.h"
 
 #include <cmath>
 #include <cstdio>
@@ -168,18 +169,15 @@ INSTANTIATE_TEST_SUITE_P(
 constexpr int kVrmlWidth = 256;
 constexpr int kVrmlHeight = 192;
 
-// The RenderRequest `facet ARGS...` makes (args without the program name).
+// The RenderRequest `facet ARGS...` makes (args without the program name, "render" first).
 RenderRequest parseRenderRequest(const std::vector<std::string>& args) {
-    CLI::App app{kFacetDescription, "facet"};
-    RenderCommandLine line;
-    CLI::App* render = addRenderCommand(app, line);
-    RenderRequest request;
-    std::ostringstream out, err;
-    std::optional<int> error = parseFacetCommandLine(app, args, out, err, [&] {
-        if (render->parsed()) request = makeRenderRequest(line);
-    });
-    EXPECT_FALSE(error.has_value()) << out.str() << err.str();
-    return request;
+    EXPECT_EQ(args.at(0), "render");
+    try {
+        return test::parseRenderArgs({args.begin() + 1, args.end()});
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "bad command line: " << e.what();
+        return RenderRequest{};
+    }
 }
 
 // What runRender() draws for `request` (frontends/viewer/frame.h renderFrame), as the camera

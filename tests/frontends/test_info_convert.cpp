@@ -11,6 +11,7 @@
 #include "frontends/viewer/view_settings.h"
 #include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/parse_args.h"
 #include "tests/support/test_files.h"
 
 #include <filesystem>
@@ -230,15 +231,7 @@ Scene read(const std::string& path) {
 }
 
 TEST(ConvertCommand, OutputFormatFromOptionOrExtension) {
-    auto request = [](std::vector<std::string> args) {
-        CLI::App app{"facet"};
-        ConvertCommandLine line;
-        addConvertCommand(app, line);
-        std::vector<std::string> reversed(args.rbegin(), args.rend());
-        reversed.push_back("convert");
-        app.parse(reversed);
-        return makeConvertRequest(line);
-    };
+    constexpr auto request = test::parseConvertArgs;
     EXPECT_EQ(request({"a.wrl", "b.stl"}).format, OutputFormat::StlBinary);
     EXPECT_EQ(request({"a.wrl", "b.STL"}).format, OutputFormat::StlBinary);
     EXPECT_EQ(request({"a.wrl", "b.stl", "--format", "stl-ascii"}).format, OutputFormat::StlAscii);

@@ -13,6 +13,7 @@
 #include "frontends/viewer/stereo.h"
 #include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/parse_args.h"
 #include "tests/support/test_files.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -409,15 +410,8 @@ TEST(StereoFrame, ThreadCountInvariant) {
 
 // --- options ---
 
-RenderRequest parse(std::vector<std::string> args) {
-    CLI::App app{"facet"};
-    RenderCommandLine line;
-    addRenderCommand(app, line);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    reversed.push_back("render");
-    app.parse(reversed);
-    return makeRenderRequest(line);
-}
+// `render ARGS...` as the CLI parses it (tests/support/parse_args.h).
+constexpr auto parse = test::parseRenderArgs;
 
 TEST(StereoOptions, DefaultsDrawAsWithoutStereo) {
     const StereoSettings s = parse({"m.stl", "-o", "x.png"}).view.stereo;
@@ -484,29 +478,19 @@ TEST(StereoOptions, BadValuesExitWith2NamingTheOption) {
     }
 }
 
-// --camera-orthographic comes from another options file; whenever it is registered on the
-// command, --stereo refuses it.
+// The eyes' frustums are perspective: --stereo with --camera-orthographic is an error naming
+// both, and either alone is fine.
 TEST(StereoOptions, StereoWithCameraOrthographicIsAnError) {
-    CLI::App app{"render"};
-    StereoCommandLine line;
-    bool orthographic = false;
-    app.add_flag("--camera-orthographic", orthographic);
-    addStereoOptions(app, line);
-    app.parse(std::vector<std::string>{"anaglyph", "--stereo", "--camera-orthographic"});
-    ViewSettings settings;
     try {
-        applyStereoOptions(line, settings);
+        parse({kSample, "-o", "x.png", "--stereo", "anaglyph", "--camera-orthographic"});
         ADD_FAILURE() << "no error";
-    } catch (const CLI::ValidationError& e) {
+    } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("--camera-orthographic"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("--stereo"), std::string::npos);
     }
-    CLI::App plain{"render"};
-    StereoCommandLine plainLine;
-    plain.add_flag("--camera-orthographic", orthographic);
-    addStereoOptions(plain, plainLine);
-    plain.parse(std::vector<std::string>{"--camera-orthographic"});
-    EXPECT_NO_THROW(applyStereoOptions(plainLine, settings)); // without --stereo: fine
+    EXPECT_TRUE(parse({kSample, "-o", "x.png", "--camera-orthographic"}).view.camera.orthographic);
+    EXPECT_EQ(parse({kSample, "-o", "x.png", "--stereo", "side-by-side"}).view.stereo.mode,
+              StereoMode::SideBySide);
 }
 
 TEST(StereoOptions, SideBySideWritesTwiceTheWidth) {

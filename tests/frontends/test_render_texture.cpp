@@ -6,6 +6,7 @@
 #include "frontends/cli/render_command.h"
 #include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/parse_args.h"
 #include "tests/support/test_files.h"
 
 #include <cstdint>
@@ -37,15 +38,8 @@ std::vector<std::string> renderSample(const std::string& out, std::vector<std::s
     return args;
 }
 
-RenderRequest parse(std::vector<std::string> args) {
-    CLI::App app{"facet"};
-    RenderCommandLine line;
-    addRenderCommand(app, line);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    reversed.push_back("render");
-    app.parse(reversed);
-    return makeRenderRequest(line);
-}
+// `render ARGS...` as the CLI parses it (tests/support/parse_args.h).
+constexpr auto parse = test::parseRenderArgs;
 
 TEST(RenderTexture, OptionsReachTheViewSettings) {
     const RenderRequest none = parse({kSample, "-o", "x.png"});

@@ -10,6 +10,7 @@
 #include "frontends/viewer/sheet.h"
 #include "tests/support/golden_scenes.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/parse_args.h"
 #include "tests/support/test_files.h"
 
 #include <filesystem>
@@ -31,15 +32,8 @@ std::string scratch(const std::string& name) {
     return test::scratchPath("frontends_tiling", name);
 }
 
-RenderRequest parse(std::vector<std::string> args) {
-    CLI::App app{"facet"};
-    RenderCommandLine line;
-    addRenderCommand(app, line);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    reversed.push_back("render");
-    app.parse(reversed);
-    return makeRenderRequest(line);
-}
+// `render ARGS...` as the CLI parses it (tests/support/parse_args.h).
+constexpr auto parse = test::parseRenderArgs;
 
 TEST(RenderTiling, SeveralModelsMakeASheetAndTileChoosesItsGrid) {
     RenderRequest r = parse({"a.stl", "b.wrl", "-o", "x.png", "c.stl"});
