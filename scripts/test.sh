@@ -9,7 +9,7 @@
 #                            (SSE2 only), plus build/   and test_conformance's facet pictures,
 #                            (native) and build-clang/  each at 1, 2 and 8 threads: PNG bytes
 #                            (AVX2)                     equal across threads and builds (cmp)
-#   4. asan     build-asan/  GCC, RelWithDebInfo,       ctest -L 'unit|corpus', then
+#   4. asan     build-asan/  GCC, -O1 -g1,              ctest -L 'unit|corpus', then
 #                            -DFACET_SANITIZE=ON        -L conformance with Mesa's own leaks
 #                            (ASan + UBSan)             suppressed (scripts/lsan_mesa.supp)
 #   5. fuzz     build-fuzz/  clang, -DFACET_FUZZ=ON     ctest -L fuzz: a bounded libFuzzer run
@@ -222,7 +222,11 @@ stage_portable() {
 
 stage_asan() {
     banner "[asan] GCC RelWithDebInfo ASan+UBSan build in build-asan/, ctest -L 'unit|corpus', -L conformance"
+    # -O1 -g1 (line tables): ASan's own advice for readable reports, and a third less compile
+    # time than RelWithDebInfo's -O2 -g, which this stage spends most of its time on.
     configure_and_build build-asan -- -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITIZE=ON \
+        -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
         -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ || { note="build failed"; return 1; }
     local rc=0
     ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
