@@ -19,7 +19,7 @@
 
 #include "raster/blend.h"
 #include "raster/color_mask.h"
-#include "raster/depth_test.h"
+#include "raster/compare_func.h"
 #include "raster/stencil.h"
 #include "raster/tile_target.h"
 
@@ -46,7 +46,7 @@ inline bool fragmentTestPixel(const FragmentState& f, float z, float& depth,
 template <typename F, typename I>
 inline I fragmentTestLanes(const FragmentState& f, I mask, F z, F& depth, I& stencil) {
     I depthPass = mask;
-    if (f.depthTest) depthPass &= depthCompare(f.depthFunc, z, depth, I{}, I{} - 1);
+    if (f.depthTest) depthPass &= compareFunc(f.depthFunc, z, depth, I{}, I{} - 1);
     I pass = depthPass;
     if (f.stencil.enabled) {
         const StencilState& s = f.stencil;

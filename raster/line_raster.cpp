@@ -1,6 +1,6 @@
 #include "raster/line_raster.h"
 
-#include "raster/depth_test.h"
+#include "raster/compare_func.h"
 #include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
 

@@ -6,13 +6,14 @@
 //   work on int32 lanes (raster/simd.h) holding values 0..255; loadStencilBytes() and
 //   storeStencilBytes() move 4 or 8 consecutive bytes of a row into and out of such lanes.
 // - stencilPasses(): (ref & valueMask) func (stored & valueMask), GL's operand order (Less passes
-//   when the masked reference is below the masked stored value). `ref` must already be clamped
-//   to [0, 255] (clampedStencil() does it once per draw).
+//   when the masked reference is below the masked stored value; raster/compare_func.h). `ref` must
+//   already be clamped to [0, 255] (clampedStencil() does it once per draw).
 // - stencilAction(): the new value of one StencilOp (state.h lists them), before the write mask;
 //   stencilWrite() applies the write mask: (new & writeMask) | (old & ~writeMask).
 // - Pure functions: usable from any thread.
 #pragma once
 
+#include "raster/compare_func.h"
 #include "raster/simd.h"
 #include "raster/state.h"
 
@@ -29,26 +30,7 @@ inline StencilState clampedStencil(StencilState s) {
 }
 
 inline bool stencilPasses(const StencilState& s, std::uint8_t stored) {
-    const int ref = s.ref & s.valueMask, value = stored & s.valueMask;
-    switch (s.func) {
-    case CompareFunc::Never:
-        return false;
-    case CompareFunc::Less:
-        return ref < value;
-    case CompareFunc::Equal:
-        return ref == value;
-    case CompareFunc::LessEqual:
-        return ref <= value;
-    case CompareFunc::Greater:
-        return ref > value;
-    case CompareFunc::NotEqual:
-        return ref != value;
-    case CompareFunc::GreaterEqual:
-        return ref >= value;
-    case CompareFunc::Always:
-        return true;
-    }
-    return false;
+    return compareFunc(s.func, s.ref & s.valueMask, stored & s.valueMask, false, true);
 }
 
 inline std::uint8_t stencilAction(StencilOp op, std::uint8_t s, int ref) {
@@ -80,27 +62,8 @@ inline std::uint8_t stencilWrite(std::uint8_t value, std::uint8_t old, std::uint
 // Lanes: all-true (-1) where the test passes.
 template <typename I>
 inline I stencilPassLanes(const StencilState& s, I stored) {
-    const std::int32_t ref = s.ref & s.valueMask;
-    const I value = stored & std::int32_t(s.valueMask);
-    switch (s.func) {
-    case CompareFunc::Never:
-        return I{};
-    case CompareFunc::Less:
-        return ref < value;
-    case CompareFunc::Equal:
-        return ref == value;
-    case CompareFunc::LessEqual:
-        return ref <= value;
-    case CompareFunc::Greater:
-        return ref > value;
-    case CompareFunc::NotEqual:
-        return ref != value;
-    case CompareFunc::GreaterEqual:
-        return ref >= value;
-    case CompareFunc::Always:
-        return I{} - 1;
-    }
-    return I{};
+    const I ref = I{} + (s.ref & s.valueMask);
+    return compareFunc(s.func, ref, stored & std::int32_t(s.valueMask), I{}, I{} - 1);
 }
 
 template <typename I>

@@ -1,6 +1,6 @@
 #include "raster/textured_triangle.h"
 
-#include "raster/depth_test.h"
+#include "raster/compare_func.h"
 #include "raster/edge_function.h"
 #include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
@@ -265,7 +265,7 @@ void rasterizeVaryings(const TileTarget& target, const PixelRect& clip,
                 for (int k = 0; k < kLanes; ++k)
                     if (mask[k]) stored[k] = depthRow[(k >> 2) * stride + (k & 3)];
             }
-            mask &= depthCompare(depthFunc, z, stored, IntLanes{}, IntLanes{} - 1);
+            mask &= compareFunc(depthFunc, z, stored, IntLanes{}, IntLanes{} - 1);
             if (!anyLane(mask)) return;
             if (fragment.depthMask) {
                 if (inClip) {

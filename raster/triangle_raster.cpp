@@ -1,6 +1,6 @@
 #include "raster/triangle_raster.h"
 
-#include "raster/depth_test.h"
+#include "raster/compare_func.h"
 #include "raster/edge_function.h"
 #include "raster/fragment_ops.h"
 #include "raster/framebuffer.h"
@@ -150,7 +150,7 @@ struct Stamp4x4 {
 
 template <typename F, typename I>
 inline I depthPassMask(CompareFunc f, F z, F stored) {
-    return depthCompare(f, z, stored, I{}, I{} - 1);
+    return compareFunc(f, z, stored, I{}, I{} - 1);
 }
 
 // The colour planes carry c * 255 (2.14.9's scale folded into the set-up), so quantisation is

@@ -2,7 +2,7 @@
 // Renderer: same coverage and depth as the untextured path, exact texels on a pixel-aligned
 // quad, the texture matrix, perspective-correct coordinates, fog by eye depth, incomplete
 // textures, thread-count invariance, bad input; and every bit against the per-quad scalar walk.
-#include "raster/depth_test.h"
+#include "raster/compare_func.h"
 #include "raster/framebuffer.h"
 #include "raster/simd.h"
 #include "raster/texture.h"
