@@ -7,6 +7,7 @@
 #   frontends/viewer/  includes no frontends/cli/, frontends/window/, SDL or CLI11 header
 #                      (the viewer library sits below both programs)
 #   frontends/cli/     includes no frontends/window/ or SDL header
+#   frontends/ headers include no CLI11 header (only .cpp files do: frontends/cli/cli11_fwd.h)
 # so frontends -> formats, raster; SDL only in frontends/window; CLI11 only in frontends/cli.
 # Prints every include that breaks a rule as FILE:LINE: the line, and why; exits 1 if there is
 # one, 2 on a bad argument, 0 otherwise (with a count of the files scanned, so that a tree
@@ -23,12 +24,18 @@ cli11='CLI/'
 violations=0
 scanned=0
 
-# check DIR REGEX WHY: every include in DIR whose path matches REGEX is a violation.
+# check DIR REGEX WHY [headers]: every include in DIR's sources (with "headers": its *.h and
+# *.hpp only, not counted again as scanned) whose path matches REGEX is a violation.
 check() {
-    dir=$1 forbidden=$2 why=$3
+    dir=$1 forbidden=$2 why=$3 only=${4:-}
     [ -d "$dir" ] || return 0
-    for file in $(find "$dir" -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' \) | sort); do
-        scanned=$((scanned + 1))
+    if [ "$only" = headers ]; then
+        files=$(find "$dir" -type f \( -name '*.h' -o -name '*.hpp' \) | sort)
+    else
+        files=$(find "$dir" -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' \) | sort)
+    fi
+    for file in $files; do
+        [ "$only" = headers ] || scanned=$((scanned + 1))
         # grep -n prefixes LINE:, so the second pattern allows for it.
         hits=$(grep -nE "$include($forbidden)" "$file")
         [ -n "$hits" ] || continue
@@ -47,6 +54,8 @@ check frontends/viewer "frontends/cli/|frontends/window/|$sdl|$cli11" \
     "frontends/viewer/ includes no frontends/cli/, frontends/window/, SDL or CLI11"
 check frontends/cli "frontends/window/|$sdl" \
     "frontends/cli/ includes no frontends/window/ or SDL (SDL is frontends/window's alone)"
+check frontends "$cli11" \
+    "a frontends/ header includes no CLI11 (a .cpp does; headers use frontends/cli/cli11_fwd.h)" headers
 
 if [ "$scanned" -eq 0 ]; then
     echo "FAILED: no sources under $root/{raster,formats,frontends/viewer,frontends/cli}"

@@ -20,7 +20,8 @@ clean_tree() {
     printf '// ok\n#include "raster/state.h"\n#include "formats/scene.h"\n' \
         >"$scratch/tree/frontends/viewer/a.cpp"
     printf '// ok\n#include "frontends/viewer/a.h"\n#include <CLI/CLI.hpp>\n' \
-        >"$scratch/tree/frontends/cli/a.h"
+        >"$scratch/tree/frontends/cli/a.cpp"
+    printf '// ok\n#include "frontends/cli/cli11_fwd.h"\n' >"$scratch/tree/frontends/cli/a.h"
     printf '// ok\n#include <SDL2/SDL.h>\n#include "frontends/cli/a.h"\n' \
         >"$scratch/tree/frontends/window/a.cpp"
 }
@@ -62,6 +63,8 @@ expect_violation frontends/viewer/b.h '#include "frontends/cli/render_command.h"
 expect_violation frontends/viewer/b.cpp '#include "frontends/window/window.h"'
 expect_violation frontends/cli/b.cpp '#include <SDL2/SDL_events.h>'
 expect_violation frontends/cli/b.h '#include "frontends/window/window.h"'
+expect_violation frontends/cli/b.h '#include <CLI/CLI.hpp>'
+expect_violation frontends/window/b.hpp '#include <CLI/App.hpp>'
 
 rm -rf "$scratch/tree" && mkdir -p "$scratch/tree"
 if sh "$checker" "$scratch/tree" >/dev/null 2>&1; then
