@@ -50,6 +50,10 @@ find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_path(FASTFLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+# Dear ImGui (libimgui-dev, a static library with its platform back ends): the window's menus,
+# drawn by Facet's rasteriser (frontends/viewer/ui_draw.h).
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY NAMES libimgui.a imgui REQUIRED)
 
 add_subdirectory(raster)
 add_subdirectory(formats)

@@ -15,6 +15,7 @@ packages=(
     libgtest-dev libbenchmark-dev          # tests and benchmarks
     libosmesa6-dev                         # Mesa: the conformance oracle and the speed baseline
     libsdl2-dev                            # the interactive window (coming)
+    libimgui-dev                           # the window's menus (Dear ImGui), drawn by Facet
 )
 
 missing=()

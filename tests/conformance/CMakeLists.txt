@@ -13,3 +13,9 @@ set_tests_properties(test_conformance_softpipe PROPERTIES LABELS conformance
 facet_add_gtest(test_conformance_cuts conformance
   SOURCES conformance_cut_sections.cpp
   LIBS facet_viewer facet_osmesa_reference facet_test_scenes)
+
+# The user interface (frontends/viewer/ui_draw.h) against Dear ImGui's own OpenGL 2 back end
+# (in libimgui-dev's libimgui.a), which runs on Mesa's GL: libimgui before libOSMesa.
+facet_add_gtest(test_conformance_ui conformance
+  SOURCES conformance_ui.cpp
+  LIBS facet_test_ui facet_osmesa_reference ${IMGUI_LIBRARY} PkgConfig::OSMESA)

@@ -17,6 +17,10 @@ facet_add_corpus_gtest(test_frontends_corpus
 facet_add_gtest(test_tiling unit
   SOURCES test_tiling.cpp test_render_tiling.cpp
   LIBS facet_test_cli)
+# The user interface drawn by the rasteriser (frontends/viewer/ui_draw.h).
+facet_add_gtest(test_ui_draw unit
+  SOURCES test_ui_draw.cpp
+  LIBS facet_test_ui)
 # VRML Material transparency: the sorted, blended pass of frontends/viewer/transparency.h.
 facet_add_gtest(test_transparency unit
   SOURCES test_transparency.cpp

@@ -1,6 +1,7 @@
 # tests/reference: the Mesa (OSMesa) reference renderer and the scene generators that the
 # conformance tests (tests/conformance) and the benchmarks (bench/bench_raster) share.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# GLOBAL: tests/conformance links Mesa's GL directly too (Dear ImGui's OpenGL 2 back end).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 
 # Meshes, draw lists and the facet side of drawing them (no Mesa).
 add_library(facet_test_scenes STATIC test_scenes.cpp)

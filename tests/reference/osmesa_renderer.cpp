@@ -707,6 +707,17 @@ void MesaContext::readBack(Framebuffer& fb) {
     glReadPixels(0, 0, impl.width, impl.height, GL_DEPTH_COMPONENT, GL_FLOAT, fb.depth.data());
 }
 
+void MesaContext::renderCalls(int width, int height, glm::vec4 clearColor,
+                              const std::function<void()>& calls, Framebuffer& fb) {
+    impl_->makeCurrent(width, height);
+    impl_->clearColor = clearColor;
+    impl_->clearDepth = 1.0f;
+    impl_->clearStencil = 0;
+    impl_->clear();
+    calls();
+    readBack(fb);
+}
+
 std::vector<TextureLevel> MesaContext::generateMipmaps(const Texture& texture) {
     impl_->makeCurrent(impl_->width, impl_->height);
     Texture base = texture;

@@ -28,6 +28,7 @@
 #include "raster/framebuffer.h"
 #include "tests/reference/test_scenes.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,13 @@ public:
     void renderUploaded();
     // The picture of the last render()/renderUploaded() call.
     void readBack(Framebuffer& fb);
+
+    // Makes the context current on a width x height colour buffer, clears colour (to
+    // clearColor) and depth over the whole buffer, runs `calls` -- the caller's own GL 1.x
+    // calls, e.g. a library's GL back end linked against OSMesa -- then glFinish and the picture
+    // into fb. Use a MesaContext of its own for this: `calls` may leave any GL state behind.
+    void renderCalls(int width, int height, glm::vec4 clearColor,
+                     const std::function<void()>& calls, Framebuffer& fb);
 
     // glTexImage2D(level 0 of `texture`) + glGenerateMipmap, then every level read back with
     // glGetTexImage (as RGBA texels, expanded like facet's): Mesa's mip chain of that image.

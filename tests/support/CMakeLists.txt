@@ -9,3 +9,7 @@ target_link_libraries(facet_test_support PUBLIC facet_raster facet_formats GTest
 # that includes CLI11.
 add_library(facet_test_cli STATIC parse_args.cpp)
 target_link_libraries(facet_test_cli PUBLIC facet_cli)
+
+# One fixed Dear ImGui frame for the tests of frontends/viewer/ui_draw.h.
+add_library(facet_test_ui STATIC ui_frame.cpp)
+target_link_libraries(facet_test_ui PUBLIC facet_ui)

@@ -53,9 +53,9 @@ std::string goldenPath(const std::string& name) {
 }
 
 std::string testOutputPath(const std::string& fileName) {
-    std::filesystem::path dir = std::filesystem::current_path() / "test-output";
-    std::filesystem::create_directories(dir);
-    return (dir / fileName).string();
+    const std::filesystem::path path = std::filesystem::current_path() / "test-output" / fileName;
+    std::filesystem::create_directories(path.parent_path()); // "ui/panel.actual.png" too
+    return path.string();
 }
 
 Image diffImage(const Image& actual, const Image& expected, int tolerance) {
