@@ -1,5 +1,7 @@
 #include "frontends/cli/display_options.h"
 
+#include "frontends/cli/option_checks.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -46,7 +48,7 @@ void addDisplayOptions(CLI::App& command, DisplayCommandLine& line) {
                             "o = max(|dz/dx|, |dz/dy|) + 2^-24 in window depth), then every "
                             "polygon edge in --edge-color, unlit, untextured; solid+edges: the "
                             "same solid, then only the feature edges: where two facets meet at "
-                            "more than 30 degrees, and open edges (STL and VRML alike)")
+                            "more than --feature-angle, and open edges (STL and VRML alike)")
             ->capture_default_str()
             ->check(CLI::IsMember(std::vector<std::string>(std::begin(kModes), std::end(kModes))));
     command.add_flag("-e,--edges", line.edges, "Same as --mode solid+edges");
@@ -68,6 +70,14 @@ void addDisplayOptions(CLI::App& command, DisplayCommandLine& line) {
                     "(default: black)")
         ->delimiter(',')
         ->check(numberWhere([](float v) { return v >= 0 && v <= 1; }, "a number in [0, 1]"));
+    command
+        .add_option("--feature-angle", line.featureAngle,
+                    "Crease angle in degrees of solid+edges, in (0, 180] (default 30 degrees): "
+                    "an edge shared by two facets is drawn when their normals (from the corner "
+                    "order) differ by more than it; open and non-manifold edges always are, and "
+                    "at 180 only they are")
+        ->capture_default_str()
+        ->check(finiteNumberIn(0, 180, true, false));
 }
 
 void applyDisplayOptions(const DisplayCommandLine& line, ViewSettings& settings) {
@@ -81,6 +91,11 @@ void applyDisplayOptions(const DisplayCommandLine& line, ViewSettings& settings)
     mode.lineWidth = line.lineWidth;
     mode.pointSize = line.pointSize;
     mode.edgeColor = {line.edgeColor[0], line.edgeColor[1], line.edgeColor[2]};
+    // The check reads a double; a positive value below the floats' range would be 0 here.
+    if (!(line.featureAngle > 0))
+        throw CLI::ValidationError("--feature-angle", "'" + std::to_string(line.featureAngle) +
+                                                          "' is not a number in (0, 180]");
+    mode.featureAngleDegrees = line.featureAngle;
 }
 
 } // namespace facet

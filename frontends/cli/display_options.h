@@ -1,5 +1,6 @@
 // frontends/cli/display_options.h: the display-mode options of `facet render`: --mode,
-// -e/--edges, --line-width, --point-size, --edge-color (frontends/viewer/display_mode.h).
+// -e/--edges, --line-width, --point-size, --edge-color, --feature-angle
+// (frontends/viewer/display_mode.h).
 //
 // Contract
 // - addDisplayOptions() registers the options on the render command, writing into `line`;
@@ -8,8 +9,10 @@
 // - Values: --mode solid|wireframe|points|solid+edges|solid+wireframe; -e/--edges is
 //   solid+edges (with a --mode of another value: an error); --line-width W and --point-size S
 //   pixels in (0, 255] (rounded as GL rounds widths, at least 1); --edge-color R,G,B each in
-//   [0, 1] (default black). CLI11 rejects malformed values; applyDisplayOptions() throws
-//   CLI::ValidationError naming the option for what CLI11 does not check. Exit code 2 either way.
+//   [0, 1] (default black); --feature-angle DEG in (0, 180] (default 30), the crease angle of
+//   solid+edges (read in every mode, used by that one). CLI11 rejects malformed values;
+//   applyDisplayOptions() throws CLI::ValidationError naming the option for what CLI11 does not
+//   check. Exit code 2 either way.
 #pragma once
 
 #include "frontends/viewer/view_settings.h"
@@ -26,6 +29,7 @@ struct DisplayCommandLine {
     float lineWidth = 1;
     float pointSize = 1;
     std::array<float, 3> edgeColor{0, 0, 0};
+    float featureAngle = kFeatureAngleDegrees;
     CLI::Option* modeOption = nullptr;
 };
 

@@ -32,10 +32,12 @@ void prepareDisplayGeometry(DisplayGeometry& geometry, const Scene& scene,
         for (const Mesh& mesh : scene.meshes) geometry.edgeFlagMeshes.push_back(edgeFlagMesh(mesh));
         geometry.edgeFlagMeshesReady = true;
     }
-    if (style == DisplayStyle::SolidEdges && !geometry.featureEdgesReady) {
+    if (style == DisplayStyle::SolidEdges &&
+        (!geometry.featureEdgesReady || geometry.featureAngleDegrees != mode.featureAngleDegrees)) {
         geometry.featureEdges.clear();
         for (const Mesh& mesh : scene.meshes)
-            geometry.featureEdges.push_back(featureEdges(mesh, kFeatureAngleDegrees));
+            geometry.featureEdges.push_back(featureEdges(mesh, mode.featureAngleDegrees));
+        geometry.featureAngleDegrees = mode.featureAngleDegrees;
         geometry.featureEdgesReady = true;
     }
 }

@@ -10,7 +10,8 @@
 //       with GL edge flags (2.6.2: a corner's flag is its triangle's bit for the edge starting
 //       there), since indexed vertices shared by a polygon edge and a diagonal cannot carry both
 //       flags. Meshes without diagonals get an empty entry and are drawn as they are.
-//     * SolidEdges: featureEdges[mesh] (frontends/viewer/feature_edges.h, kFeatureAngleDegrees).
+//     * SolidEdges: featureEdges[mesh] (frontends/viewer/feature_edges.h) at the mode's
+//       featureAngleDegrees, computed again only when that angle changes.
 // - DisplayDraw is what the scene drawing reads: the mode, and the geometry (null: Solid only).
 // - Not thread-safe while being prepared; read-only afterwards.
 #pragma once
@@ -37,6 +38,7 @@ struct DisplayGeometry {
     bool edgeFlagMeshesReady = false;
     std::vector<EdgeFlagMesh> edgeFlagMeshes; // [mesh]; empty: the mesh has no diagonals
     bool featureEdgesReady = false;
+    float featureAngleDegrees = 0;          // the angle featureEdges were computed with
     std::vector<FeatureEdges> featureEdges; // [mesh]
 };
 

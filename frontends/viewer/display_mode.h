@@ -11,8 +11,10 @@
 //   kEdgeOffsetUnits: raster/polygon_offset.h), then the same polygons again in Line mode,
 //   unlit, in edgeColor, texture off, fog as the scene, depth test LESS, no offset.
 // - SolidEdges: the same solid pass, then only the feature edges (frontends/viewer/
-//   feature_edges.h: facets meeting at more than kFeatureAngleDegrees, and open edges) as GL
-//   lines in the same state as SolidWireframe's lines.
+//   feature_edges.h: edges whose two facets' normals differ by more than featureAngleDegrees,
+//   and open and non-manifold edges) as GL lines in the same state as SolidWireframe's lines.
+//   featureAngleDegrees is in (0, 180] (default kFeatureAngleDegrees, 30): at 180 no crease
+//   qualifies and only open and non-manifold edges are drawn.
 // - lineWidth (pixels) is the width of the lines these modes draw (Wireframe, the edges of
 //   SolidWireframe and SolidEdges), pointSize (pixels) the size of Points' points; the scene's
 //   own line and point sets keep width and size 1. Defaults draw as today.
@@ -23,6 +25,12 @@
 
 namespace facet {
 
+// glPolygonOffset of the solid pass under edges (3.6.5): o = 1 * m + 1 * 2^-24.
+inline constexpr float kEdgeOffsetFactor = 1.0f;
+inline constexpr float kEdgeOffsetUnits = 1.0f;
+// The default crease angle of feature edges (--feature-angle), for every format.
+inline constexpr float kFeatureAngleDegrees = 30.0f;
+
 enum class DisplayStyle { Solid, Wireframe, Points, SolidEdges, SolidWireframe };
 
 struct DisplayMode {
@@ -30,12 +38,7 @@ struct DisplayMode {
     float lineWidth = 1;
     float pointSize = 1;
     glm::vec3 edgeColor{0, 0, 0};
+    float featureAngleDegrees = kFeatureAngleDegrees; // --feature-angle
 };
-
-// glPolygonOffset of the solid pass under edges (3.6.5): o = 1 * m + 1 * 2^-24.
-inline constexpr float kEdgeOffsetFactor = 1.0f;
-inline constexpr float kEdgeOffsetUnits = 1.0f;
-// Feature edges: where two facets' normals differ by more than this, for every format.
-inline constexpr float kFeatureAngleDegrees = 30.0f;
 
 } // namespace facet

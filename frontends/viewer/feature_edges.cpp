@@ -36,7 +36,10 @@ FeatureEdges featureEdges(const Mesh& mesh, float angleDegrees) {
     }
     std::sort(edges.begin(), edges.end());
 
-    // Normals differing by more than the angle: cos(between) < cos(angle).
+    // Normals differing by more than the angle: cos(between) < cos(angle). No pair differs by
+    // more than 180 degrees, even where rounding puts the dot product of opposite normals
+    // below cos(180) = -1.
+    const bool creases = angleDegrees < 180.0f;
     const float cosLimit = std::cos(angleDegrees * 3.14159265358979f / 180.0f);
     out.positions = std::move(welder.positions);
     for (std::size_t i = 0; i < edges.size();) {
@@ -45,7 +48,7 @@ FeatureEdges featureEdges(const Mesh& mesh, float angleDegrees) {
         bool feature = j - i != 2; // open (1) or non-manifold (3+)
         if (!feature) {
             const glm::vec3 &n0 = normals[edges[i].second], &n1 = normals[edges[i + 1].second];
-            feature = glm::dot(n0, n1) < cosLimit;
+            feature = creases && glm::dot(n0, n1) < cosLimit;
         }
         if (feature) {
             out.segments.push_back(static_cast<std::uint32_t>(edges[i].first >> 32));

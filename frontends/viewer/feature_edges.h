@@ -4,7 +4,8 @@
 // - featureEdges() returns, as line segments (2 indices each into `positions`, in the mesh's
 //   coordinates), every edge of the mesh's triangles that is
 //     * a crease: shared by exactly two facets whose geometric normals (from the corner order,
-//       formats/mesh_build.h computeFaceNormal) differ by more than angleDegrees;
+//       formats/mesh_build.h computeFaceNormal) differ by more than angleDegrees (in float:
+//       dot(n0, n1) < cos(angleDegrees); none at angleDegrees >= 180);
 //     * open: used by one facet only (the boundary of an open mesh);
 //     * non-manifold: used by three or more facets;
 //   and not the other edges of the triangulation.

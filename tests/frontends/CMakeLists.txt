@@ -80,6 +80,7 @@ facet_exit_test(info_verbose_with_value 2 "verbose" info --verbose=often ${repea
 facet_exit_test(convert_verbose_help 0 "--verbose" convert --help)
 facet_exit_test(render_bad_mode 2 "--mode: hidden not in" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode hidden)
 facet_exit_test(render_bad_line_width 2 "--line-width" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --mode wireframe --line-width 0)
+facet_exit_test(render_bad_feature_angle 2 "--feature-angle" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png -e --feature-angle 0)
 facet_exit_test(render_sample 0 "wrote ${FACET_CLI_SCRATCH}/sample.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/sample.png --resolution 80,60 --up +Z --view iso)
 # Cut sections (frontends/cli/cut_options.h).
 facet_exit_test(cut_too_many 2 "--cut: at most 6" render ${sample} -o ${FACET_CLI_SCRATCH}/x.png --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy --cut xy)

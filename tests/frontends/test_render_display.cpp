@@ -186,5 +186,82 @@ TEST(DisplayGolden, SolidModeIsTheSolidGolden) {
     EXPECT_TRUE(test::matchesGolden(readImage(out), "frontends_bracket_iso"));
 }
 
+// --feature-angle: the crease angle of solid+edges (frontends/viewer/display_mode.h).
+TEST(FeatureAngle, OptionReachesTheModeAndDefaultsTo30) {
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png"}).view.display.featureAngleDegrees, 30.0f);
+    EXPECT_EQ(kFeatureAngleDegrees, 30.0f);
+    EXPECT_EQ(parse({"m.stl", "-o", "x.png", "-e", "--feature-angle", "89.5"})
+                  .view.display.featureAngleDegrees,
+              89.5f);
+    EXPECT_EQ(
+        parse({"m.stl", "-o", "x.png", "--feature-angle", "180"}).view.display.featureAngleDegrees,
+        180.0f);
+}
+
+TEST(FeatureAngle, BadValuesExitTwoNamingTheOption) {
+    const std::string out = scratch("bad_angle.png");
+    for (const char* value : {"0", "-5", "180.5", "360", "nan", "inf", "wide", "", "1e-50"}) {
+        const test::RunResult r =
+            run({"render", kSample, "-o", out, "-e", "--feature-angle", value});
+        EXPECT_EQ(r.code, 2) << value;
+        EXPECT_NE(r.err.find("--feature-angle"), std::string::npos) << value << ": " << r.err;
+    }
+    const test::RunResult help = run({"render", "--help"});
+    for (const char* text : {"--feature-angle", "(0, 180]", "differ by more"})
+        EXPECT_NE(help.out.find(text), std::string::npos) << text;
+}
+
+// The bracket's edges by angle: its plate, holes, boss top and bore meet at 90 degrees, its
+// round faces step by a few degrees per facet, and it is closed (no open edges). So 89 keeps
+// the right-angle edges, 91 and 180 keep none, and 1 adds the round faces' facet edges.
+TEST(FeatureAngle, TurnsTheBracketsEdgesOffAndOn) {
+    static const Scene scene = loadModel(kSample, ModelOptions{});
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    auto edgeCount = [&](float angle) { return featureEdges(scene.meshes[0], angle).edgeCount(); };
+    const std::size_t at30 = edgeCount(30), at89 = edgeCount(89), at1 = edgeCount(1);
+    EXPECT_GT(at89, 400u);
+    EXPECT_EQ(at89, at30); // nothing between 30 and 89 degrees
+    EXPECT_EQ(edgeCount(91), 0u);
+    EXPECT_EQ(edgeCount(180), 0u);
+    EXPECT_GT(at1, 2 * at30);
+
+    // The pictures: red edges at 89, none at 91 (exactly the offset solid), more at 1.
+    const std::uint32_t red = packRgba8({1, 0, 0, 1});
+    DisplayMode mode;
+    mode.style = DisplayStyle::SolidEdges;
+    mode.edgeColor = {1, 0, 0};
+    mode.featureAngleDegrees = 89;
+    const std::size_t red89 = pixelsOf(renderSample(mode), red);
+    DisplayMode byDefault = mode;
+    byDefault.featureAngleDegrees = kFeatureAngleDegrees;
+    EXPECT_EQ(red89, pixelsOf(renderSample(byDefault), red));
+    EXPECT_GT(red89, 300u);
+    mode.featureAngleDegrees = 91;
+    const Framebuffer none = renderSample(mode);
+    EXPECT_EQ(pixelsOf(none, red), 0u);
+    mode.featureAngleDegrees = 1;
+    EXPECT_GT(pixelsOf(renderSample(mode), red), red89 + 300);
+}
+
+// The display geometry follows the angle from frame to frame (the window changes it live).
+TEST(FeatureAngle, DisplayGeometryIsMadeAgainForANewAngle) {
+    static const Scene scene = loadModel(kSample, ModelOptions{});
+    DisplayGeometry geometry;
+    DisplayMode mode;
+    mode.style = DisplayStyle::SolidEdges;
+    prepareDisplayGeometry(geometry, scene, mode);
+    const std::size_t at30 = geometry.featureEdges[0].edgeCount();
+    const std::uint32_t* first = geometry.featureEdges[0].segments.data();
+    prepareDisplayGeometry(geometry, scene, mode); // the same angle: kept
+    EXPECT_EQ(geometry.featureEdges[0].segments.data(), first);
+    mode.featureAngleDegrees = 91;
+    prepareDisplayGeometry(geometry, scene, mode);
+    EXPECT_EQ(geometry.featureEdges[0].edgeCount(), 0u);
+    EXPECT_EQ(geometry.featureAngleDegrees, 91.0f);
+    mode.featureAngleDegrees = 30;
+    prepareDisplayGeometry(geometry, scene, mode);
+    EXPECT_EQ(geometry.featureEdges[0].edgeCount(), at30);
+}
+
 } // namespace
 } // namespace facet
