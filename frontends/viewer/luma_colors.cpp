@@ -2,6 +2,8 @@
 
 #include "raster/texture.h"
 
+#include <stdexcept>
+
 namespace facet {
 
 namespace {
@@ -38,23 +40,54 @@ Material lumaMaterial(const Material& m) {
     return out;
 }
 
-LumaSceneColors prepareLumaColors(const Scene& scene, const SceneTextures& textures) {
+LumaSceneColors prepareLumaColors(const Scene& scene, const SceneTextures& textures,
+                                  const ModelTextureResources* modelTexture) {
     LumaSceneColors out;
     out.meshColors.reserve(scene.meshes.size());
     for (const Mesh& mesh : scene.meshes) out.meshColors.push_back(lumaColors(mesh.colors));
     out.lineColors.reserve(scene.lines.size());
     for (const SceneLines& lines : scene.lines) out.lineColors.push_back(lumaColors(lines.colors));
     out.textures.images.reserve(textures.images.size());
-    for (const Texture& texture : textures.images) {
-        Texture grey;
-        grey.format = texture.format;
-        if (!texture.levels.empty()) grey.levels.push_back(texture.levels[0]);
-        for (TextureLevel& level : grey.levels)
-            for (glm::u8vec4& t : level.texels) t = lumaColor(t);
-        if (texture.levels.size() > 1) buildMipmaps(grey);
-        out.textures.images.push_back(std::move(grey));
-    }
+    for (const Texture& texture : textures.images)
+        out.textures.images.push_back(lumaTexture(texture));
+    prepareLumaModelTexture(out.modelTexture, modelTexture);
     return out;
+}
+
+Texture lumaTexture(const Texture& texture) {
+    Texture grey;
+    grey.format = texture.format;
+    if (!texture.levels.empty()) grey.levels.push_back(texture.levels[0]);
+    for (TextureLevel& level : grey.levels)
+        for (glm::u8vec4& t : level.texels) t = lumaColor(t);
+    if (texture.levels.size() > 1) buildMipmaps(grey);
+    return grey;
+}
+
+void prepareLumaModelTexture(LumaModelTexture& grey, const ModelTextureResources* resources) {
+    if (!resources || !modelTextureActive(*resources)) {
+        grey = LumaModelTexture{};
+        return;
+    }
+    if (grey.source == resources && grey.generation == resources->generation) return;
+    grey.texture = lumaTexture(resources->texture);
+    grey.generatedColors.clear();
+    for (const Mesh& mesh : resources->generatedMeshes)
+        grey.generatedColors.push_back(lumaColors(mesh.colors));
+    grey.source = resources;
+    grey.generation = resources->generation;
+}
+
+void applyLumaModelTexture(const LumaModelTexture& grey, const ModelTextureResources& resources,
+                           std::size_t i, PipelineState& state, VertexArrays& arrays) {
+    if (grey.source != &resources || grey.generation != resources.generation)
+        throw std::logic_error("applyLumaModelTexture: the grey copy was not prepared for this "
+                               "model texture");
+    if (i >= resources.shapes.size()) return;
+    if (state.texture.texture == &resources.texture) state.texture.texture = &grey.texture;
+    const ShapeTextureMapping& m = resources.shapes[i];
+    if (m.kind == ShapeTextureMapping::Kind::Generated && !arrays.colors.empty())
+        arrays.colors = grey.generatedColors[m.generated];
 }
 
 } // namespace facet

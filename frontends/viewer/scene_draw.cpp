@@ -269,6 +269,9 @@ bool shapeDraw(const Scene& scene, std::size_t i, const PipelineState& base,
         settings.luma && settings.textures ? &settings.luma->textures : settings.textures;
     if (settings.modelTexture) {
         applyModelTexture(*settings.modelTexture, scene, i, state, arrays, indices);
+        if (settings.luma)
+            applyLumaModelTexture(settings.luma->modelTexture, *settings.modelTexture, i, state,
+                                  arrays);
     } else if (textures && applyShapeTexture(state, scene, shape, *textures,
                                              settings.overrideFileMaterials, colorsReplaced)) {
         arrays.texCoords = mesh.texcoords;
@@ -339,7 +342,9 @@ void renderScene(Renderer& renderer, Framebuffer& fb, const Scene& scene, const 
         else
             renderer.clear(fb, settings.clearBits, settings.background, 1.0f);
     }
-    drawFloorGrid(renderer, fb, base, settings.grid); // before the cut: the grid is never cut
+    FloorGridDraw grid = settings.grid;
+    if (settings.luma) grid.color = glm::vec3(rec601Luma(grid.color)); // an anaglyph's grey
+    drawFloorGrid(renderer, fb, base, grid); // before the cut: the grid is never cut
     applyCutPlanes(base, settings.cut);
     if (scene.viewNodes.empty()) { // nothing depends on the viewer: no per-frame allocation
         drawScene(renderer, fb, scene, base, settings, scratch);

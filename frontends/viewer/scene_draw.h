@@ -72,8 +72,9 @@ struct DrawSettings {
     // what renderScene() clears first (ClearBits; the colour with every channel on), and the
     // grey copies of an anaglyph (frontends/viewer/luma_colors.h; null: the scene's colours):
     // with them every material and unlit colour, the fog colour, the edge colour of the display
-    // modes and the cut caps' colours are lumaMaterial()/lumaColor() of themselves and
-    // vertex colours and textures come from the copies.
+    // modes, the floor grid's and the cut caps' colours are lumaMaterial()/lumaColor() of
+    // themselves and vertex colours and textures (the --texture image's too, which must then
+    // be in luma->modelTexture: prepareLumaModelTexture) come from the copies.
     ColorMask colorMask{};
     unsigned clearBits = kClearColor | kClearDepth;
     const LumaSceneColors* luma = nullptr;

@@ -167,6 +167,8 @@ void renderStereoFrame(Renderer& renderer, const Scene& scene, const Camera& cam
                     prepareLumaColors(scene, draw.textures ? *draw.textures : kNoTextures);
                 resources.lumaPrepared = true;
             }
+            // Made again only when the --texture image changed since it was greyed.
+            prepareLumaModelTexture(resources.luma.modelTexture, draw.modelTexture);
             grey.luma = &resources.luma;
         }
         const EyeMasks masks = anaglyphMasks(stereo.glasses, stereo.pop);

@@ -212,7 +212,9 @@ void prepareModelTexture(ModelTextureResources& resources, const Scene& scene, c
                          const ModelTexture& texture, UpAxis up) {
     if (texture.image.empty() && !modelTextureActive(resources)) return; // off, stays off
     if (samePreparation(resources, texture, up)) return;
+    const std::uint64_t generation = resources.generation + 1;
     resources = ModelTextureResources{};
+    resources.generation = generation;
     if (texture.image.empty()) return;
 
     ModelTextureResources next;
@@ -246,6 +248,7 @@ void prepareModelTexture(ModelTextureResources& resources, const Scene& scene, c
     }
     next.prepared = texture;
     next.preparedUp = up;
+    next.generation = generation;
     resources = std::move(next);
 }
 

@@ -44,7 +44,9 @@
 //   planar shapes, and for box / cylinder / sphere one generated Mesh per shape (3 vertices per
 //   triangle). It does nothing when they were prepared for the same arguments, and clears them
 //   for an empty image. Throws what readTextureImageFile() throws (the message names the
-//   image); the resources are then cleared.
+//   image); the resources are then cleared. Each preparation that reads an image gets a new
+//   `generation` (1, 2, ... per ModelTextureResources), so that copies made from it
+//   (frontends/viewer/luma_colors.h) can tell that it changed.
 // - applyModelTexture() sets the texture unit, texgen and texture matrix of shape `i`'s draw
 //   and points `arrays` / `indices` at its generated mesh where it has one. No allocation.
 // - Thread-safety: pure functions; a ModelTextureResources is read-only while frames draw.
@@ -97,6 +99,7 @@ struct ModelTextureResources {
     Texture texture;                                   // mipmapped
     std::vector<ShapeTextureMapping> shapes;           // one per Scene::shapes entry
     std::vector<Mesh> generatedMeshes;
+    std::uint64_t generation = 0; // of the image and meshes above; 0: nothing prepared yet
 };
 
 void prepareModelTexture(ModelTextureResources& resources, const Scene& scene, const Bounds& bounds,

@@ -544,5 +544,153 @@ TEST(StereoGolden, AntiAliasing8) {
     expectGolden("frontends_bracket_anti_aliasing_8");
 }
 
+// The --texture texels and the --grid colour of an anaglyph are grey too. Red-cyan's right eye is
+// green and blue, so grey everywhere means green == blue in every pixel; with --anaglyph-colors
+// the wood and the green grid show (the test can fail), each on its own.
+const std::string kWood = std::string(FACET_SOURCE_DIR) + "/tests/data/images/wood.png";
+const std::string kMarble = std::string(FACET_SOURCE_DIR) + "/tests/data/images/marble.png";
+
+std::size_t greenIsNotBlue(const ColorBuffer& color) {
+    std::size_t n = 0;
+    for (std::uint32_t p : color) {
+        const glm::u8vec4 c = unpackRgba8(p);
+        n += c.g != c.b;
+    }
+    return n;
+}
+
+TEST(StereoFrame, ModelTextureAndGridColoursAreGreyed) {
+    const Scene scene = loadModel(kSample, StlOptions{});
+    for (int part = 0; part < 2; ++part) {
+        ViewSettings view = anaglyphView(AnaglyphGlasses::RedCyan, StereoPop::In);
+        view.material = Material{}; // grey already: only the texture or the grid has colour
+        view.overrideFileMaterials = true;
+        if (part == 0) {
+            view.texture.image = kWood;
+        } else {
+            view.grid.enabled = true;
+            view.grid.color = glm::vec3(0.1f, 0.9f, 0.2f);
+        }
+        EXPECT_EQ(greenIsNotBlue(render(scene, view).color), 0u) << part;
+        view.stereo.keepColors = true;
+        EXPECT_GT(greenIsNotBlue(render(scene, view).color), std::size_t(kWidth * kHeight / 50))
+            << part;
+    }
+}
+
+// Exactly: the anaglyph of a wood-textured, gridded bracket is the --anaglyph-colors picture of
+// the same scene greyed by hand (the image's pixels through lumaColor() into a PNG, the grid
+// colour and the material through rec601Luma() / lumaMaterial()), byte for byte, for both
+// stereo methods.
+TEST(StereoFrame, AnaglyphIsTheSceneGreyedByHand) {
+    const Scene scene = loadModel(kSample, StlOptions{});
+    Image wood = readImage(kWood);
+    for (std::size_t i = 0; i + 3 < wood.rgba.size(); i += 4) {
+        const glm::u8vec4 grey =
+            lumaColor(glm::u8vec4(wood.rgba[i], wood.rgba[i + 1], wood.rgba[i + 2], 255));
+        for (int k = 0; k < 3; ++k) wood.rgba[i + k] = grey[k];
+    }
+    const std::string greyWood = test::scratchPath("frontends_stereo", "grey_wood.png");
+    writePng(greyWood, wood);
+
+    ViewSettings view = anaglyphView(AnaglyphGlasses::RedBlue, StereoPop::In);
+    view.texture.image = kWood;
+    view.grid.enabled = true;
+    view.grid.color = glm::vec3(0.9f, 0.4f, 0.1f);
+    ViewSettings byHand = view;
+    byHand.stereo.keepColors = true;
+    byHand.texture.image = greyWood;
+    byHand.grid.color = glm::vec3(rec601Luma(view.grid.color));
+    byHand.material = lumaMaterial(view.material);
+    const Rendered expected = render(scene, byHand);
+    for (StereoMethod method : {StereoMethod::Masks, StereoMethod::Accumulation}) {
+        view.stereo.method = method;
+        const Rendered anaglyph = render(scene, view);
+        EXPECT_EQ(anaglyph.accumulated, method == StereoMethod::Accumulation);
+        EXPECT_TRUE(anaglyph.color == expected.color) << int(method);
+    }
+    // The grid's grey is in the picture: 0.9, 0.4, 0.1 -> 0.5141 -> 131 in the left eye's red.
+    EXPECT_EQ(packRgba8(glm::vec4(rec601Luma(view.grid.color))) & 0xffu, 131u);
+    std::size_t gridRed = 0;
+    for (std::uint32_t p : expected.color) gridRed += (p & 0xffu) == 131u;
+    EXPECT_GT(gridRed, 100u);
+    view.stereo.keepColors = true; // and the colours would differ
+    EXPECT_FALSE(render(scene, view).color == expected.color);
+}
+
+// The image is greyed once: later frames reuse the copy; another image is greyed again.
+TEST(StereoFrame, ModelTextureGreyCopyIsMadeOncePerImage) {
+    const Scene scene = loadModel(kSample, StlOptions{});
+    ViewSettings view = anaglyphView(AnaglyphGlasses::RedBlue, StereoPop::In);
+    view.texture.image = kWood;
+    FrameResources resources = prepareFrameResources(scene);
+    Renderer renderer(2);
+    Framebuffer fb;
+    renderFrame(renderer, scene, view, kWidth, kHeight, resources, fb);
+    const LumaModelTexture& grey = resources.stereo.luma.modelTexture;
+    ASSERT_EQ(grey.source, &resources.modelTexture);
+    ASSERT_FALSE(grey.texture.levels.empty());
+    const glm::u8vec4* texels = grey.texture.levels[0].texels.data();
+    const std::uint64_t generation = grey.generation;
+    EXPECT_EQ(grey.texture.levels[0].texels[5],
+              lumaColor(resources.modelTexture.texture.levels[0].texels[5]));
+    EXPECT_EQ(grey.texture.levels.size(), resources.modelTexture.texture.levels.size());
+    const ColorBuffer first = fb.color;
+    renderFrame(renderer, scene, view, kWidth, kHeight, resources, fb);
+    EXPECT_EQ(grey.texture.levels[0].texels.data(), texels);
+    EXPECT_EQ(grey.generation, generation);
+    EXPECT_TRUE(fb.color == first);
+
+    view.texture.image = kMarble;
+    renderFrame(renderer, scene, view, kWidth, kHeight, resources, fb);
+    EXPECT_EQ(grey.generation, generation + 1);
+    EXPECT_EQ(grey.texture.levels[0].texels[5],
+              lumaColor(resources.modelTexture.texture.levels[0].texels[5]));
+    EXPECT_FALSE(fb.color == first);
+
+    // A grey copy made for other resources is refused, not drawn in colour.
+    DrawSettings draw = cameraDrawSettings(
+        scene, view, frameCamera(scene, resources, view, kWidth, kHeight), resources);
+    const LumaSceneColors stale = prepareLumaColors(scene, resources.textures);
+    draw.luma = &stale;
+    PipelineState state;
+    VertexArrays arrays;
+    std::span<const std::uint32_t> indices;
+    EXPECT_THROW(shapeDraw(scene, 0, PipelineState{}, draw, {}, state, arrays, indices),
+                 std::logic_error);
+}
+
+// A box / cylinder / sphere mapping draws generated meshes with their own copy of the vertex
+// colours: in an anaglyph those come grey too.
+TEST(StereoFrame, GeneratedMeshColoursAreGreyed) {
+    const Scene scene = loadModel(
+        std::string(FACET_TEST_DATA_DIR) + "/vrml/conformance/face_colors_v2.wrl", ModelOptions{});
+    ASSERT_FALSE(scene.meshes[0].colors.empty());
+    ViewSettings view;
+    view.standardView = ViewName::Iso;
+    view.texture.image = kWood;
+    view.texture.mapping = TextureMapping::Box;
+    view.stereo.mode = StereoMode::Anaglyph;
+    view.stereo.glasses = AnaglyphGlasses::RedCyan;
+    FrameResources resources = prepareFrameResources(scene);
+    Renderer renderer(2);
+    Framebuffer fb;
+    renderFrame(renderer, scene, view, kWidth, kHeight, resources, fb);
+    const LumaModelTexture& grey = resources.stereo.luma.modelTexture;
+    ASSERT_EQ(grey.generatedColors.size(), resources.modelTexture.generatedMeshes.size());
+    ASSERT_FALSE(grey.generatedColors.empty());
+    const Mesh& generated = resources.modelTexture.generatedMeshes[0];
+    ASSERT_FALSE(generated.colors.empty());
+    EXPECT_EQ(grey.generatedColors[0][0], lumaColor(generated.colors[0]));
+    EXPECT_EQ(greenIsNotBlue(fb.color), 0u);
+    view.stereo.keepColors = true;
+    renderFrame(renderer, scene, view, kWidth, kHeight, resources, fb);
+    EXPECT_GT(greenIsNotBlue(fb.color), std::size_t(kWidth * kHeight / 50));
+}
+
+TEST(StereoGolden, AnaglyphTextureAndGridGrey) {
+    expectGolden("frontends_stereo_bracket_texture_grid");
+}
+
 } // namespace
 } // namespace facet

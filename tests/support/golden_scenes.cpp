@@ -55,6 +55,10 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_stereo_bracket_anaglyph_colors", sample, false,
          with(small, {"--up", "+Z", "--view", "iso", "--stereo", "anaglyph", "--anaglyph",
                       "red-cyan", "--anaglyph-colors", "--material", "gold"})},
+        // An anaglyph greys the --texture image and the --grid colour too.
+        {"frontends_stereo_bracket_texture_grid", sample, false,
+         with(small, {"--up", "+Z", "--view", "iso", "--stereo", "anaglyph", "--texture",
+                      images + "wood.png", "--grid", "--grid-color", "0.9,0.4,0.1"})},
         {"frontends_bracket_anti_aliasing_8", sample, false,
          with(small, {"--up", "+Z", "--view", "iso", "--anti-aliasing", "8"})},
         // --fog, --camera-azimuth/elevation/orthographic, --grid, --walk
