@@ -14,6 +14,7 @@
 #include "frontends/cli/cli.h"
 #include "frontends/cli/render_command.h"
 #include "frontends/viewer/camera.h"
+#include "frontends/viewer/feature_edges.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/materials.h"
@@ -436,6 +437,253 @@ TEST(VrmlConformanceScenes, ComparisonDetectsAWrongColor) {
     std::printf("[vrml vs mesa] %-28s %7.3f %% within %d/255 (must be below %.1f)\n",
                 "face_colors_wrong", run.measured.withinPercent, kTolerance, kRequiredWithin);
     EXPECT_LT(run.measured.withinPercent, kRequiredWithin);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The display modes (frontends/viewer/display_mode.h) through `facet render --mode ...`, against
+// Mesa given the draws the issue defines each mode by, written here in GL terms (not facet's
+// display_draw.cpp):
+// - wireframe / points: the shape's draw with glPolygonMode(GL_FRONT_AND_BACK, GL_LINE /
+//   GL_POINT) and glLineWidth(W) / glPointSize(S), lit as the solid; a mesh with
+//   Mesh::polygonEdges is sent unindexed with glEdgeFlagPointer (2.6.2: a corner's flag is its
+//   triangle's bit for the edge starting there), so a VRML polygon's diagonals are not drawn.
+// - solid+wireframe / solid+edges: the solid with GL_POLYGON_OFFSET_FILL, glPolygonOffset(1, 1);
+//   then, per shape, lighting and GL_COLOR_MATERIAL off, glColor3f(--edge-color), no texture, no
+//   colour array, glDepthFunc(GL_LESS) with depth writes, no offset, glLineWidth(W), fog as the
+//   scene: solid+wireframe the polygons again in GL_LINE (with the edge flags), solid+edges the
+//   feature edges as GL_LINES (frontends/viewer/feature_edges.h at the mode's crease angle: the
+//   edge set is the viewer's choice, tested in test_feature_edges.cpp; the pixels are GL's).
+// Bars: 99.5 % within 2/255 where the mode fills the model, 90 % for pure line and point
+// pictures (Mesa's own rasterisers disagree there). Pictures: BUILD/test-output/
+// mode_mesa_NAME.{facet,mesa}.png.
+
+constexpr double kRequiredWithinLines = 90.0; // percent, wireframe and points
+// Percent of the Mesa picture not the clear colour, for lines and points (the cube's 14 points
+// of 3 x 3 pixels cover 0.26 %).
+constexpr double kRequiredCoveredLines = 0.2;
+
+// One shape's vertices unindexed, with GL edge flags from the mesh's polygon edges.
+struct EdgeFlaggedDraw {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::u8vec4> colors;
+    std::vector<glm::vec2> texCoords;
+    std::vector<std::uint8_t> edgeFlags;
+    std::vector<std::uint32_t> indices;
+};
+
+// The draws of one picture and the arrays they point into.
+struct ModeReference {
+    test::ReferenceScene scene;
+    std::vector<std::unique_ptr<EdgeFlaggedDraw>> flagged;
+    std::vector<FeatureEdges> edges;
+};
+
+// `arrays` / `indices` with edge flags when they are the mesh's own and it has polygon edges;
+// else unchanged. `useFlags` false: never (the negative control).
+void withGlEdgeFlags(const Mesh& mesh, VertexArrays& arrays,
+                     std::span<const std::uint32_t>& indices, ModeReference& out, bool useFlags) {
+    if (!useFlags || mesh.polygonEdges.size() != mesh.triangleCount() ||
+        indices.data() != mesh.indices.data())
+        return;
+    auto copy = std::make_unique<EdgeFlaggedDraw>();
+    EdgeFlaggedDraw& d = *copy;
+    for (std::size_t c = 0; c < indices.size(); ++c) {
+        const std::uint32_t v = indices[c];
+        d.positions.push_back(arrays.positions[v]);
+        if (!arrays.normals.empty()) d.normals.push_back(arrays.normals[v]);
+        if (!arrays.colors.empty()) d.colors.push_back(arrays.colors[v]);
+        if (!arrays.texCoords.empty()) d.texCoords.push_back(arrays.texCoords[v]);
+        d.edgeFlags.push_back(
+            static_cast<std::uint8_t>((mesh.polygonEdges[c / 3] >> (c % 3)) & 1u));
+        d.indices.push_back(static_cast<std::uint32_t>(c));
+    }
+    arrays = VertexArrays{d.positions, d.normals, d.colors, d.texCoords, d.edgeFlags};
+    indices = d.indices;
+    out.flagged.push_back(std::move(copy));
+}
+
+void displayModeDrawCalls(const std::string& name, const ViewerFrame& frame, int width, int height,
+                          const DisplayMode& mode, ModeReference& out, bool useFlags = true) {
+    const Scene& scene = frame.scene;
+    const DrawSettings& settings = frame.settings;
+    out.scene = test::ReferenceScene{};
+    out.scene.name = name;
+    out.scene.width = width;
+    out.scene.height = height;
+    out.scene.clearColor = settings.background;
+    PipelineState base = viewerPipelineState(frame.camera, width, height, settings);
+    applySceneLights(base, scene, base.modelview);
+    applySceneFog(base, scene);
+    if (settings.fog) base.fog = *settings.fog;
+    const std::vector<ShapeView> views = resolveView(scene, sceneViewer(frame.camera));
+    const DisplayStyle style = mode.style;
+    const bool edgesPass =
+        style == DisplayStyle::SolidWireframe || style == DisplayStyle::SolidEdges;
+    if (style == DisplayStyle::SolidEdges) {
+        out.edges.clear();
+        for (const Mesh& mesh : scene.meshes)
+            out.edges.push_back(featureEdges(mesh, mode.featureAngleDegrees));
+    }
+    for (int pass = 0; pass < (edgesPass ? 2 : 1); ++pass) {
+        for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+            PipelineState state;
+            VertexArrays arrays;
+            std::span<const std::uint32_t> indices;
+            if (!shapeDraw(scene, i, base, settings, views, state, arrays, indices)) continue;
+            const Mesh& mesh = scene.meshes[scene.shapes[i].mesh];
+            if (pass == 0) {
+                switch (style) {
+                case DisplayStyle::Wireframe:
+                    state.polygonModeFront = state.polygonModeBack = PolygonMode::Line;
+                    state.lineWidth = mode.lineWidth;
+                    withGlEdgeFlags(mesh, arrays, indices, out, useFlags);
+                    break;
+                case DisplayStyle::Points:
+                    state.polygonModeFront = state.polygonModeBack = PolygonMode::Point;
+                    state.pointSize = mode.pointSize;
+                    withGlEdgeFlags(mesh, arrays, indices, out, useFlags);
+                    break;
+                case DisplayStyle::SolidWireframe:
+                case DisplayStyle::SolidEdges:
+                    state.polygonOffset = PolygonOffset{1.0f, 1.0f, true, false, false};
+                    break;
+                case DisplayStyle::Solid:
+                    break;
+                }
+                out.scene.draws.push_back({state, arrays, indices});
+                continue;
+            }
+            state.lighting = false;
+            state.colorMaterial = false;
+            state.currentColor = glm::vec4(mode.edgeColor, 1.0f);
+            state.texture.enabled = false;
+            state.depthTest = true;
+            state.depthFunc = CompareFunc::Less;
+            state.depthMask = true;
+            state.polygonOffset = PolygonOffset{};
+            state.lineWidth = mode.lineWidth;
+            arrays.colors = {};
+            arrays.texCoords = {};
+            if (style == DisplayStyle::SolidWireframe) {
+                state.polygonModeFront = state.polygonModeBack = PolygonMode::Line;
+                withGlEdgeFlags(mesh, arrays, indices, out, useFlags);
+                out.scene.draws.push_back({state, arrays, indices});
+                continue;
+            }
+            const FeatureEdges& edges = out.edges[scene.shapes[i].mesh];
+            if (edges.segments.empty()) continue;
+            out.scene.draws.push_back({state, VertexArrays{edges.positions, {}, {}}, edges.segments,
+                                       test::ReferencePrimitive::Lines});
+        }
+    }
+}
+
+struct ModeRun {
+    Image facet;
+    Image mesa;
+    Agreement measured;
+    RenderRequest request;
+};
+
+// `facet render FILE -o BUILD/test-output/mode_mesa_NAME.facet.png --resolution 256,192 EXTRA`
+// and displayModeDrawCalls() of the same request through Mesa.
+ModeRun renderModeBothWays(const std::string& name, const std::string& file,
+                           const std::vector<std::string>& extra, bool useFlags = true) {
+    ModeRun run;
+    const std::string facetPng = test::testOutputPath("mode_mesa_" + name + ".facet.png");
+    const std::string resolution = std::to_string(kVrmlWidth) + "," + std::to_string(kVrmlHeight);
+    std::vector<std::string> args = {"render",       kVrmlDir + file, "-o",        facetPng,
+                                     "--resolution", resolution,      "--threads", "2"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    run.request = parseRenderRequest(args);
+    std::ostringstream out, err;
+    EXPECT_EQ(runRender(run.request, out, err), 0) << err.str();
+    EXPECT_EQ(err.str(), "") << "facet render warned about " << file;
+    run.facet = readImage(facetPng);
+
+    const ViewerFrame frame = viewerFrame(run.request);
+    ModeReference reference;
+    displayModeDrawCalls(name, frame, run.request.width, run.request.height,
+                         run.request.view.display, reference, useFlags);
+    run.mesa = test::toImage(test::renderWithMesa(reference.scene));
+    if (useFlags) writePng(test::testOutputPath("mode_mesa_" + name + ".mesa.png"), run.mesa);
+    run.measured = agreement(run.facet, run.mesa, frame.settings.background);
+    return run;
+}
+
+bool fillsTheModel(DisplayStyle style) {
+    return style != DisplayStyle::Wireframe && style != DisplayStyle::Points;
+}
+
+class DisplayModeVersusMesa : public ::testing::TestWithParam<VrmlCase> {};
+
+TEST_P(DisplayModeVersusMesa, ModeMatches) {
+    const VrmlCase& c = GetParam();
+    const ModeRun run = renderModeBothWays(c.name, c.file, c.extraArgs);
+    printAgreement("mode vs mesa", c.name, run.measured);
+    ASSERT_EQ(run.facet.width, kVrmlWidth);
+    ASSERT_EQ(run.facet.height, kVrmlHeight);
+    const bool filled = fillsTheModel(run.request.view.display.style);
+    EXPECT_NE(run.request.view.display.style, DisplayStyle::Solid) << c.name;
+    EXPECT_GE(run.measured.coveredPercent, filled ? kRequiredCovered : kRequiredCoveredLines)
+        << "the Mesa picture of " << c.name << " is nearly empty";
+    EXPECT_GE(run.measured.withinPercent, filled ? kRequiredWithin : kRequiredWithinLines)
+        << c.name << ": first differences (facet vs Mesa):\n"
+        << run.measured.diff.firstDifferences;
+}
+
+const std::vector<std::string> kCubeIso{"--view", "iso"};
+
+std::vector<std::string> with(std::vector<std::string> args, std::vector<std::string> more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DisplayModes, DisplayModeVersusMesa,
+    ::testing::Values(
+        // The sample bracket: every triangle edge, every vertex, creases and open edges.
+        VrmlCase{"bracket_wireframe", kBracket, with(kIso, {"--mode", "wireframe"})},
+        VrmlCase{"bracket_points", kBracket, with(kIso, {"--mode", "points", "--point-size", "3"})},
+        VrmlCase{"bracket_solid_wireframe", kBracket, with(kIso, {"--mode", "solid+wireframe"})},
+        VrmlCase{"bracket_solid_wireframe_colored", kBracket,
+                 with(kIso, {"--mode", "solid+wireframe", "--edge-color", "1,0.9,0.2",
+                             "--line-width", "2"})},
+        VrmlCase{"bracket_solid_edges", kBracket, with(kIso, {"--mode", "solid+edges"})},
+        VrmlCase{"bracket_edges_width2", kBracket, with(kIso, {"-e", "--line-width", "2"})},
+        // --feature-angle 1: the round faces' facet edges too.
+        VrmlCase{"bracket_edges_angle1", kBracket, with(kIso, {"-e", "--feature-angle", "1"})},
+        // VRML polygons: quads of a cube and a prism (colours per face), a concave star and L;
+        // the edge flags keep the triangulation's diagonals out.
+        VrmlCase{"cube_wireframe", "face_colors_v2.wrl", with(kCubeIso, {"--mode", "wireframe"})},
+        VrmlCase{"concave_wireframe_width2",
+                 "concave_v2.wrl",
+                 {"--mode", "wireframe", "--line-width", "2"}},
+        VrmlCase{"cube_points", "face_colors_v2.wrl",
+                 with(kCubeIso, {"--mode", "points", "--point-size", "3"})},
+        VrmlCase{"cube_solid_wireframe", "face_colors_v2.wrl",
+                 with(kCubeIso, {"--mode", "solid+wireframe", "--edge-color", "1,1,1"})},
+        VrmlCase{"concave_solid_wireframe", "concave_v2.wrl", {"--mode", "solid+wireframe"}},
+        VrmlCase{"cube_solid_edges", "face_colors_v2.wrl",
+                 with(kCubeIso, {"--mode", "solid+edges"})},
+        VrmlCase{"cube_edges_width2", "face_colors_v2.wrl",
+                 with(kCubeIso, {"-e", "--line-width", "2"})}),
+    [](const ::testing::TestParamInfo<VrmlCase>& p) { return std::string(p.param.name); });
+
+// The comparison sees the edge flags: Mesa drawing the VRML polygons' diagonals too (no edge
+// flags) disagrees with facet's picture on many more pixels than Mesa with them.
+TEST(DisplayModeVersusMesaControl, DiagonalsWithoutEdgeFlagsAreSeen) {
+    const std::vector<std::string> wide{"--mode", "wireframe", "--line-width", "2"};
+    for (const auto& [file, args] : {std::pair{"face_colors_v2.wrl", with(kCubeIso, wide)},
+                                     std::pair{"concave_v2.wrl", wide}}) {
+        const ModeRun flags = renderModeBothWays("control_flags", file, args);
+        const ModeRun noFlags = renderModeBothWays("control_no_flags", file, args, false);
+        std::printf("[mode vs mesa] %-28s %7.3f %% within with edge flags, %7.3f %% without\n",
+                    file, flags.measured.withinPercent, noFlags.measured.withinPercent);
+        EXPECT_GT(noFlags.measured.diff.differingPixels,
+                  2 * flags.measured.diff.differingPixels + 100)
+            << file;
+    }
 }
 
 } // namespace
