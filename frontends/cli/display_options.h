@@ -15,9 +15,9 @@
 //   check. Exit code 2 either way.
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/viewer/view_settings.h"
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 
