@@ -24,6 +24,7 @@ add_library(facet_viewer
   viewer/sheet.cpp
   viewer/tiling.cpp
   viewer/transparency.cpp
+  viewer/view_controller.cpp
   viewer/view_settings.cpp
   viewer/walk.cpp
   viewer/warning_summary.cpp
@@ -34,14 +35,26 @@ target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp cli/view_command.cpp
   cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
   cli/grid_options.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 
-add_executable(facet cli/main.cpp)
-target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
+# facet_window: `facet view`, the interactive window (frontends/window/, the only SDL user),
+# built when SDL2 (libsdl2-dev) is found; the `facet` executable then runs `view` through it.
+find_package(SDL2 CONFIG QUIET)
+if(SDL2_FOUND)
+  add_library(facet_window window/view_session.cpp window/view_window.cpp
+    window/window_surface.cpp)
+  target_link_libraries(facet_window PUBLIC facet_cli SDL2::SDL2)
+  add_executable(facet window/main.cpp)
+  target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)
+else()
+  message(STATUS "SDL2 not found: facet view is not built")
+  add_executable(facet cli/main.cpp)
+  target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
+endif()
 
 # The project's sample model, generated (tools/make_sample.cpp) and checked in:
 #   ninja sample   rewrites samples/bracket.stl

@@ -14,7 +14,9 @@ packages=(
     libgif-dev                             # animated GIFs (facet render --turntable)
     libgtest-dev libbenchmark-dev          # tests and benchmarks
     libosmesa6-dev                         # Mesa: the conformance oracle and the speed baseline
-    libsdl2-dev                            # the interactive window (coming)
+    libsdl2-dev                            # the interactive window, facet view
+    xvfb xdotool                           # the `window` tests: an X server without a display,
+                                           # and mouse and keys sent to facet view on it
 )
 
 missing=()

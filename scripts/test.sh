@@ -2,7 +2,8 @@
 # scripts/test.sh: set up, then every build and every test; exits non-zero on any failure.
 #
 # Stages, in order (build directories under the repository, reused when present):
-#   1. release  build/       GCC, Release               ctest -L 'unit|corpus|conformance'
+#   1. release  build/       GCC, Release               ctest -L 'unit|corpus|conformance|window'
+#                                                       (window: `facet view` on Xvfb, here only)
 #   2. clang    build-clang/ clang 14, Release,         the whole tree (warnings are errors
 #                            -DFACET_ARCH=x86-64-v3     with clang too), then the same ctest
 #   3. portable build-x86-64/ GCC, -DFACET_ARCH=x86-64  facet_render_scenes (every golden scene)
@@ -89,10 +90,10 @@ configure_and_build() {
 }
 
 stage_release() {
-    banner "[release] GCC Release build in build/, ctest -L 'unit|corpus|conformance'"
+    banner "[release] GCC Release build in build/, ctest -L 'unit|corpus|conformance|window'"
     configure_and_build build -- -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ || { note="build failed"; return 1; }
-    run_ctest build build/ctest-release.log -L 'unit|corpus|conformance'
+    run_ctest build build/ctest-release.log -L 'unit|corpus|conformance|window'
     local rc=$?
     loud_skips build/ctest-release.log
     note="tests $(counts build/ctest-release.log)"

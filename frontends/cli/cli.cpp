@@ -3,6 +3,7 @@
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/cli/view_command.h"
 #include "frontends/viewer/warning_summary.h"
 
 #include <ostream>
@@ -11,22 +12,36 @@ namespace facet {
 
 int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
                         std::ostream& err) {
+    return runFacetCommandLine(args, out, err, nullptr);
+}
+
+int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                        ViewRunner runView) {
     CLI::App app{kFacetDescription, "facet"};
     RenderCommandLine renderLine;
     CLI::App* render = addRenderCommand(app, renderLine);
+    ViewCommandLine viewLine;
+    CLI::App* view = addViewCommand(app, viewLine);
     InfoCommandLine infoLine;
     CLI::App* info = addInfoCommand(app, infoLine);
     ConvertCommandLine convertLine;
     CLI::App* convert = addConvertCommand(app, convertLine);
 
     RenderRequest renderRequest;
+    ViewRequest viewRequest;
     ConvertRequest convertRequest;
     std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
         if (render->parsed()) renderRequest = makeRenderRequest(renderLine);
+        if (view->parsed()) viewRequest = makeViewRequest(viewLine);
         if (convert->parsed()) convertRequest = makeConvertRequest(convertLine);
     });
     if (parseError) return *parseError;
     if (render->parsed()) return runRender(renderRequest, out, err);
+    if (view->parsed()) {
+        if (runView) return runView(viewRequest, out, err);
+        err << "facet view: this facet was built without SDL2; the window is not available\n";
+        return 1;
+    }
     if (info->parsed()) return runInfo(infoLine, out, err);
     if (convert->parsed()) return runConvert(convertRequest, out, err);
     return 2;

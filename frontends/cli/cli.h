@@ -1,5 +1,5 @@
-// frontends/cli/cli.h: the whole `facet` command line (render, info, convert), for main() and for
-// tests that run the program in-process, and what the subcommands share.
+// frontends/cli/cli.h: the whole `facet` command line (render, view, info, convert), for main() and
+// for tests that run the program in-process, and what the subcommands share.
 //
 // Contract
 // - runFacetCommandLine(args) parses `facet ARGS...` (args without the program name), validates
@@ -23,6 +23,15 @@
 namespace facet {
 
 int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+struct ViewRequest; // frontends/cli/view_command.h
+
+// The same, with `facet view` run by runView: the window (frontends/window/view_window.h
+// runView), which frontends/cli does not link. Without it (the overload above: a build without
+// SDL2, the in-process tests) the view command parses and validates as usual, then says the
+// window is not built in and returns 1.
+int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                        int (*runView)(const ViewRequest&, std::ostream&, std::ostream&));
 
 // The `facet` application's description, for the CLI::App the subcommands are added to.
 inline constexpr const char* kFacetDescription =

@@ -98,6 +98,18 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->required();
     cmd->add_option("-o,--output", line.output,
                     "The PNG file to write (required unless --benchmark)");
+    addSharedViewOptions(*cmd, line);
+    cmd->add_option("--benchmark", line.benchmark,
+                    "Render the frame N times and print 'frame ms: min A median B max C' on "
+                    "stderr")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1000000));
+    addTurntableOptions(*cmd, line.turntable);
+    return cmd;
+}
+
+void addSharedViewOptions(CLI::App& app, RenderCommandLine& line) {
+    CLI::App* cmd = &app;
     cmd->add_option("--resolution", line.resolution, "Image size W,H in pixels")
         ->delimiter(',')
         ->capture_default_str()
@@ -191,30 +203,32 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
     cmd->add_option("--threads", line.threads, "Render threads (0: one per hardware thread)")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));
-    cmd->add_option("--benchmark", line.benchmark,
-                    "Render the frame N times and print 'frame ms: min A median B max C' on "
-                    "stderr")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 1000000));
     addCameraOptions(*cmd, line.cameraTurn);
     addFogOptions(*cmd, line.fog);
     addGridOptions(*cmd, line.grid);
-    addTurntableOptions(*cmd, line.turntable);
     addVerboseFlag(*cmd, line.verbose);
     addDisplayOptions(*cmd, line.display);
     addTextureOptions(*cmd, line.texture);
     addStereoOptions(*cmd, line.stereo);
     addCutOptions(*cmd, line.cut);
     addTilingOptions(*cmd, line.tiling);
-    return cmd;
 }
 
 RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     RenderRequest r;
-    r.models = line.models;
     r.output = line.output;
     if (r.output.empty() && line.benchmark == 0)
         throw CLI::ValidationError("--output", "an output file is required (-o OUT.png)");
+    r.benchmark = line.benchmark;
+    r.turntable = makeTurntableRequest(line.turntable, r.output, r.benchmark);
+    applySharedViewOptions(line, r);
+    if (r.tile && r.turntable.frames > 0)
+        throw CLI::ValidationError("--turntable", "cannot be used with several models");
+    return r;
+}
+
+void applySharedViewOptions(const RenderCommandLine& line, RenderRequest& r) {
+    r.models = line.models;
     r.width = line.resolution[0];
     r.height = line.resolution[1];
 
@@ -276,19 +290,14 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
                       : line.stlColor == "off"    ? StlColorMode::Off
                                                   : StlColorMode::Auto;
     r.threads = line.threads;
-    r.benchmark = line.benchmark;
     r.verbose = line.verbose;
-    r.turntable = makeTurntableRequest(line.turntable, r.output, r.benchmark);
     applyTilingOptions(line.tiling, r);
     if (r.tile) { // a sheet draws each cell once, in place (frontends/viewer/frame.h)
         if (v.stereo.mode != StereoMode::Off)
             throw CLI::ValidationError("--stereo", "cannot be used with several models");
         if (v.stereo.antiAliasing > 1)
             throw CLI::ValidationError("--anti-aliasing", "cannot be used with several models");
-        if (r.turntable.frames > 0)
-            throw CLI::ValidationError("--turntable", "cannot be used with several models");
     }
-    return r;
 }
 
 std::optional<Scene> loadRenderModel(const std::string& model, const RenderRequest& request,

@@ -120,6 +120,14 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line);
 // Throws CLI::ValidationError for combinations CLI11 does not check.
 RenderRequest makeRenderRequest(const RenderCommandLine& line);
 
+// The options `render` and `view` share (every display option: --resolution, the camera,
+// material, shading, lighting, modes, texture, stereo, fog, grid, cut, tiling, loading, threads,
+// --verbose; not the model, -o, --benchmark or --turntable), registered on `command` and turned
+// into r's models, size, ViewSettings and loading options (CLI::ValidationError naming the
+// option, as makeRenderRequest). One function each, so the two commands cannot drift.
+void addSharedViewOptions(CLI::App& command, RenderCommandLine& line);
+void applySharedViewOptions(const RenderCommandLine& line, RenderRequest& r);
+
 // Loads, renders, writes; returns the exit code (0, 1 or 2, see above) and prints messages to
 // out / err.
 int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err);

@@ -40,10 +40,10 @@ DrawSettings cameraDrawSettings(const Scene& scene, const ViewSettings& settings
 }
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
-                 int height, FrameResources& resources, Framebuffer& fb) {
+                 int height, FrameResources& resources, Framebuffer& fb, const Camera* given) {
     const int imageWidth = stereoImageWidth(settings.stereo, width);
     if (fb.width != imageWidth || fb.height != height) fb.resize(imageWidth, height);
-    const Camera camera = frameCamera(scene, resources, settings, width, height);
+    const Camera camera = given ? *given : frameCamera(scene, resources, settings, width, height);
     const DrawSettings draw = cameraDrawSettings(scene, settings, camera, resources);
     if (needsFramePasses(settings.stereo))
         renderStereoFrame(renderer, scene, camera, draw, settings.stereo, resources.stereo,
@@ -53,8 +53,10 @@ void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& set
 }
 
 void renderFrameInCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
-                       const CellRect& cell, FrameResources& resources, Framebuffer& fb) {
-    const Camera camera = frameCamera(scene, resources, settings, cell.width, cell.height);
+                       const CellRect& cell, FrameResources& resources, Framebuffer& fb,
+                       const Camera* given) {
+    const Camera camera =
+        given ? *given : frameCamera(scene, resources, settings, cell.width, cell.height);
     const DrawSettings draw = cameraDrawSettings(scene, settings, camera, resources);
     renderScene(renderer, fb, scene, camera, draw, resources.scratch, &cell);
 }

@@ -32,6 +32,8 @@
 //   contain the cell) and nothing outside the cell changes. At cell (0, 0) of a framebuffer of
 //   the cell's size the pixels are renderFrame()'s; elsewhere window coordinates differ by the
 //   cell's offset, which can move a vertex's 1/256-pixel snap (a few edge pixels differ).
+// - `camera` given (an interactive camera, frontends/viewer/view_controller.h): renderFrame()
+//   and renderFrameInCell() draw from it instead of frameCamera(); everything else is the same.
 // - width and height are at least 1. Errors: what renderScene() throws (std::out_of_range for
 //   a corrupt Scene), what prepareModelTexture() throws (the image cannot be read).
 // - Not thread-safe: one Renderer, one FrameResources and one Framebuffer per thread.
@@ -72,9 +74,11 @@ Camera frameCamera(const Scene& scene, const FrameResources& resources,
                    const ViewSettings& settings, int width, int height);
 
 void renderFrame(Renderer& renderer, const Scene& scene, const ViewSettings& settings, int width,
-                 int height, FrameResources& resources, Framebuffer& fb);
+                 int height, FrameResources& resources, Framebuffer& fb,
+                 const Camera* camera = nullptr);
 
 void renderFrameInCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
-                       const CellRect& cell, FrameResources& resources, Framebuffer& fb);
+                       const CellRect& cell, FrameResources& resources, Framebuffer& fb,
+                       const Camera* camera = nullptr);
 
 } // namespace facet

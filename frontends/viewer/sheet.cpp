@@ -33,9 +33,9 @@ void clearSheet(Renderer& renderer, Framebuffer& fb, const ViewSettings& setting
 
 void drawModelCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
                    const CellRect& cell, const std::string& caption, FrameResources& resources,
-                   Framebuffer& fb) {
+                   Framebuffer& fb, const Camera* camera) {
     const CellLayout layout = cellLayout(cell);
-    renderFrameInCell(renderer, scene, settings, layout.picture, resources, fb);
+    renderFrameInCell(renderer, scene, settings, layout.picture, resources, fb, camera);
     const glm::vec3 background = glm::vec3(drawSettings(scene, settings, nullptr).background);
     clearCell(renderer, fb, layout.caption, background);
     drawText(renderer, fb, captionText(layout, caption), contrastingColor(background));

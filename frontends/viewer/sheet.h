@@ -11,7 +11,8 @@
 // - drawModelCell(): the cell's layout (frontends/viewer/caption.h cellLayout): the model's
 //   frame in the picture part (frame.h renderFrameInCell), then the caption strip cleared to
 //   the frame's background (drawSettings: the file's Background when the settings have none)
-//   and the caption drawn in contrastingColor() of it.
+//   and the caption drawn in contrastingColor() of it. `camera` given: the frame drawn from it
+//   (renderFrameInCell's), for an interactive window.
 // - drawMessageCell(): the cell cleared to `background`, the message wrapped into the picture
 //   part and the caption below, both in contrastingColor(background).
 // - captionName(): a path's file name (after the last '/'). messageForCell(): the message with
@@ -42,7 +43,7 @@ void clearSheet(Renderer& renderer, Framebuffer& fb, const ViewSettings& setting
 // `settings` as sheetCellSettings() gives them.
 void drawModelCell(Renderer& renderer, const Scene& scene, const ViewSettings& settings,
                    const CellRect& cell, const std::string& caption, FrameResources& resources,
-                   Framebuffer& fb);
+                   Framebuffer& fb, const Camera* camera = nullptr);
 
 void drawMessageCell(Renderer& renderer, Framebuffer& fb, const CellRect& cell,
                      const std::string& caption, const std::string& message, glm::vec3 background);

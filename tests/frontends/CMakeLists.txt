@@ -13,6 +13,11 @@ facet_add_gtest(test_camfog unit
 facet_add_corpus_gtest(test_frontends_corpus
   SOURCES test_materials_corpus.cpp test_render_corpus.cpp
   LIBS facet_cli)
+# `facet view` without a display: its camera controller (frontends/viewer/view_controller.h)
+# and its command line (frontends/cli/view_command.h).
+facet_add_gtest(test_view_controller unit
+  SOURCES test_view_controller.cpp test_view_command.cpp
+  LIBS facet_cli)
 # Several models in one picture: the sheet's layout, captions and `facet render a b c`.
 facet_add_gtest(test_tiling unit
   SOURCES test_tiling.cpp test_render_tiling.cpp
@@ -61,6 +66,11 @@ facet_exit_test(unknown_option 2 "--frobnicate" render ${sample} -o ${FACET_CLI_
 facet_exit_test(missing_file 1 "${FACET_CLI_SCRATCH}/missing.stl" render ${FACET_CLI_SCRATCH}/missing.stl -o ${FACET_CLI_SCRATCH}/x.png)
 facet_exit_test(unknown_format 1 "unknown model format" render ${PROJECT_SOURCE_DIR}/CMakeLists.txt -o ${FACET_CLI_SCRATCH}/x.png)
 set(tiny_vrml "${PROJECT_SOURCE_DIR}/tests/data/vrml/info_tiny_v2.wrl")
+facet_exit_test(view_help 0 "--mouse" view --help)
+facet_exit_test(view_bad_mouse 2 "--mouse" view ${sample} --mouse sideways)
+facet_exit_test(view_zero_resolution 2 "--resolution" view ${sample} --resolution 0,10)
+facet_exit_test(view_render_only_output 2 "-o" view ${sample} -o ${FACET_CLI_SCRATCH}/x.png)
+facet_exit_test(view_exit_without_screenshot 2 "--exit-after-screenshot" view ${sample} --exit-after-screenshot)
 facet_exit_test(info_help 0 "--json" info --help)
 facet_exit_test(info_tiny 0 "triangles:   4 drawn, 2 unique" info ${tiny_vrml})
 facet_exit_test(info_missing 1 "${FACET_CLI_SCRATCH}/missing.wrl" info ${tiny_vrml} ${FACET_CLI_SCRATCH}/missing.wrl)

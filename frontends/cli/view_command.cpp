@@ -1,0 +1,50 @@
+#include "frontends/cli/view_command.h"
+
+#include <CLI/CLI.hpp>
+
+namespace facet {
+
+CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
+    CLI::App* cmd = app.add_subcommand(
+        "view", "Open models in an interactive window; every pixel from Facet's rasterizer");
+    cmd->add_option("model", line.shared.models,
+                    "The model files: STL, VRML 1.0 or VRML97 (.wrl), gzip-compressed or not; "
+                    "several are tiled as in 'facet render'. Files dropped on the window open "
+                    "(Shift: add as a tile)")
+        ->required();
+    addSharedViewOptions(*cmd, line.shared);
+    cmd->add_option("--mouse", line.mouse,
+                    "Mouse map: modern (left drag rotates, middle drag or Shift+left pans, right "
+                    "drag zooms: what users of every other viewer and of trackpads expect, so "
+                    "it is the default) or thesis (left drag translates, right drag zooms, "
+                    "left+right rotates, middle pans); the wheel zooms toward the cursor and a "
+                    "double-click centres the rotation on the surface point in both. Keys: 1-7 "
+                    "front, back, left, right, top, bottom, iso; R or Home reset; S screenshot; "
+                    "Esc or Q quit")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"modern", "thesis"}));
+    cmd->add_option("--screenshot", line.screenshot,
+                    "Write the first frame shown (the model picture, without the status line: "
+                    "the bytes 'facet render' writes at that size) as this PNG file; the S key "
+                    "writes it again (default file: facet-view.png)");
+    cmd->add_flag("--exit-after-screenshot", line.exitAfterScreenshot,
+                  "Close the window once --screenshot is written");
+    cmd->add_flag("--no-status", line.noStatus,
+                  "No status line (file name, size x, y, z in model units, frame time): the "
+                  "model picture fills the window");
+    return cmd;
+}
+
+ViewRequest makeViewRequest(const ViewCommandLine& line) {
+    ViewRequest r;
+    applySharedViewOptions(line.shared, r.start);
+    r.mouse = *parseMouseMap(line.mouse);
+    r.screenshot = line.screenshot;
+    r.exitAfterScreenshot = line.exitAfterScreenshot;
+    if (r.exitAfterScreenshot && r.screenshot.empty())
+        throw CLI::ValidationError("--exit-after-screenshot", "needs --screenshot FILE");
+    r.statusLine = !line.noStatus;
+    return r;
+}
+
+} // namespace facet

@@ -1,0 +1,53 @@
+// frontends/cli/view_command.h: `facet view MODEL...`, the interactive window's command line.
+//
+// Contract
+// - addViewCommand() registers the `view` subcommand: the models (several are tiled as in
+//   `facet render`), every display option `render` has as the start state (registered by the
+//   same frontends/cli/render_command.h addSharedViewOptions(), so the two cannot drift; -o,
+//   --benchmark and --turntable stay render-only), and the window's own options: --mouse
+//   modern|thesis (frontends/viewer/view_controller.h), --screenshot FILE (the model picture of
+//   the first frame shown, without the status line, written as PNG: the bytes `facet render`
+//   writes for the same settings at the picture's size), --exit-after-screenshot, --no-status.
+// - makeViewRequest() validates (CLI::ValidationError naming the option: render's own checks
+//   via applySharedViewOptions(), and --exit-after-screenshot needs --screenshot).
+// - ViewRunner is what runs the request: the window (frontends/window/view_window.h runView),
+//   handed to runFacetCommandLine() by the `facet` executable built with SDL2
+//   (frontends/window/main.cpp); frontends/cli does not include the window.
+// - Not thread-safe (CLI11 state).
+#pragma once
+
+#include "frontends/cli/render_command.h"
+#include "frontends/viewer/view_controller.h"
+
+#include <iosfwd>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace facet {
+
+struct ViewCommandLine {
+    RenderCommandLine shared; // the models and the display options `render` has
+    std::string mouse = "modern";
+    std::string screenshot;
+    bool exitAfterScreenshot = false;
+    bool noStatus = false;
+};
+
+struct ViewRequest {
+    RenderRequest start; // models, size, ViewSettings, loading; output, benchmark, turntable unused
+    MouseMap mouse = MouseMap::Modern;
+    std::string screenshot; // empty: none
+    bool exitAfterScreenshot = false;
+    bool statusLine = true;
+};
+
+using ViewRunner = int (*)(const ViewRequest& request, std::ostream& out, std::ostream& err);
+
+CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line);
+
+ViewRequest makeViewRequest(const ViewCommandLine& line);
+
+} // namespace facet

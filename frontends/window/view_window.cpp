@@ -1,0 +1,176 @@
+#include "frontends/window/view_window.h"
+
+#include "formats/io/image_io.h"
+#include "frontends/viewer/sheet.h"
+#include "frontends/window/view_session.h"
+#include "frontends/window/window_surface.h"
+
+#include <SDL2/SDL.h>
+#include <algorithm>
+#include <ostream>
+
+namespace facet {
+
+namespace {
+
+struct LoopState {
+    bool running = true;
+    bool dirty = true;       // something changed: draw a frame
+    bool screenshot = false; // write the picture once the next frame is shown
+    int droppedFiles = 0;    // files of the current drop so far
+};
+
+MouseButtons buttonsOf(Uint32 state) {
+    return MouseButtons{(state & SDL_BUTTON_LMASK) != 0, (state & SDL_BUTTON_MMASK) != 0,
+                        (state & SDL_BUTTON_RMASK) != 0};
+}
+
+bool shiftHeld() {
+    return (SDL_GetModState() & KMOD_SHIFT) != 0;
+}
+
+void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, std::ostream& err) {
+    switch (e.type) {
+    case SDL_QUIT:
+        loop.running = false;
+        break;
+    case SDL_WINDOWEVENT:
+        if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED ||
+            e.window.event == SDL_WINDOWEVENT_EXPOSED)
+            loop.dirty = true;
+        break;
+    case SDL_KEYDOWN:
+        if (std::optional<KeyAction> action = keyAction(SDL_GetKeyName(e.key.keysym.sym))) {
+            if (action->kind == KeyAction::Kind::Quit) {
+                loop.running = false;
+            } else if (action->kind == KeyAction::Kind::Screenshot) {
+                loop.screenshot = true;
+                loop.dirty = true;
+            } else {
+                keySession(session, *action);
+                loop.dirty = true;
+            }
+        }
+        break;
+    case SDL_MOUSEBUTTONDOWN:
+        if (e.button.button == SDL_BUTTON_LEFT && e.button.clicks == 2 &&
+            pickSession(session, {e.button.x, e.button.y}))
+            loop.dirty = true;
+        break;
+    case SDL_MOUSEMOTION: {
+        const std::string before = session.tiled ? statusText(session) : std::string();
+        session.cursor = {e.motion.x, e.motion.y};
+        const CameraMotion motion =
+            dragMotion(session.request.mouse, buttonsOf(e.motion.state), shiftHeld());
+        if (motion != CameraMotion::None) {
+            dragSession(session, motion, glm::vec2(float(e.motion.xrel), float(e.motion.yrel)));
+            loop.dirty = true;
+        } else if (session.tiled && statusText(session) != before) {
+            loop.dirty = true; // the status line names the model under the cursor
+        }
+        break;
+    }
+    case SDL_MOUSEWHEEL: {
+        float notches = e.wheel.preciseY;
+        if (e.wheel.direction == SDL_MOUSEWHEEL_FLIPPED) notches = -notches;
+        int x = 0, y = 0;
+        SDL_GetMouseState(&x, &y);
+        wheelSession(session, notches, {x, y});
+        loop.dirty = true;
+        break;
+    }
+    case SDL_DROPBEGIN:
+        loop.droppedFiles = 0;
+        break;
+    case SDL_DROPFILE: {
+        const std::string path = e.drop.file;
+        SDL_free(e.drop.file);
+        openModels(session, {path}, loop.droppedFiles == 0 && !shiftHeld(), err);
+        ++loop.droppedFiles;
+        loop.dirty = true;
+        break;
+    }
+    case SDL_DROPCOMPLETE:
+        loop.droppedFiles = 0;
+        break;
+    default:
+        break;
+    }
+}
+
+std::string windowTitle(const ViewRequest& request) {
+    std::string title = "facet view";
+    for (std::size_t i = 0; i < request.start.models.size() && i < 4; ++i)
+        title += (i ? ", " : ": ") + captionName(request.start.models[i]);
+    if (request.start.models.size() > 4) title += ", ...";
+    return title;
+}
+
+bool writeScreenshot(const ViewSession& session, const std::string& path, std::ostream& out,
+                     std::ostream& err) {
+    try {
+        Image image;
+        image.width = session.picture.width;
+        image.height = session.picture.height;
+        image.rgba = topDownRgba(session.picture);
+        writePng(path, image);
+    } catch (const std::exception& e) {
+        err << e.what() << "\n";
+        return false;
+    }
+    out << "wrote " << path << " (" << session.picture.width << "x" << session.picture.height << ")"
+        << std::endl;
+    return true;
+}
+
+} // namespace
+
+int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
+    ViewSession session = makeViewSession(request);
+    openModels(session, request.start.models, true, err);
+    const bool anyFailed = std::any_of(session.models.begin(), session.models.end(),
+                                       [](const auto& m) { return !m->scene; });
+    std::string error;
+    std::optional<AppWindow> window =
+        openWindow(windowTitle(request), request.start.width, request.start.height, error);
+    if (!window) {
+        err << "facet view: error: cannot open a window: " << error << "\n";
+        return 1;
+    }
+    Renderer renderer(request.start.threads);
+    std::vector<std::uint8_t> pixels;
+    LoopState loop;
+    loop.screenshot = !request.screenshot.empty();
+    const bool exitAfterScreenshot = request.exitAfterScreenshot;
+    const std::string screenshotPath =
+        request.screenshot.empty() ? std::string(kDefaultScreenshot) : request.screenshot;
+    int code = anyFailed ? 1 : 0;
+    while (loop.running) {
+        if (loop.dirty) {
+            loop.dirty = false;
+            const glm::ivec2 size = windowSize(*window);
+            drawSession(session, renderer, size.x, size.y);
+            composeWindow(session, pixels);
+            if (!presentFrame(*window, pixels, session.layout.width, session.layout.height, error))
+                loop.dirty = true; // the surface went away with a resize: draw again
+            if (loop.screenshot && !loop.dirty) {
+                loop.screenshot = false;
+                if (!writeScreenshot(session, screenshotPath, out, err)) code = 1;
+                if (exitAfterScreenshot) break;
+            }
+            continue; // presentFrame's failure or nothing: check the queue before sleeping
+        }
+        SDL_Event event;
+        if (!SDL_WaitEvent(&event)) {
+            err << "facet view: error: " << SDL_GetError() << "\n";
+            code = 1;
+            break;
+        }
+        do handleEvent(event, session, loop, err);
+        while (loop.running && SDL_PollEvent(&event));
+    }
+    closeWindow(*window);
+    return code;
+}
+
+} // namespace facet

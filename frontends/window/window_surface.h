@@ -1,0 +1,38 @@
+// frontends/window/window_surface.h: the SDL window of `facet view` and showing a finished
+// frame in it; SDL does nothing else with the pixels.
+//
+// Contract
+// - openWindow(): SDL's video subsystem initialised and a resizable window of width x height
+//   opened (titled `title`), with file drops enabled; nullopt and SDL's message in `error` when
+//   there is no display. closeWindow() destroys it and quits SDL.
+// - windowSize(): the size of the window's surface in pixels (what a frame must fill).
+// - presentFrame(): `rgba` (width x height pixels, top row first, R, G, B, A bytes, as
+//   frontends/window/view_session.h composeWindow() makes them) copied to the window surface
+//   without blending and shown (SDL_UpdateWindowSurface; no GPU, no SDL renderer). A size that
+//   is not the surface's is drawn at the top left, clipped. Returns false with SDL's message
+//   when the surface is gone (then the caller redraws at the new size).
+// - Not thread-safe: SDL video calls belong to the thread that opened the window.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct SDL_Window;
+
+namespace facet {
+
+struct AppWindow {
+    SDL_Window* window = nullptr;
+};
+
+std::optional<AppWindow> openWindow(const std::string& title, int width, int height,
+                                    std::string& error);
+void closeWindow(AppWindow& window);
+glm::ivec2 windowSize(const AppWindow& window);
+bool presentFrame(AppWindow& window, const std::vector<std::uint8_t>& rgba, int width, int height,
+                  std::string& error);
+
+} // namespace facet

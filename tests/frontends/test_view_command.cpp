@@ -1,0 +1,99 @@
+// Tests of frontends/cli/view_command.h: `facet view` takes every display option `render` has
+// (one registration, so they cannot drift), validates as render does, and without a window
+// (the in-process runFacetCommandLine) says so.
+#include "frontends/cli/cli.h"
+#include "frontends/cli/view_command.h"
+#include "tests/support/test_files.h"
+
+#include <gtest/gtest.h>
+#include <regex>
+#include <set>
+
+namespace facet {
+namespace {
+
+const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
+
+std::set<std::string> optionNames(const std::string& help) {
+    std::set<std::string> names;
+    const std::regex option("(^|[ ,])(--[a-z][a-z0-9-]*)");
+    for (auto it = std::sregex_iterator(help.begin(), help.end(), option);
+         it != std::sregex_iterator(); ++it)
+        names.insert((*it)[2]);
+    return names;
+}
+
+TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
+    test::RunResult render = test::runCapturing(runFacetCommandLine, {"render", "--help"});
+    test::RunResult view = test::runCapturing(runFacetCommandLine, {"view", "--help"});
+    ASSERT_EQ(render.code, 0);
+    ASSERT_EQ(view.code, 0);
+    const std::set<std::string> renderOnly = {"--output", "--benchmark", "--turntable",
+                                              "--turntable-delay"};
+    const std::set<std::string> viewNames = optionNames(view.out);
+    int shared = 0;
+    for (const std::string& name : optionNames(render.out)) {
+        if (renderOnly.count(name)) {
+            EXPECT_FALSE(viewNames.count(name)) << name << " is render-only";
+        } else {
+            EXPECT_TRUE(viewNames.count(name)) << "view lacks " << name;
+            ++shared;
+        }
+    }
+    EXPECT_GT(shared, 40); // the help was really read
+    for (const char* own : {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status"})
+        EXPECT_TRUE(viewNames.count(own)) << own;
+}
+
+TEST(ViewCommand, WithoutTheWindowItSaysSo) {
+    test::RunResult r = test::runCapturing(runFacetCommandLine, {"view", kSample});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("built without SDL2"), std::string::npos) << r.err;
+}
+
+// The request a runner gets: render's settings for the same options, plus the window's own.
+TEST(ViewCommand, RunnerGetsTheRequest) {
+    static ViewRequest seen;
+    auto runner = [](const ViewRequest& request, std::ostream&, std::ostream&) {
+        seen = request;
+        return 0;
+    };
+    std::ostringstream out, err;
+    ASSERT_EQ(
+        runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
+                             "thesis", "--view", "top", "--screenshot", "s.png", "--no-status"},
+                            out, err, runner),
+        0)
+        << err.str();
+    EXPECT_EQ(seen.start.models.size(), 2u);
+    EXPECT_EQ(seen.start.width, 300);
+    EXPECT_EQ(seen.start.height, 200);
+    EXPECT_EQ(seen.start.view.standardView, ViewName::Top);
+    EXPECT_TRUE(seen.start.tile); // two models: a sheet
+    EXPECT_EQ(seen.mouse, MouseMap::Thesis);
+    EXPECT_EQ(seen.screenshot, "s.png");
+    EXPECT_FALSE(seen.exitAfterScreenshot);
+    EXPECT_FALSE(seen.statusLine);
+}
+
+TEST(ViewCommand, BadOptionsExit2NamingThem) {
+    auto runner = [](const ViewRequest&, std::ostream&, std::ostream&) { return 0; };
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"view", kSample, "--mouse", "sideways"}, "--mouse"},
+        {{"view", kSample, "--resolution", "0,10"}, "--resolution"},
+        {{"view", kSample, "--exit-after-screenshot"}, "--exit-after-screenshot"},
+        {{"view", kSample, "-o", "x.png"}, "-o"},
+        {{"view", kSample, "--turntable", "8"}, "--turntable"},
+        {{"view", kSample, kSample, "--stereo", "anaglyph"}, "--stereo"},
+        {{"view", kSample, "--camera-clipping-range", "5,1"}, "--camera-clipping-range"},
+        {{"view", kSample, "--material", "plutonium"}, "plutonium"},
+    };
+    for (const auto& [args, named] : cases) {
+        std::ostringstream out, err;
+        EXPECT_EQ(runFacetCommandLine(args, out, err, runner), 2) << args.back();
+        EXPECT_NE(err.str().find(named), std::string::npos) << err.str();
+    }
+}
+
+} // namespace
+} // namespace facet

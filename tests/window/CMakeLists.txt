@@ -1,0 +1,9 @@
+# tests/window: `facet view` in a real X window (Xvfb, xdotool: scripts/setup.sh), label `window`.
+# Only when the window is built (SDL2 found, frontends/CMakeLists.txt).
+if(TARGET facet_window)
+  add_test(NAME window_view_matches_render_and_follows_the_mouse
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_view_window.sh $<TARGET_FILE:facet>
+      ${PROJECT_SOURCE_DIR}/samples/bracket.stl ${CMAKE_BINARY_DIR}/test-output/window)
+  set_tests_properties(window_view_matches_render_and_follows_the_mouse PROPERTIES
+    LABELS window TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

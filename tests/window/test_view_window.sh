@@ -1,0 +1,135 @@
+#!/bin/sh
+# tests/window/test_view_window.sh FACET SAMPLE SCRATCH: `facet view` in a real X window, on an
+# Xvfb server of its own (a free display chosen by Xvfb -displayfd), driven by xdotool:
+#  1. the first frame's --screenshot is byte for byte `facet render` of the same model and
+#     options at the picture's size (the window's height less the 13-row status line), and with
+#     --no-status at the window's size: the same settings give the same pixels;
+#  2. a sheet with a file that cannot be read: its message in its cell, the others drawn, exit 1,
+#     and the picture is `facet render`'s sheet;
+#  3. a left drag of half the picture's height to the right turns the model 90 degrees about its
+#     box centre: the S key's screenshot is `facet render --camera-azimuth-angle -90`; a
+#     double-click on the background changes nothing, one on the model re-centres the view;
+#  4. an idle window uses no CPU (event-driven: SDL_WaitEvent).
+# Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
+set -u
+facet=$1 sample=$2 scratch=$3
+mkdir -p "$scratch" || exit 1
+rm -f "$scratch"/*.png "$scratch"/*.out
+
+xvfb_pid="" view_pid=""
+cleanup() {
+    [ -n "$view_pid" ] && kill "$view_pid" 2>/dev/null
+    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
+    wait 2>/dev/null
+}
+trap cleanup EXIT
+fail() {
+    echo "FAILED: $*"
+    exit 1
+}
+for tool in Xvfb xdotool; do
+    command -v $tool >/dev/null || fail "$tool is not installed (scripts/setup.sh installs it)"
+done
+
+Xvfb -displayfd 1 -screen 0 800x600x24 -nolisten tcp >"$scratch/display" 2>"$scratch/xvfb.log" &
+xvfb_pid=$!
+# wait_for SECONDS COMMAND...: until the command succeeds, or fail.
+wait_for() {
+    tries=$(($1 * 10))
+    shift
+    while ! "$@" 2>/dev/null; do
+        tries=$((tries - 1))
+        [ $tries -gt 0 ] || return 1
+        sleep 0.1
+    done
+}
+wait_for 20 grep -q '^[0-9][0-9]*$' "$scratch/display" ||
+    fail "Xvfb did not start: $(cat "$scratch/xvfb.log")"
+DISPLAY=:$(head -n 1 "$scratch/display")
+# X11 only: SDL would otherwise fall back to a driver without a window, and the test would
+# not see one.
+SDL_VIDEODRIVER=x11
+export DISPLAY SDL_VIDEODRIVER
+echo "Xvfb on $DISPLAY"
+
+same() { cmp "$1" "$2" >/dev/null || fail "$1 and $2 differ"; }
+
+# 1. The first frame is what facet render writes.
+options="--view iso --material gold --mode solid+edges --grid"
+"$facet" view "$sample" --resolution 320,253 $options --screenshot "$scratch/first.png" \
+    --exit-after-screenshot >"$scratch/first.out" 2>&1 || fail "view exited $?: $(cat "$scratch/first.out")"
+grep -q "wrote $scratch/first.png (320x240)" "$scratch/first.out" || fail "$(cat "$scratch/first.out")"
+"$facet" render "$sample" --resolution 320,240 $options -o "$scratch/render.png" >/dev/null ||
+    fail "render failed"
+same "$scratch/first.png" "$scratch/render.png"
+"$facet" view "$sample" --resolution 320,240 $options --no-status --screenshot "$scratch/nostatus.png" \
+    --exit-after-screenshot >/dev/null 2>&1 || fail "view --no-status failed"
+same "$scratch/nostatus.png" "$scratch/render.png"
+echo "ok: the window's first frame is facet render's picture"
+
+# 2. A sheet with a file that cannot be read.
+missing="$scratch/missing.stl"
+"$facet" view "$sample" "$missing" --resolution 320,253 --screenshot "$scratch/sheet.png" \
+    --exit-after-screenshot >"$scratch/sheet.out" 2>&1
+code=$?
+[ $code -eq 1 ] || fail "view with a missing file exited $code, not 1"
+grep -q "$missing: error: cannot open" "$scratch/sheet.out" || fail "no error on stderr: $(cat "$scratch/sheet.out")"
+"$facet" render "$sample" "$missing" --resolution 320,240 -o "$scratch/sheet_render.png" >/dev/null 2>&1
+same "$scratch/sheet.png" "$scratch/sheet_render.png"
+echo "ok: a file that fails shows its message in its cell, the sheet is facet render's"
+
+# 3. Mouse and keys in a live window.
+"$facet" view "$sample" --resolution 320,253 --screenshot "$scratch/live.png" >"$scratch/live.out" 2>&1 &
+view_pid=$!
+# shots N: the window has written its Nth screenshot.
+shots() { [ "$(grep -c "wrote $scratch/live.png" "$scratch/live.out")" -ge "$1" ]; }
+wait_for 20 shots 1 || fail "no first screenshot: $(cat "$scratch/live.out")"
+window=$(xdotool search --name "facet view: bracket.stl" | head -n 1)
+[ -n "$window" ] || fail "no window named 'facet view: bracket.stl'"
+cp "$scratch/live.png" "$scratch/live_start.png"
+# snap N: press S and wait for the Nth screenshot.
+snap() {
+    xdotool key --window "$window" s
+    wait_for 20 shots "$1" || fail "screenshot $1 not written"
+}
+
+# A double-click on the background (the top-left corner) picks nothing.
+xdotool mousemove --window "$window" 2 2 click --repeat 2 --delay 50 1
+snap 2
+same "$scratch/live.png" "$scratch/live_start.png"
+
+# One motion event of 120 pixels (half of the 240-row picture): 90 degrees, exactly.
+xdotool mousemove --window "$window" 100 100 mousedown 1
+xdotool mousemove --window "$window" 220 100
+xdotool mouseup 1
+snap 3
+cp "$scratch/live.png" "$scratch/live_turned.png"
+"$facet" render "$sample" --resolution 320,240 --camera-azimuth-angle -90 -o "$scratch/turned.png" >/dev/null
+same "$scratch/live_turned.png" "$scratch/turned.png"
+
+# R resets to the start picture.
+xdotool key --window "$window" r
+snap 4
+same "$scratch/live.png" "$scratch/live_start.png"
+
+# A double-click on the model (left of the centre) re-centres: the picture moves.
+xdotool mousemove --window "$window" 100 120 click --repeat 2 --delay 50 1
+snap 5
+cmp -s "$scratch/live.png" "$scratch/live_start.png" && fail "a double-click on the model changed nothing"
+echo "ok: drag, reset, double-click on the background and on the model"
+
+# 4. Idle: no CPU time over two seconds (clock ticks of /proc/PID/stat, 14 + 15).
+ticks() { awk '{print $14 + $15}' "/proc/$view_pid/stat"; }
+before=$(ticks)
+sleep 2
+after=$(ticks)
+[ $((after - before)) -le 2 ] || fail "an idle window used $((after - before)) clock ticks in 2 s"
+echo "ok: idle window used $((after - before)) clock ticks in 2 s"
+
+xdotool key --window "$window" q
+wait_for 10 sh -c "! kill -0 $view_pid" || fail "Q did not close the window"
+wait "$view_pid"
+code=$?
+view_pid=""
+[ $code -eq 0 ] || fail "view exited $code after Q"
+echo "PASSED"
