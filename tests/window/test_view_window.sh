@@ -9,6 +9,7 @@
 #  3. a left drag of half the picture's height to the right turns the model 90 degrees about its
 #     box centre: the S key's screenshot is `facet render --camera-azimuth-angle -90`; a
 #     double-click on the background changes nothing, one on the model re-centres the view;
+#     the wheel zooms; after a resize the picture is render's at the new size;
 #  4. an idle window uses no CPU (event-driven: SDL_WaitEvent).
 # Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
 set -u
@@ -118,6 +119,22 @@ snap 5
 cmp -s "$scratch/live.png" "$scratch/live_start.png" && fail "a double-click on the model changed nothing"
 echo "ok: drag, reset, double-click on the background and on the model"
 
+# The wheel (button 4: up, away from the user) zooms in: the model grows, so fewer background
+# pixels; R again, then a resize redraws at the new size.
+xdotool key --window "$window" r
+xdotool mousemove --window "$window" 160 120 click 4
+snap 6
+cmp -s "$scratch/live.png" "$scratch/live_start.png" && fail "the wheel changed nothing"
+xdotool key --window "$window" r
+xdotool windowsize "$window" 400 313
+wait_for 10 sh -c "xdotool getwindowgeometry $window | grep -q 'Geometry: 400x313'" ||
+    fail "the window was not resized"
+snap 7
+grep -q "wrote $scratch/live.png (400x300)" "$scratch/live.out" || fail "no 400x300 picture after the resize"
+"$facet" render "$sample" --resolution 400,300 -o "$scratch/resized.png" >/dev/null
+same "$scratch/live.png" "$scratch/resized.png"
+echo "ok: wheel zoom, resize"
+
 # 4. Idle: no CPU time over two seconds (clock ticks of /proc/PID/stat, 14 + 15).
 ticks() { awk '{print $14 + $15}' "/proc/$view_pid/stat"; }
 before=$(ticks)
@@ -126,7 +143,7 @@ after=$(ticks)
 [ $((after - before)) -le 2 ] || fail "an idle window used $((after - before)) clock ticks in 2 s"
 echo "ok: idle window used $((after - before)) clock ticks in 2 s"
 
-xdotool key --window "$window" q
+xdotool key --window "$window" q 2>/dev/null # the window may be gone before the key-up
 wait_for 10 sh -c "! kill -0 $view_pid" || fail "Q did not close the window"
 wait "$view_pid"
 code=$?
