@@ -6,6 +6,7 @@
 #include "frontends/cli/view_command.h"
 #include "frontends/viewer/warning_summary.h"
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 
 namespace facet {
