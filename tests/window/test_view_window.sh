@@ -9,7 +9,8 @@
 #  3. a left drag of half the picture's height to the right turns the model 90 degrees about its
 #     box centre: the S key's screenshot is `facet render --camera-azimuth-angle -90`; a
 #     double-click on the background changes nothing, one on the model re-centres the view;
-#     the wheel zooms; after a resize the picture is render's at the new size;
+#     the wheel zooms; after a resize the picture is render's at the new size; with --mouse
+#     thesis a left + right drag makes the same turn;
 #  4. an idle window uses no CPU (event-driven: SDL_WaitEvent).
 # Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
 set -u
@@ -149,4 +150,21 @@ wait "$view_pid"
 code=$?
 view_pid=""
 [ $code -eq 0 ] || fail "view exited $code after Q"
+
+# The thesis' map: left + right drag rotates (the same 90 degrees), Esc quits.
+"$facet" view "$sample" --resolution 320,253 --mouse thesis --screenshot "$scratch/live.png" \
+    >"$scratch/live.out" 2>&1 &
+view_pid=$!
+wait_for 20 shots 1 || fail "no first screenshot with --mouse thesis"
+window=$(xdotool search --name "facet view: bracket.stl" | head -n 1)
+xdotool mousemove --window "$window" 100 100 mousedown 1 mousedown 3
+xdotool mousemove --window "$window" 220 100
+xdotool mouseup 3 mouseup 1
+snap 2
+same "$scratch/live.png" "$scratch/turned.png"
+xdotool key --window "$window" Escape 2>/dev/null
+wait_for 10 sh -c "! kill -0 $view_pid" || fail "Esc did not close the window"
+wait "$view_pid"
+view_pid=""
+echo "ok: --mouse thesis, left + right drag rotates"
 echo "PASSED"
