@@ -16,15 +16,12 @@
 // - Not thread-safe (CLI11 state).
 #pragma once
 
+#include "frontends/cli/cli11_fwd.h"
 #include "frontends/cli/render_command.h"
 #include "frontends/viewer/view_controller.h"
 
 #include <iosfwd>
 #include <string>
-
-namespace CLI {
-class App;
-}
 
 namespace facet {
 

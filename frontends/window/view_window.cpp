@@ -16,6 +16,7 @@ namespace {
 struct LoopState {
     bool running = true;
     bool dirty = true;       // something changed: draw a frame
+    bool present = false;    // the window lost its pixels (exposed): show the last frame again
     bool screenshot = false; // write the picture once the next frame is shown
     int droppedFiles = 0;    // files of the current drop so far
 };
@@ -35,9 +36,8 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, std:
         loop.running = false;
         break;
     case SDL_WINDOWEVENT:
-        if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED ||
-            e.window.event == SDL_WINDOWEVENT_EXPOSED)
-            loop.dirty = true;
+        if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) loop.dirty = true;
+        if (e.window.event == SDL_WINDOWEVENT_EXPOSED) loop.present = true;
         break;
     case SDL_KEYDOWN:
         if (std::optional<KeyAction> action = keyAction(SDL_GetKeyName(e.key.keysym.sym))) {
@@ -148,17 +148,29 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
     while (loop.running) {
         if (loop.dirty) {
             loop.dirty = false;
+            loop.present = false; // this frame is shown anyway
             const glm::ivec2 size = windowSize(*window);
             drawSession(session, renderer, size.x, size.y);
             composeWindow(session, pixels);
+            // The surface goes away when the window is resized meanwhile: draw again at the
+            // new size (only then, so a failing surface cannot spin the loop).
             if (!presentFrame(*window, pixels, session.layout.width, session.layout.height, error))
-                loop.dirty = true; // the surface went away with a resize: draw again
+                loop.dirty = windowSize(*window) != size;
             if (loop.screenshot && !loop.dirty) {
                 loop.screenshot = false;
                 if (!writeScreenshot(session, screenshotPath, out, err)) code = 1;
                 if (exitAfterScreenshot) break;
             }
             continue; // presentFrame's failure or nothing: check the queue before sleeping
+        }
+        if (loop.present) {
+            loop.present = false;
+            const glm::ivec2 size = windowSize(*window);
+            if (size.x != session.layout.width || size.y != session.layout.height)
+                loop.dirty = true;
+            else
+                presentFrame(*window, pixels, size.x, size.y, error);
+            continue;
         }
         SDL_Event event;
         if (!SDL_WaitEvent(&event)) {

@@ -8,7 +8,8 @@
 //   fails shows its message in the window and the others keep working), and runs until the
 //   window is closed, Esc or Q, or --exit-after-screenshot.
 // - Event-driven: it sleeps in SDL_WaitEvent; after each wake-up every queued event is applied
-//   (motion folded) and then one frame is drawn, so an idle window uses no CPU.
+//   (motion folded) and then one frame is drawn, so an idle window uses no CPU; an exposed
+//   window gets the last frame again without drawing.
 // - Input (frontends/viewer/view_controller.h for the maps and keys): drags by --mouse, the
 //   wheel, double-click picking, the view / reset / quit keys, window resizes, files dropped on
 //   the window (SDL_DROPFILE: the first of a drop replaces the models, the others are added;
