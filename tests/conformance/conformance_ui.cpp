@@ -38,17 +38,6 @@ double within(const Framebuffer& facetFb, const Framebuffer& mesaFb, const char*
     return percent;
 }
 
-Framebuffer drawWithFacet(const ImDrawData& data, int threads) {
-    Renderer renderer(threads);
-    Framebuffer fb;
-    fb.resize(kWidth, kHeight);
-    renderer.clear(fb, kClearColor | kClearDepth, kBackground);
-    UiDrawBuffers buffers;
-    drawUi(renderer, fb, data, buffers);
-    renderer.finish();
-    return fb;
-}
-
 Framebuffer drawWithImGuiOpenGl2(ImDrawData& data, const Texture& facetFont) {
     test::MesaContext mesa; // its own context: the back end leaves its GL state behind
     Framebuffer fb;
@@ -73,7 +62,7 @@ TEST(ConformanceUi, ImGuiFrameMatchesItsOpenGl2BackEndOnMesa) {
     test::UiTestFrame ui;
     ImDrawData& data = ui.build(kWidth, kHeight);
     ASSERT_GT(data.TotalVtxCount, 500) << "the frame should carry text and widgets";
-    const Framebuffer facetFb = drawWithFacet(data, 2);
+    const Framebuffer facetFb = test::drawUiFrame(data, 2, kBackground);
     const Framebuffer mesaFb = drawWithImGuiOpenGl2(data, ui.font().texture);
     test::ImageDiff diff;
     const double percent = within(facetFb, mesaFb, "panel", diff);
@@ -98,7 +87,7 @@ TEST(ConformanceUi, ComparisonSeesMissingTextures) {
     const Framebuffer mesaFb = drawWithImGuiOpenGl2(data, ui.font().texture);
     for (int l = 0; l < data.CmdListsCount; ++l)
         for (ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer) cmd.TextureId = nullptr;
-    const Framebuffer facetFb = drawWithFacet(data, 2);
+    const Framebuffer facetFb = test::drawUiFrame(data, 2, kBackground);
     test::ImageDiff diff;
     const double percent = within(facetFb, mesaFb, "control_untextured", diff);
     std::printf("[ ui control ] untextured: %.3f %% within %d/255\n", percent, kTolerance);

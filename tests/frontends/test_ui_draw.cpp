@@ -12,29 +12,20 @@ namespace {
 
 const glm::vec4 kBackground(0.2f, 0.3f, 0.4f, 1.0f);
 
-Framebuffer drawFrame(const ImDrawData& data, int width, int height, int threads) {
-    Renderer renderer(threads);
-    Framebuffer fb;
-    fb.resize(width, height);
-    renderer.clear(fb, kClearColor | kClearDepth, kBackground);
-    UiDrawBuffers buffers;
-    drawUi(renderer, fb, data, buffers);
-    renderer.finish();
-    return fb;
-}
-
 // tests/golden/ui/ holds the pictures of UI frames: they are no command lines, so they are not
 // in the golden-scene list that tests/golden/*.png must match.
 TEST(UiDraw, PanelMatchesItsGolden) {
     test::UiTestFrame ui;
     const ImDrawData& data = ui.build(480, 320);
-    EXPECT_TRUE(test::matchesGolden(test::toImage(drawFrame(data, 480, 320, 2)), "ui/panel"));
+    EXPECT_TRUE(
+        test::matchesGolden(test::toImage(test::drawUiFrame(data, 2, kBackground)), "ui/panel"));
 }
 
 TEST(UiDraw, SameBytesForOneAndEightThreads) {
     test::UiTestFrame ui;
     const ImDrawData& data = ui.build(480, 320);
-    EXPECT_EQ(drawFrame(data, 480, 320, 1).color, drawFrame(data, 480, 320, 8).color);
+    EXPECT_EQ(test::drawUiFrame(data, 1, kBackground).color,
+              test::drawUiFrame(data, 8, kBackground).color);
 }
 
 TEST(UiDraw, FontAtlasIsTheTextureAndTheSamplerIsTheBackEndsOne) {
@@ -79,7 +70,7 @@ TEST(UiDraw, ClipRectangleIsTheScissorBoxAndColoursBlend) {
     data.DisplayPos = ImVec2(0, 0);
     data.DisplaySize = ImVec2(40, 30);
     data.FramebufferScale = ImVec2(1, 1);
-    const Framebuffer fb = drawFrame(data, 40, 30, 2);
+    const Framebuffer fb = test::drawUiFrame(data, 2, kBackground);
     const std::uint32_t background = packRgba8(kBackground);
     // Red, then 40 % blue over it: r = 255 * 0.6, b = 255 * 0.4, within GL's rounding.
     const std::uint32_t insideColor = fb.colorAt(10, 16);

@@ -57,4 +57,15 @@ ImDrawData& UiTestFrame::build(int width, int height) {
     return *ImGui::GetDrawData();
 }
 
+Framebuffer drawUiFrame(const ImDrawData& data, int threads, glm::vec4 background) {
+    Renderer renderer(threads);
+    Framebuffer fb;
+    fb.resize(static_cast<int>(data.DisplaySize.x), static_cast<int>(data.DisplaySize.y));
+    renderer.clear(fb, kClearColor | kClearDepth, background);
+    UiDrawBuffers buffers;
+    drawUi(renderer, fb, data, buffers);
+    renderer.finish();
+    return fb;
+}
+
 } // namespace facet::test

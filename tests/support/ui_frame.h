@@ -6,6 +6,7 @@
 //   texture; build() runs three frames of the same widgets (so that auto-sized windows have
 //   settled) at width x height with no input, and returns the last frame's draw data, which
 //   stays valid until the next build() or the frame's destruction.
+// - drawUiFrame() is the Facet side every such test draws with.
 // - The frame is a pure function of the ImGui version and the size: no clock, no ini file.
 #pragma once
 
@@ -29,5 +30,9 @@ private:
     ImGuiContext* context_ = nullptr;
     UiFontTexture font_;
 };
+
+// The frame drawn by frontends/viewer/ui_draw.h on a Renderer of `threads` threads, over a
+// framebuffer of DisplaySize cleared to `background`.
+Framebuffer drawUiFrame(const ImDrawData& data, int threads, glm::vec4 background);
 
 } // namespace facet::test
