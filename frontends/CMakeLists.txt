@@ -34,11 +34,11 @@ target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLU
 target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
-# facet_ui: Dear ImGui's draw lists through the rasteriser, for the window (no SDL here).
-add_library(facet_ui viewer/ui_draw.cpp)
+# facet_ui: Dear ImGui's draw lists through the rasteriser and the menus of the window (no SDL).
+add_library(facet_ui viewer/ui_draw.cpp viewer/view_menus.cpp)
 target_include_directories(facet_ui PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_include_directories(facet_ui SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR})
-target_link_libraries(facet_ui PUBLIC facet_raster facet_options ${IMGUI_LIBRARY})
+target_link_libraries(facet_ui PUBLIC facet_viewer facet_raster facet_options ${IMGUI_LIBRARY})
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
 add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp cli/view_command.cpp

@@ -39,8 +39,9 @@
 //   camera moved across the view (not closer) so that the point is at the picture's centre.
 // - keyAction(): what a key does, by the key's name as SDL_GetKeyName spells it: "1".."7" the
 //   views front, back, left, right, top, bottom, iso; "R" or "Home" reset; "S" screenshot (the
-//   model picture as `facet render` writes it); "Escape" or "Q" quit; "Keypad 1".."Keypad 7"
-//   as "1".."7"; nullopt for any other key.
+//   model picture as `facet render` writes it); "F12" window screenshot (the window as shown,
+//   menus included); "F1" or "H" help (the list of keys); "Escape" or "Q" quit; "Keypad
+//   1".."Keypad 7" as "1".."7"; nullopt for any other key.
 // - Pure functions on plain data: thread-safe.
 #pragma once
 
@@ -109,7 +110,7 @@ void chooseView(ViewController& controller, ViewName view);
 void resetView(ViewController& controller);
 
 struct KeyAction {
-    enum class Kind { View, Reset, Screenshot, Quit } kind = Kind::Reset;
+    enum class Kind { View, Reset, Screenshot, WindowScreenshot, Help, Quit } kind = Kind::Reset;
     ViewName view = ViewName::Front; // for Kind::View
 };
 std::optional<KeyAction> keyAction(std::string_view keyName);

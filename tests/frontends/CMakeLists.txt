@@ -122,3 +122,7 @@ target_include_directories(test_frontends_texture PRIVATE ${STB_INCLUDE_DIR})
 facet_exit_test(render_texture_missing 1 "${FACET_CLI_SCRATCH}/missing_texture.png" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --resolution 8,6 --texture ${FACET_CLI_SCRATCH}/missing_texture.png)
 facet_exit_test(render_texture_bad_mapping 2 "--texture-mapping" render ${sample} -o ${FACET_CLI_SCRATCH}/t.png --texture ${PROJECT_SOURCE_DIR}/tests/data/images/wood.png --texture-mapping cube)
 facet_exit_test(render_texture_wood 0 "wrote ${FACET_CLI_SCRATCH}/wood.png \\(80x60\\)" render ${sample} -o ${FACET_CLI_SCRATCH}/wood.png --resolution 80,60 --up +Z --view iso --texture ${PROJECT_SOURCE_DIR}/tests/data/images/wood.png)
+# The window's menu bar and what its items change (frontends/viewer/view_menus.h), headless.
+facet_add_gtest(test_view_menus unit
+  SOURCES test_view_menus.cpp
+  LIBS facet_ui facet_test_cli)
