@@ -51,9 +51,9 @@ target_link_libraries(facet_cli PUBLIC facet_viewer)
 # built when SDL2 (libsdl2-dev) is found; the `facet` executable then runs `view` through it.
 find_package(SDL2 CONFIG QUIET)
 if(SDL2_FOUND)
-  add_library(facet_window window/view_session.cpp window/view_window.cpp
+  add_library(facet_window window/view_session.cpp window/view_window.cpp window/window_ui.cpp
     window/window_surface.cpp)
-  target_link_libraries(facet_window PUBLIC facet_cli SDL2::SDL2)
+  target_link_libraries(facet_window PUBLIC facet_cli facet_ui SDL2::SDL2)
   add_executable(facet window/main.cpp)
   target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)
 else()

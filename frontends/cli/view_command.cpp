@@ -20,7 +20,8 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
                     "left+right rotates, middle pans); the wheel zooms toward the cursor and a "
                     "double-click centres the rotation on the surface point in both. Keys: 1-7 "
                     "front, back, left, right, top, bottom, iso; R or Home reset; S screenshot; "
-                    "Esc or Q quit")
+                    "F12 screenshot of the window as shown (menus included); F1 or H the list "
+                    "of keys; Esc or Q quit")
         ->capture_default_str()
         ->check(CLI::IsMember({"modern", "thesis"}));
     cmd->add_option("--screenshot", line.screenshot,
@@ -32,6 +33,10 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
     cmd->add_flag("--no-status", line.noStatus,
                   "No status line (file name, size x, y, z in model units, frame time): the "
                   "model picture fills the window");
+    cmd->add_flag("--no-ui", line.noUi,
+                  "No menu bar (File, View, Display, Section, Environment, Stereo, Help: Dear "
+                  "ImGui, drawn by Facet's rasterizer): the window shows the picture and the "
+                  "status line only");
     return cmd;
 }
 
@@ -44,6 +49,7 @@ ViewRequest makeViewRequest(const ViewCommandLine& line) {
     if (r.exitAfterScreenshot && r.screenshot.empty())
         throw CLI::ValidationError("--exit-after-screenshot", "needs --screenshot FILE");
     r.statusLine = !line.noStatus;
+    r.ui = !line.noUi;
     return r;
 }
 

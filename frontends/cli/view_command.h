@@ -7,7 +7,8 @@
 //   --benchmark and --turntable stay render-only), and the window's own options: --mouse
 //   modern|thesis (frontends/viewer/view_controller.h), --screenshot FILE (the model picture of
 //   the first frame shown, without the status line, written as PNG: the bytes `facet render`
-//   writes for the same settings at the picture's size), --exit-after-screenshot, --no-status.
+//   writes for the same settings at the picture's size), --exit-after-screenshot, --no-status,
+//   --no-ui (no menu bar: the window shows the picture and the status line only).
 // - makeViewRequest() validates (CLI::ValidationError naming the option: render's own checks
 //   via applySharedViewOptions(), and --exit-after-screenshot needs --screenshot).
 // - ViewRunner is what runs the request: the window (frontends/window/view_window.h runView),
@@ -31,6 +32,7 @@ struct ViewCommandLine {
     std::string screenshot;
     bool exitAfterScreenshot = false;
     bool noStatus = false;
+    bool noUi = false;
 };
 
 struct ViewRequest {
@@ -39,6 +41,7 @@ struct ViewRequest {
     std::string screenshot; // empty: none
     bool exitAfterScreenshot = false;
     bool statusLine = true;
+    bool ui = true; // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
 };
 
 using ViewRunner = int (*)(const ViewRequest& request, std::ostream& out, std::ostream& err);

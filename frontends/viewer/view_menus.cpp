@@ -112,6 +112,9 @@ void displayMenu(MenuBuilder& b, const ViewSettings& shown) {
     ImGui::Separator();
     const std::string menu = b.menu;
     if (b.begin("material")) {
+        const ImVec2 swatchSize(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight());
+        ImGui::Dummy(swatchSize); // "default" in line with the names after the swatches
+        ImGui::SameLine();
         b.item("default", nullptr, sameMaterial(shown.material, Material{}),
                {MenuCommand::Material, -1});
         const auto presets = materialPresets();
@@ -121,7 +124,7 @@ void displayMenu(MenuBuilder& b, const ViewSettings& shown) {
             const ImVec4 swatch(m.diffuse.r, m.diffuse.g, m.diffuse.b, 1.0f);
             ImGui::ColorButton(("##swatch" + std::to_string(i)).c_str(), swatch,
                                ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
-                               ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+                               swatchSize);
             ImGui::SameLine();
             const std::string name(presets[i].name);
             b.item(name.c_str(), nullptr,

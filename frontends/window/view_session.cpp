@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ostream>
@@ -181,22 +182,45 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
     drawStatus(session, renderer);
 }
 
-void composeWindow(const ViewSession& session, std::vector<std::uint8_t>& rgba) {
+void composeWindow(ViewSession& session) {
     const WindowLayout& layout = session.layout;
-    const std::size_t rowBytes = std::size_t(layout.width) * 4;
-    rgba.assign(rowBytes * std::size_t(layout.height), 0);
-    // Framebuffers have row 0 at the bottom (GL); the window's first row is its top.
-    auto copy = [&](const Framebuffer& fb, int windowTop, int rows) {
+    Framebuffer& window = session.window;
+    if (window.width != layout.width || window.height != layout.height)
+        window.resize(layout.width, layout.height);
+    // GL rows (row 0 at the bottom): the status line's are the lowest, the picture's above.
+    auto copy = [&](const Framebuffer& fb, int bottomRow, int rows) {
         const int columns = std::min(fb.width, layout.width);
-        for (int row = 0; row < std::min(rows, fb.height); ++row) {
-            const std::uint8_t* from = reinterpret_cast<const std::uint8_t*>(fb.color.data()) +
-                                       std::size_t(fb.height - 1 - row) * std::size_t(fb.width) * 4;
-            std::memcpy(&rgba[std::size_t(windowTop + row) * rowBytes], from,
-                        std::size_t(columns) * 4);
-        }
+        for (int row = 0; row < std::min(rows, fb.height); ++row)
+            std::memcpy(&window.color[std::size_t(bottomRow + row) * std::size_t(layout.width)],
+                        &fb.color[std::size_t(fb.height - std::min(rows, fb.height) + row) *
+                                  std::size_t(fb.width)],
+                        std::size_t(columns) * sizeof(window.color[0]));
     };
-    copy(session.picture, 0, layout.pictureHeight);
-    if (layout.statusHeight > 0) copy(session.status, layout.pictureHeight, layout.statusHeight);
+    copy(session.picture, layout.statusHeight, layout.pictureHeight);
+    if (layout.statusHeight > 0) copy(session.status, 0, layout.statusHeight);
+}
+
+const ViewSettings& shownSettings(const ViewSession& session) {
+    return session.models.empty() ? session.request.start.view
+                                  : session.models.front()->controller.settings;
+}
+
+void menuSession(ViewSession& session, const MenuAction& action) {
+    for (auto& m : session.models) {
+        ViewController& c = m->controller;
+        if (action.command == MenuCommand::View) chooseView(c, ViewName(action.choice));
+        if (action.command == MenuCommand::Reset) resetView(c);
+        if (!changesSettings(action.command)) continue;
+        applyMenuAction(c.settings, action);
+        applyMenuAction(c.start, action);
+        if (action.command == MenuCommand::Orthographic && c.camera) {
+            Camera& camera = *c.camera;
+            camera.orthographic = action.choice != 0;
+            camera.orthographicHalfHeight = glm::length(camera.focalPoint - camera.position) *
+                                            std::tan(glm::radians(camera.viewAngle) * 0.5f);
+        }
+    }
+    if (changesSettings(action.command)) applyMenuAction(session.request.start.view, action);
 }
 
 std::string statusText(const ViewSession& session) {
@@ -216,7 +240,9 @@ std::string statusText(const ViewSession& session) {
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.1f ms", session.frameMilliseconds);
     return text + "   size " + formatNumber(size.x) + " x " + formatNumber(size.y) + " x " +
-           formatNumber(size.z) + "   " + ms;
+           formatNumber(size.z) + "   " + std::to_string(shown->scene->triangleCount()) +
+           " triangles   " + displayStyleName(shown->controller.settings.display.style) + "   " +
+           ms;
 }
 
 ViewModel* modelAt(ViewSession& session, glm::ivec2 window, glm::vec2& cellCursor) {

@@ -15,10 +15,20 @@
 //   each, a failed file's message in its cell); a single file that failed shows its message
 //   over the whole picture. After a camera motion a model's frame is drawn from its controller
 //   camera (drawCamera) instead.
-// - The status line: "NAME   size X x Y x Z   T ms" (the bounding box of the model under the
-//   cursor, else the first, in model units with 6 significant digits; T the last frame's
-//   drawing time), or "NAME   error" for a file that failed; drawn by the rasterizer in
-//   contrastingColor() on kStatusBackground.
+// - The status line: "NAME   size X x Y x Z   N triangles   MODE   T ms" (the model under the
+//   cursor, else the first: its bounding box in model units with 6 significant digits, its
+//   triangle count, its display mode as --mode spells it; T the last frame's drawing time), or
+//   "NAME   error" for a file that failed; drawn by the rasterizer in contrastingColor() on
+//   kStatusBackground.
+// - composeWindow(): the window as shown, in `session.window` (GL rows: the picture at the
+//   top, the status line below it); the window's menus are drawn over it afterwards.
+// - Menus (frontends/viewer/view_menus.h): shownSettings() is the settings the menus show
+//   (the first model's, else the start's); menuSession() applies one action to every model:
+//   View / Reset as the view keys; a settings change to the current settings, to the start the
+//   view keys and reset return to, and to the request's start (files opened later); the
+//   orthographic toggle also switches a moved camera (h = |focal point - eye| tan(fov / 2), as
+//   --camera-orthographic with an explicit camera). Window commands (screenshots, quit) are the
+//   event loop's.
 // - Input: drags and the wheel move every model's camera the same way (the cursor taken
 //   relative to the cell under it, so the cells of a sheet stay comparable); a double-click
 //   re-centres only the model under the cursor, on the surface point read back from the depth
@@ -33,6 +43,7 @@
 #include "frontends/cli/view_command.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/view_controller.h"
+#include "frontends/viewer/view_menus.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 
@@ -74,6 +85,7 @@ struct ViewSession {
     WindowLayout layout;
     Framebuffer picture; // the models: what --screenshot writes
     Framebuffer status;
+    Framebuffer window; // picture + status line (+ menus): what the window shows
     double frameMilliseconds = 0.0;
     glm::ivec2 cursor{0, 0}; // window pixels, for the status line's model
 };
@@ -85,8 +97,11 @@ void openModels(ViewSession& session, const std::vector<std::string>& paths, boo
 // Draws the picture and the status line for a window of width x height.
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height);
 
-// The window's pixels, top row first, RGBA: the picture above the status line.
-void composeWindow(const ViewSession& session, std::vector<std::uint8_t>& rgba);
+// The window's pixels into session.window: the picture above the status line.
+void composeWindow(ViewSession& session);
+
+const ViewSettings& shownSettings(const ViewSession& session);
+void menuSession(ViewSession& session, const MenuAction& action);
 
 std::string statusText(const ViewSession& session);
 

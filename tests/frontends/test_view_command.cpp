@@ -59,11 +59,11 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
         return 0;
     };
     std::ostringstream out, err;
-    ASSERT_EQ(
-        runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
-                             "thesis", "--view", "top", "--screenshot", "s.png", "--no-status"},
-                            out, err, runner),
-        0)
+    ASSERT_EQ(runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
+                                   "thesis", "--view", "top", "--screenshot", "s.png",
+                                   "--no-status", "--no-ui"},
+                                  out, err, runner),
+              0)
         << err.str();
     EXPECT_EQ(seen.start.models.size(), 2u);
     EXPECT_EQ(seen.start.width, 300);
@@ -74,6 +74,10 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     EXPECT_EQ(seen.screenshot, "s.png");
     EXPECT_FALSE(seen.exitAfterScreenshot);
     EXPECT_FALSE(seen.statusLine);
+    EXPECT_FALSE(seen.ui);
+    ASSERT_EQ(runFacetCommandLine({"view", kSample}, out, err, runner), 0) << err.str();
+    EXPECT_TRUE(seen.statusLine);
+    EXPECT_TRUE(seen.ui) << "the menu bar is on by default";
 }
 
 TEST(ViewCommand, BadOptionsExit2NamingThem) {
@@ -87,6 +91,7 @@ TEST(ViewCommand, BadOptionsExit2NamingThem) {
         {{"view", kSample, kSample, "--stereo", "anaglyph"}, "--stereo"},
         {{"view", kSample, "--camera-clipping-range", "5,1"}, "--camera-clipping-range"},
         {{"view", kSample, "--material", "plutonium"}, "plutonium"},
+        {{"view", kSample, "--no-ui=maybe"}, "--no-ui"},
     };
     for (const auto& [args, named] : cases) {
         std::ostringstream out, err;

@@ -11,7 +11,11 @@
 #     double-click on the background changes nothing, one on the model re-centres the view;
 #     the wheel zooms; after a resize the picture is render's at the new size; with --mouse
 #     thesis a left + right drag makes the same turn;
-#  4. an idle window uses no CPU (event-driven: SDL_WaitEvent).
+#     the menu bar: Display > wireframe clicked, the S key's screenshot is `facet render --mode
+#     wireframe`; F12 writes the window as shown;
+#  4. an idle window uses no CPU (event-driven: SDL_WaitEvent);
+#  5. F12's picture is the window as shown: with --no-ui --no-status the S key's picture; with
+#     the menu bar not (the bar is drawn), while the S key's picture stays the same.
 # Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
 set -u
 facet=$1 sample=$2 scratch=$3
@@ -95,8 +99,8 @@ snap() {
     wait_for 20 shots "$1" || fail "screenshot $1 not written"
 }
 
-# A double-click on the background (the top-left corner) picks nothing.
-xdotool mousemove --window "$window" 2 2 click --repeat 2 --delay 50 1
+# A double-click on the background (the bottom-left corner, below the menu bar) picks nothing.
+xdotool mousemove --window "$window" 2 236 click --repeat 2 --delay 50 1
 snap 2
 same "$scratch/live.png" "$scratch/live_start.png"
 
@@ -136,6 +140,24 @@ grep -q "wrote $scratch/live.png (400x300)" "$scratch/live.out" || fail "no 400x
 same "$scratch/live.png" "$scratch/resized.png"
 echo "ok: wheel zoom, resize"
 
+# The menu bar: Display, then wireframe (the places tests/frontends/test_view_menus.cpp
+# WhereTheWindowTestClicks checks: Display x 92-157, y 1-18; its wireframe item x 95-231,
+# y 59-76). A pause after each move lets the window draw a UI frame with the cursor there.
+xdotool mousemove --window "$window" 124 9
+sleep 0.3
+xdotool click 1
+sleep 0.3
+xdotool mousemove --window "$window" 160 67
+sleep 0.3
+xdotool click 1
+snap 8
+"$facet" render "$sample" --resolution 400,300 --mode wireframe -o "$scratch/wireframe.png" >/dev/null
+same "$scratch/live.png" "$scratch/wireframe.png"
+xdotool key --window "$window" F12
+wait_for 20 grep -q "wrote $scratch/live-window.png (400x313)" "$scratch/live.out" ||
+    fail "F12 wrote no 400x313 window screenshot: $(cat "$scratch/live.out")"
+echo "ok: Display > wireframe from the menu bar is facet render --mode wireframe; F12"
+
 # 4. Idle: no CPU time over two seconds (clock ticks of /proc/PID/stat, 14 + 15).
 ticks() { awk '{print $14 + $15}' "/proc/$view_pid/stat"; }
 before=$(ticks)
@@ -167,4 +189,30 @@ wait_for 10 sh -c "! kill -0 $view_pid" || fail "Esc did not close the window"
 wait "$view_pid"
 view_pid=""
 echo "ok: --mouse thesis, left + right drag rotates"
+
+# 5. F12: the window as shown. shot NAME OPTIONS...: a window of 320x240, its first S picture
+# as NAME.png, then F12's as NAME-window.png, then Q.
+shot() {
+    name=$1
+    shift
+    "$facet" view "$sample" --resolution 320,240 --no-status "$@" --screenshot "$scratch/$name.png" \
+        >"$scratch/$name.out" 2>&1 &
+    view_pid=$!
+    wait_for 20 grep -q "wrote $scratch/$name.png (320x240)" "$scratch/$name.out" ||
+        fail "no first screenshot of $name: $(cat "$scratch/$name.out")"
+    window=$(xdotool search --name "facet view: bracket.stl" | head -n 1)
+    xdotool key --window "$window" F12
+    wait_for 20 grep -q "wrote $scratch/$name-window.png (320x240)" "$scratch/$name.out" ||
+        fail "no window screenshot of $name: $(cat "$scratch/$name.out")"
+    xdotool key --window "$window" q 2>/dev/null
+    wait_for 10 sh -c "! kill -0 $view_pid" || fail "Q did not close the window"
+    wait "$view_pid"
+    view_pid=""
+}
+shot noui --no-ui
+same "$scratch/noui-window.png" "$scratch/noui.png"
+shot ui
+same "$scratch/ui.png" "$scratch/noui.png"
+cmp -s "$scratch/ui-window.png" "$scratch/noui.png" && fail "F12's window has no menu bar"
+echo "ok: F12 writes the window as shown: the menu bar on the model, none with --no-ui"
 echo "PASSED"
