@@ -7,3 +7,11 @@ if(TARGET facet_window)
   set_tests_properties(window_view_matches_render_and_follows_the_mouse PROPERTIES
     LABELS window TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+
+# The session behind the window without a display: menus applied to the models, the status line,
+# the window's composition (frontends/window/view_session.h).
+if(TARGET facet_window)
+  facet_add_gtest(test_view_session unit
+    SOURCES test_view_session.cpp
+    LIBS facet_window facet_test_cli)
+endif()
