@@ -34,6 +34,8 @@ constexpr std::array<const char*, 12> kKeyLines = {
     "wheel zooms toward the cursor; double-click re-centres"};
 
 struct MenuBuilder {
+    const ViewSettings& shown;
+    bool sheet;
     MenuBarState& state;
     std::vector<MenuAction>& actions;
     std::vector<MenuItemRect> previous; // the last frame's rectangles
@@ -61,7 +63,8 @@ struct MenuBuilder {
         return std::nullopt;
     }
     void item(const char* label, const char* shortcut, bool selected, MenuAction action) {
-        if (ImGui::MenuItem(label, shortcut, selected)) actions.push_back(action);
+        if (ImGui::MenuItem(label, shortcut, selected, menuActionAllowed(shown, action, sheet)))
+            actions.push_back(action);
         record(menu + "/" + label);
     }
 };
@@ -223,6 +226,14 @@ bool changesSettings(MenuCommand command) {
     }
 }
 
+bool menuActionAllowed(const ViewSettings& shown, const MenuAction& action, bool sheet) {
+    if (action.command == MenuCommand::Stereo && StereoMode(action.choice) != StereoMode::Off)
+        return !sheet && !shown.camera.orthographic;
+    if (action.command == MenuCommand::Orthographic && action.choice != 0)
+        return shown.stereo.mode == StereoMode::Off;
+    return true;
+}
+
 void applyMenuAction(ViewSettings& settings, const MenuAction& action) {
     const int c = action.choice;
     switch (action.command) {
@@ -282,8 +293,9 @@ const char* displayStyleName(DisplayStyle style) {
     }
 }
 
-void viewMenuBar(const ViewSettings& shown, MenuBarState& state, std::vector<MenuAction>& actions) {
-    MenuBuilder b{state, actions, std::move(state.items), {}};
+void viewMenuBar(const ViewSettings& shown, bool sheet, MenuBarState& state,
+                 std::vector<MenuAction>& actions) {
+    MenuBuilder b{shown, sheet, state, actions, std::move(state.items), {}};
     state.items.clear();
     if (ImGui::BeginMainMenuBar()) {
         fileMenu(b);

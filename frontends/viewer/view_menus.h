@@ -22,6 +22,10 @@
 //   start / end / density kept), --grid, --stereo anaglyph / side-by-side (off: no --stereo),
 //   --pop in|out. View, Reset, Screenshot, WindowScreenshot and Quit are the caller's (camera
 //   and window), applyMenuAction() leaves the settings alone for them.
+// - menuActionAllowed(): false for a choice `facet render` refuses with the settings shown:
+//   stereo (anaglyph, side by side) with the orthographic projection or on a sheet of several
+//   models, the orthographic projection with stereo on. viewMenuBar() shows such items
+//   disabled (`sheet`: several models are shown); callers skip actions it refuses.
 // - MenuBarState.items: the rectangle (ImGui's display coordinates: pixels, y down) of every
 //   menu and item drawn in the last viewMenuBar() call, by label, so that tests and scripts can
 //   click them.
@@ -75,12 +79,14 @@ struct MenuBarState {
 };
 
 bool changesSettings(MenuCommand command);
+bool menuActionAllowed(const ViewSettings& shown, const MenuAction& action, bool sheet);
 void applyMenuAction(ViewSettings& settings, const MenuAction& action);
 
 // The menu item's label for settings that match it, for the status line ("solid+edges", ...).
 const char* displayStyleName(DisplayStyle style);
 
-void viewMenuBar(const ViewSettings& shown, MenuBarState& state, std::vector<MenuAction>& actions);
+void viewMenuBar(const ViewSettings& shown, bool sheet, MenuBarState& state,
+                 std::vector<MenuAction>& actions);
 
 // The rectangle of the item labelled `label` in the last frame; nullopt when it was not drawn.
 std::optional<MenuItemRect> findMenuItem(const MenuBarState& state, const std::string& label);

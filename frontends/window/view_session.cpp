@@ -206,6 +206,7 @@ const ViewSettings& shownSettings(const ViewSession& session) {
 }
 
 void menuSession(ViewSession& session, const MenuAction& action) {
+    if (!menuActionAllowed(shownSettings(session), action, session.tiled)) return;
     for (auto& m : session.models) {
         ViewController& c = m->controller;
         if (action.command == MenuCommand::View) chooseView(c, ViewName(action.choice));

@@ -23,7 +23,8 @@
 // - composeWindow(): the window as shown, in `session.window` (GL rows: the picture at the
 //   top, the status line below it); the window's menus are drawn over it afterwards.
 // - Menus (frontends/viewer/view_menus.h): shownSettings() is the settings the menus show
-//   (the first model's, else the start's); menuSession() applies one action to every model:
+//   (the first model's, else the start's); menuSession() applies one action to every model
+//   (none that view_menus.h menuActionAllowed() refuses for them):
 //   View / Reset as the view keys; a settings change to the current settings, to the start the
 //   view keys and reset return to, and to the request's start (files opened later); the
 //   orthographic toggle also switches a moved camera (h = |focal point - eye| tan(fov / 2), as

@@ -200,7 +200,7 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
             if (ui) {
                 loop.uiFrames = std::max(0, loop.uiFrames - 1);
                 for (const MenuAction& action :
-                     buildUiFrame(*ui, shownSettings(session), size.x, size.y))
+                     buildUiFrame(*ui, shownSettings(session), session.tiled, size.x, size.y))
                     applyMenu(action, session, loop);
             }
             if (loop.dirty || size.x != session.layout.width || size.y != session.layout.height) {

@@ -36,7 +36,7 @@ public:
         io.MouseDown[0] = down;
         std::vector<MenuAction> actions;
         ImGui::NewFrame();
-        viewMenuBar(settings, state, actions);
+        viewMenuBar(settings, sheet, state, actions);
         ImGui::Render();
         return actions;
     }
@@ -55,6 +55,7 @@ public:
     }
 
     ViewSettings settings;
+    bool sheet = false;
     MenuBarState state;
 
 private:
@@ -165,6 +166,42 @@ TEST(ViewMenus, MaterialsSubmenuListsDefaultAndEveryPreset) {
                    int(std::find_if(materialPresets().begin(), materialPresets().end(),
                                     [](const MaterialPreset& p) { return p.name == "gold"; }) -
                        materialPresets().begin())}}));
+}
+
+// What `facet render` refuses is disabled: a click on it does nothing.
+TEST(ViewMenus, StereoIsDisabledOnASheetAndWithOrthographicAndViceVersa) {
+    const MenuAction anaglyph{MenuCommand::Stereo, int(StereoMode::Anaglyph)};
+    const MenuAction sideBySide{MenuCommand::Stereo, int(StereoMode::SideBySide)};
+    const MenuAction stereoOff{MenuCommand::Stereo, int(StereoMode::Off)};
+    const MenuAction ortho{MenuCommand::Orthographic, 1};
+    ViewSettings s;
+    EXPECT_TRUE(menuActionAllowed(s, anaglyph, false));
+    EXPECT_TRUE(menuActionAllowed(s, ortho, false));
+    EXPECT_FALSE(menuActionAllowed(s, anaglyph, true));
+    EXPECT_FALSE(menuActionAllowed(s, sideBySide, true));
+    EXPECT_TRUE(menuActionAllowed(s, stereoOff, true));
+    EXPECT_TRUE(menuActionAllowed(s, ortho, true));
+    s.camera.orthographic = true;
+    EXPECT_FALSE(menuActionAllowed(s, anaglyph, false));
+    EXPECT_TRUE(menuActionAllowed(s, {MenuCommand::Orthographic, 0}, false));
+    s.camera.orthographic = false;
+    s.stereo.mode = StereoMode::Anaglyph;
+    EXPECT_FALSE(menuActionAllowed(s, ortho, false));
+    EXPECT_TRUE(menuActionAllowed(s, {MenuCommand::Grid, 1}, true));
+    EXPECT_THROW(test::parseRenderArgs(
+                     {"m.stl", "-o", "x.png", "--stereo", "anaglyph", "--camera-orthographic"}),
+                 std::exception);
+    EXPECT_THROW(test::parseRenderArgs({"m.stl", "n.stl", "-o", "x.png", "--stereo", "anaglyph"}),
+                 std::exception);
+
+    MenuFrames sheet;
+    sheet.sheet = true;
+    sheet.click("Stereo");
+    EXPECT_TRUE(sheet.click("Stereo/anaglyph").empty());
+    MenuFrames stereo;
+    stereo.settings.stereo.mode = StereoMode::Anaglyph;
+    stereo.click("View");
+    EXPECT_TRUE(stereo.click("View/orthographic").empty());
 }
 
 TEST(ViewMenus, HelpKeysOpensTheKeysWindowWithoutAnAction) {

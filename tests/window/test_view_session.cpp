@@ -84,6 +84,21 @@ TEST(ViewSessionMenus, OrthographicSwitchesAMovedCamera) {
     EXPECT_FALSE(session.models.front()->controller.camera->orthographic);
 }
 
+TEST(ViewSessionMenus, StereoIsRefusedOnASheetAsRenderRefusesIt) {
+    ViewRequest request;
+    request.start = test::parseRenderArgs({kSample, kSample, "-o", "x.png"});
+    ViewSession session = makeViewSession(request);
+    std::ostringstream err;
+    openModels(session, {kSample, kSample}, true, err);
+    ASSERT_TRUE(session.tiled);
+    menuSession(session, {MenuCommand::Stereo, int(StereoMode::Anaglyph)});
+    for (const auto& m : session.models)
+        EXPECT_EQ(m->controller.settings.stereo.mode, StereoMode::Off);
+    EXPECT_EQ(session.request.start.view.stereo.mode, StereoMode::Off);
+    menuSession(session, {MenuCommand::Grid, 1});
+    for (const auto& m : session.models) EXPECT_TRUE(m->controller.settings.grid.enabled);
+}
+
 TEST(ViewSessionStatus, ShowsSizeTrianglesModeAndFrameTime) {
     Renderer renderer(1);
     ViewSession session = openSession({"--mode", "solid+edges"});
