@@ -6,7 +6,6 @@
 #include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
-#include <regex>
 #include <set>
 
 namespace facet {
@@ -14,12 +13,22 @@ namespace {
 
 const std::string kSample = std::string(FACET_SOURCE_DIR) + "/samples/bracket.stl";
 
+// The long option names in a --help text: "--" after the start of a line, a space or a comma,
+// then a lower-case letter and letters, digits or dashes. (No std::regex: GCC 12 warns falsely
+// inside it at -O1 under the sanitizers, and warnings are errors.)
 std::set<std::string> optionNames(const std::string& help) {
     std::set<std::string> names;
-    const std::regex option("(^|[ ,])(--[a-z][a-z0-9-]*)");
-    for (auto it = std::sregex_iterator(help.begin(), help.end(), option);
-         it != std::sregex_iterator(); ++it)
-        names.insert((*it)[2]);
+    auto nameChar = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+    };
+    for (std::size_t i = help.find("--"); i != std::string::npos; i = help.find("--", i + 1)) {
+        const bool starts =
+            i == 0 || help[i - 1] == ' ' || help[i - 1] == ',' || help[i - 1] == '\n';
+        if (!starts || i + 2 >= help.size() || help[i + 2] < 'a' || help[i + 2] > 'z') continue;
+        std::size_t end = i + 2;
+        while (end < help.size() && nameChar(help[end])) ++end;
+        names.insert(help.substr(i, end - i));
+    }
     return names;
 }
 
