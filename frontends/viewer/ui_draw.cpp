@@ -1,5 +1,6 @@
 #include "frontends/viewer/ui_draw.h"
 
+#include <algorithm>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
@@ -91,11 +92,24 @@ void drawUi(Renderer& renderer, Framebuffer& fb, const ImDrawData& data, UiDrawB
             const Texture* texture = static_cast<const Texture*>(cmd.GetTexID());
             state.texture.enabled = texture != nullptr;
             state.texture.texture = texture;
-            buffers.indices.resize(cmd.ElemCount);
+            // Only the vertices this command uses go through the vertex stage: a list's
+            // commands (one per clip rectangle or texture) each use a small range of it.
             const ImDrawIdx* source = list.IdxBuffer.Data + cmd.IdxOffset;
+            ImDrawIdx first = source[0], last = source[0];
+            for (unsigned i = 1; i < cmd.ElemCount; ++i) {
+                first = std::min(first, source[i]);
+                last = std::max(last, source[i]);
+            }
+            buffers.indices.resize(cmd.ElemCount);
             for (unsigned i = 0; i < cmd.ElemCount; ++i)
-                buffers.indices[i] = static_cast<std::uint32_t>(source[i]) + cmd.VtxOffset;
-            renderer.drawTriangles(fb, state, arrays, buffers.indices);
+                buffers.indices[i] = static_cast<std::uint32_t>(source[i] - first);
+            const std::size_t begin = std::size_t(cmd.VtxOffset) + first;
+            const std::size_t count = std::size_t(last - first) + 1;
+            const VertexArrays range{arrays.positions.subspan(begin, count),
+                                     {},
+                                     arrays.colors.subspan(begin, count),
+                                     arrays.texCoords.subspan(begin, count)};
+            renderer.drawTriangles(fb, state, range, buffers.indices);
         }
     }
 }

@@ -13,7 +13,8 @@
 //   lighting, smooth shading, texturing with MODULATE (3.8.13) of the vertex colour, and per
 //   draw command the scissor box (4.1.2) x = (int) clip_min.x, y = (int) (fb_height -
 //   clip_max.y), width and height (int) of the clip rectangle's size; commands with an empty
-//   clip rectangle or no elements are skipped, user callbacks are called. Every ImTextureID must
+//   clip rectangle or no elements are skipped, user callbacks are called. Each command's
+//   vertex stage runs over only the range of vertices its indices use. Every ImTextureID must
 //   be the address of a facet::Texture (null: untextured) that lives until Renderer::finish().
 //   The picture lands in `fb` at finish(), over what was drawn before (menus over the model).
 // - UiDrawBuffers keeps the converted vertex arrays between frames: a steady UI allocates
