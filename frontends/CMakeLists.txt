@@ -15,6 +15,7 @@ add_library(facet_viewer
   viewer/load_model.cpp
   viewer/luma_colors.cpp
   viewer/materials.cpp
+  viewer/recent_files.cpp
   viewer/model_texture.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp

@@ -12,8 +12,8 @@ void addFogOptions(CLI::App& render, FogCommandLine& line) {
             .add_option("--fog", line.mode,
                         "GL fog (3.10) by eye-space depth d: linear f = (end - d) / (end - start), "
                         "exp f = e^(-density d), exp2 f = e^(-(density d)^2); replaces the file's "
-                        "VRML Fog")
-            ->check(CLI::IsMember({"linear", "exp", "exp2"}));
+                        "VRML Fog; none: no fog, not even the file's")
+            ->check(CLI::IsMember({"linear", "exp", "exp2", "none"}));
     line.startOption = render
                            .add_option("--fog-start", line.start,
                                        "linear: depth where fog begins (default: the depth of "
@@ -46,6 +46,14 @@ void applyFogOptions(const FogCommandLine& line, ViewSettings& settings) {
             throw CLI::ValidationError(o->get_name(), "needs --fog linear|exp|exp2");
     if (!fog) return;
     FogSettings& f = settings.fog;
+    if (line.mode == "none") {
+        for (const CLI::Option* o :
+             {line.startOption, line.endOption, line.densityOption, line.colorOption})
+            if (optionGiven(o))
+                throw CLI::ValidationError(o->get_name(), "needs --fog linear|exp|exp2, not none");
+        f.none = true;
+        return;
+    }
     f.mode = line.mode == "linear" ? FogMode::Linear
              : line.mode == "exp"  ? FogMode::Exp
                                    : FogMode::Exp2;

@@ -1,16 +1,17 @@
-// frontends/cli/fog_options.h: `facet render --fog linear|exp|exp2` and its parameters, into
+// frontends/cli/fog_options.h: `facet render --fog linear|exp|exp2|none` and its parameters, into
 // frontends/viewer/fog_settings.h FogSettings.
 //
 // Contract
 // - addFogOptions() registers --fog, --fog-start, --fog-end, --fog-density, --fog-color on the
 //   render subcommand; applyFogOptions() fills ViewSettings::fog after the parse. Options not
 //   given stay unset, so fog_settings.h's defaults apply (from the camera and the bounding
-//   sphere).
-// - Bad values exit 2 naming the option: --fog not one of the three modes; --fog-start or
+//   sphere). --fog none: no fog, the file's VRML Fog included (FogSettings::none).
+// - Bad values exit 2 naming the option: --fog not one of the four words; --fog-start or
 //   --fog-end not a finite number; --fog-density not a finite number > 0; --fog-color not three
 //   numbers in [0, 1] (CLI11 validators). applyFogOptions() throws CLI::ValidationError for:
 //   any --fog-* without --fog; --fog-start / --fog-end with a mode other than linear;
-//   --fog-density with linear; --fog-end <= --fog-start when both are given.
+//   --fog-density with linear; any --fog-* with --fog none; --fog-end <= --fog-start when both
+//   are given.
 // - Not thread-safe (CLI11 parsing state).
 #pragma once
 

@@ -213,8 +213,12 @@ void fitClippingRange(Camera& camera, const Bounds& bounds) {
 
 Camera fitSphereCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
                        float aspect) {
+    return fitSphereCamera(bounds, viewDirection(view, up), viewAngleDegrees, aspect);
+}
+
+Camera fitSphereCamera(const Bounds& bounds, const ViewDirection& dir, float viewAngleDegrees,
+                       float aspect) {
     BoundingSphere sphere = boundingSphere(bounds);
-    ViewDirection dir = viewDirection(view, up);
     // The sphere fits a cone of half-angle a when radius <= distance * sin(a); the viewport's
     // narrower half-angle decides (horizontal: tan(h) = aspect * tan(fovy / 2)).
     float halfVertical = glm::radians(viewAngleDegrees) * 0.5f;
@@ -233,9 +237,13 @@ Camera fitSphereCamera(const Bounds& bounds, ViewName view, UpAxis up, float vie
 
 Camera fitCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
                  float aspect) {
-    Camera camera = fitSphereCamera(bounds, view, up, viewAngleDegrees, aspect);
+    return fitCamera(bounds, viewDirection(view, up), viewAngleDegrees, aspect);
+}
+
+Camera fitCamera(const Bounds& bounds, const ViewDirection& dir, float viewAngleDegrees,
+                 float aspect) {
+    Camera camera = fitSphereCamera(bounds, dir, viewAngleDegrees, aspect);
     if (bounds.empty || bounds.min == bounds.max) return camera; // nothing or a point: no box
-    const ViewDirection dir = viewDirection(view, up);
     const glm::vec3 back = dir.towardEye;
     const glm::vec3 right = glm::normalize(glm::cross(dir.viewUp, back));
     const glm::vec3 screenUp = glm::cross(back, right);

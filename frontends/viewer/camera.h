@@ -96,6 +96,11 @@ Camera fitCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngle
                  float aspect);
 Camera fitSphereCamera(const Bounds& bounds, ViewName view, UpAxis up, float viewAngleDegrees,
                        float aspect);
+// The same along any direction (towardEye a unit vector, viewUp a unit vector across it).
+Camera fitCamera(const Bounds& bounds, const ViewDirection& dir, float viewAngleDegrees,
+                 float aspect);
+Camera fitSphereCamera(const Bounds& bounds, const ViewDirection& dir, float viewAngleDegrees,
+                       float aspect);
 
 // near/far enclosing the box's 8 corners as seen along the camera's view direction, with a
 // margin of 1 % of the half diagonal: as tight as the box allows (depth precision), and nothing

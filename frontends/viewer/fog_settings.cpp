@@ -20,6 +20,7 @@ FogDistances defaultFogDistances(const Camera& camera, const Bounds& bounds) {
 
 std::optional<Fog> resolveFog(const FogSettings& settings, const Camera& camera,
                               const Bounds& bounds, glm::vec3 background) {
+    if (settings.none) return Fog{}; // disabled: not even the file's
     if (!settings.mode) return std::nullopt;
     const FogDistances defaults = defaultFogDistances(camera, bounds);
     Fog fog;

@@ -4,7 +4,8 @@
 // Contract
 // - FogSettings is what the user chose; mode unset (the default) draws as today: no fog, or the
 //   file's VRML Fog (frontends/viewer/scene_draw.h applySceneFog). A mode set REPLACES the
-//   file's Fog entirely (mode, distances, colour): the command line wins.
+//   file's Fog entirely (mode, distances, colour): the command line wins. `none` (--fog none)
+//   draws without any fog, the file's included; resolveFog() gives GL fog disabled for it.
 // - resolveFog(): GL fog (3.10) with the given parts, the rest from defaultFogDistances() and
 //   the colour from `background` (the picture's resolved background) when color is unset.
 // - Defaults, from the bounding sphere (frontends/viewer/camera.h boundingSphere: centre c,
@@ -33,6 +34,7 @@ struct FogSettings {
     std::optional<float> end;       // --fog-end (linear)
     std::optional<float> density;   // --fog-density (exp, exp2)
     std::optional<glm::vec3> color; // --fog-color; unset: the background colour
+    bool none = false;              // --fog none: no fog at all, not even the file's
 };
 
 struct FogDistances {

@@ -195,6 +195,16 @@ void recentre(ViewController& controller, const Camera& current, glm::vec3 point
     controller.pivot = point;
 }
 
+void fitView(ViewController& controller, const Camera& current, float aspect) {
+    const CameraAxes axes = cameraAxes(current);
+    Camera fitted = fitCamera(controller.bounds, ViewDirection{-axes.forward, axes.up},
+                              current.viewAngle, aspect);
+    fitted.orthographic = current.orthographic;
+    if (fitted.orthographic) fitOrthographic(fitted, controller.bounds, aspect);
+    controller.camera = fitted;
+    controller.pivot = controller.bounds.center();
+}
+
 void chooseView(ViewController& controller, ViewName view) {
     ViewSettings settings = controller.start;
     settings.standardView = view;

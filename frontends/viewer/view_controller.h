@@ -106,6 +106,10 @@ void applyDrag(ViewController& controller, const Camera& current, CameraMotion m
 void applyWheel(ViewController& controller, const Camera& current, float notches,
                 glm::vec2 cursorPixels, int width, int height);
 void recentre(ViewController& controller, const Camera& current, glm::vec3 point);
+// The model fitted again as seen now: the view direction and view-up kept, the camera moved
+// as frontends/viewer/camera.h fitCamera() (orthographic: fitOrthographic()) frames the box from
+// that direction; the pivot back at the box centre. aspect = the cell's width / height.
+void fitView(ViewController& controller, const Camera& current, float aspect);
 void chooseView(ViewController& controller, ViewName view);
 void resetView(ViewController& controller);
 

@@ -5,6 +5,7 @@
 #include "frontends/cli/render_command.h"
 #include "frontends/cli/texture_options.h"
 #include "frontends/viewer/caption.h"
+#include "frontends/viewer/recent_files.h"
 #include "frontends/viewer/sheet.h"
 #include "frontends/viewer/tiling.h"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <ostream>
 
 namespace facet {
@@ -96,39 +98,70 @@ ViewSession makeViewSession(const ViewRequest& request) {
     return session;
 }
 
+namespace {
+
+std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRequest& start,
+                                         ProgressLine& progress, std::ostream& err) {
+    auto model = std::make_unique<ViewModel>();
+    model->path = path;
+    progress.show("loading " + path + " ...", true);
+    model->scene = loadRenderModel(path, start, progress, err, model->error);
+    if (model->scene) {
+        const Scene& scene = *model->scene;
+        printWarnings(scene.warnings, start.verbose, err);
+        printEmptySceneWarning(scene, path, err);
+        printLightingNotes(scene, path, err);
+        model->resources = prepareFrameResources(scene);
+        const ViewSettings& view = start.view;
+        if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
+            err << path << ": warning: --viewpoint " << *view.viewpoint
+                << ": no such viewpoint; the camera is fitted\n";
+        const float aspect = float(start.width) / float(std::max(1, start.height));
+        if (std::optional<std::string> warning =
+                chooseViewpoint(scene, model->resources.bounds, view, aspect).warning)
+            err << path << ": warning: " << *warning << "\n";
+        if (!prepareTextureImage(scene, start.view, model->resources, err)) {
+            model->error = path + ": error: the --texture image cannot be read";
+            model->scene.reset();
+        }
+    }
+    return model;
+}
+
+void rememberFile(ViewSession& session, const std::string& path, std::ostream& err) {
+    addRecentFile(session.recent, path);
+    std::string error;
+    if (!writeRecentFiles(session.recentFile, session.recent, error))
+        err << "facet view: warning: the recent files are not kept: " << error << "\n";
+}
+
+} // namespace
+
 void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
                 std::ostream& err) {
     if (replace) session.models.clear();
     ProgressLine progress;
-    const RenderRequest& start = session.request.start;
     for (const std::string& path : paths) {
-        auto model = std::make_unique<ViewModel>();
-        model->path = path;
-        progress.show("loading " + path + " ...", true);
-        model->scene = loadRenderModel(path, start, progress, err, model->error);
-        if (model->scene) {
-            const Scene& scene = *model->scene;
-            printWarnings(scene.warnings, start.verbose, err);
-            printEmptySceneWarning(scene, path, err);
-            printLightingNotes(scene, path, err);
-            model->resources = prepareFrameResources(scene);
-            const ViewSettings& view = start.view;
-            if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
-                err << path << ": warning: --viewpoint " << *view.viewpoint
-                    << ": no such viewpoint; the camera is fitted\n";
-            const float aspect = float(start.width) / float(std::max(1, start.height));
-            if (std::optional<std::string> warning =
-                    chooseViewpoint(scene, model->resources.bounds, view, aspect).warning)
-                err << path << ": warning: " << *warning << "\n";
-            if (!prepareTextureImage(scene, start.view, model->resources, err)) {
-                model->error = path + ": error: the --texture image cannot be read";
-                model->scene.reset();
-            }
-        }
-        session.models.push_back(std::move(model));
+        session.models.push_back(loadViewModel(path, session.request.start, progress, err));
+        if (session.models.back()->scene) rememberFile(session, path, err);
     }
     session.tiled = wantsTiles(session);
     restartControllers(session);
+}
+
+void reloadModels(ViewSession& session, std::ostream& err) {
+    ProgressLine progress;
+    for (auto& model : session.models) {
+        // The settings the model shows now (a texture chosen from the menus included).
+        RenderRequest start = session.request.start;
+        start.view = model->controller.settings;
+        std::unique_ptr<ViewModel> fresh = loadViewModel(model->path, start, progress, err);
+        fresh->controller = model->controller;
+        fresh->controller.bounds = fresh->resources.bounds;
+        fresh->lastCamera = model->lastCamera;
+        fresh->picture = model->picture;
+        model = std::move(fresh);
+    }
 }
 
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height) {
@@ -205,12 +238,70 @@ const ViewSettings& shownSettings(const ViewSession& session) {
                                   : session.models.front()->controller.settings;
 }
 
-void menuSession(ViewSession& session, const MenuAction& action) {
+MenuContext menuContext(const ViewSession& session) {
+    MenuContext context;
+    context.sheet = session.tiled;
+    context.mouse = session.request.mouse;
+    context.recent = session.recent;
+    if (session.models.empty()) return context;
+    const ViewModel& first = *session.models.front();
+    const std::filesystem::path directory = std::filesystem::path(first.path).parent_path();
+    if (!directory.empty()) context.directory = directory.string();
+    if (!first.scene) return context;
+    context.bounds = first.resources.bounds;
+    context.fileFog = first.scene->fog.has_value();
+    if (first.lastCamera) {
+        const Camera& camera = currentCamera(first);
+        context.fog = defaultFogDistances(camera, context.bounds);
+        context.focalDistance = glm::length(camera.focalPoint - camera.position);
+    }
+    return context;
+}
+
+namespace {
+
+bool texturesPrepared(ViewSession& session, const MenuAction& action, std::ostream& err) {
+    for (auto& m : session.models) {
+        if (!m->scene) continue;
+        ViewSettings settings = m->controller.settings;
+        applyMenuAction(settings, action);
+        if (!prepareTextureImage(*m->scene, settings, m->resources, err)) {
+            // Back to the image the model had (it was readable).
+            prepareTextureImage(*m->scene, m->controller.settings, m->resources, err);
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+void menuSession(ViewSession& session, const MenuAction& action, std::ostream& err) {
     if (!menuActionAllowed(shownSettings(session), action, session.tiled)) return;
+    switch (action.command) {
+    case MenuCommand::MouseMap:
+        session.request.mouse = MouseMap(action.choice);
+        return;
+    case MenuCommand::Open:
+        openModels(session, {action.path}, action.choice == 0, err);
+        return;
+    case MenuCommand::Reload:
+        reloadModels(session, err);
+        return;
+    case MenuCommand::TextureImage:
+    case MenuCommand::TextureMapping:
+        if (!texturesPrepared(session, action, err)) return;
+        break;
+    default:
+        break;
+    }
     for (auto& m : session.models) {
         ViewController& c = m->controller;
         if (action.command == MenuCommand::View) chooseView(c, ViewName(action.choice));
         if (action.command == MenuCommand::Reset) resetView(c);
+        if (action.command == MenuCommand::Fit && m->scene && m->lastCamera)
+            fitView(c, currentCamera(*m),
+                    float(m->picture.width) / float(std::max(1, m->picture.height)));
         if (!changesSettings(action.command)) continue;
         applyMenuAction(c.settings, action);
         applyMenuAction(c.start, action);

@@ -28,8 +28,16 @@
 //   View / Reset as the view keys; a settings change to the current settings, to the start the
 //   view keys and reset return to, and to the request's start (files opened later); the
 //   orthographic toggle also switches a moved camera (h = |focal point - eye| tan(fov / 2), as
-//   --camera-orthographic with an explicit camera). Window commands (screenshots, quit) are the
-//   event loop's.
+//   --camera-orthographic with an explicit camera); a texture image or mapping is prepared
+//   again for every model (an image that cannot be read: its error on err, the settings kept
+//   as they were). Fit: each model's view_controller.h fitView(); MouseMap: the drag map from
+//   then on; Open: openModels() of the path (choice 1: added); Reload: reloadModels().
+//   Window commands (screenshots, quit) are the event loop's. menuContext(): the first model's
+//   box, its fog defaults and stereo F for the camera last drawn, the mouse map, the first
+//   model's directory (else "."), the recent files.
+// - openModels() and the menus' Open add every file read to `recent` (and write recentFile).
+// - reloadModels(): as openModels() loads, each model's controller (camera, pivot, settings)
+//   kept with the new box; a file that fails now shows its error in its place.
 // - Input: drags and the wheel move every model's camera the same way (the cursor taken
 //   relative to the cell under it, so the cells of a sheet stay comparable); a double-click
 //   re-centres only the model under the cursor, on the surface point read back from the depth
@@ -89,6 +97,10 @@ struct ViewSession {
     Framebuffer window; // picture + status line (+ menus): what the window shows
     double frameMilliseconds = 0.0;
     glm::ivec2 cursor{0, 0}; // window pixels, for the status line's model
+    // File > recent: newest first; kept in recentFile (frontends/viewer/recent_files.h) when
+    // that is set (the window sets it; sessions in tests keep nothing).
+    std::vector<std::string> recent;
+    std::string recentFile;
 };
 
 ViewSession makeViewSession(const ViewRequest& request);
@@ -102,7 +114,11 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
 void composeWindow(ViewSession& session);
 
 const ViewSettings& shownSettings(const ViewSession& session);
-void menuSession(ViewSession& session, const MenuAction& action);
+MenuContext menuContext(const ViewSession& session);
+void menuSession(ViewSession& session, const MenuAction& action, std::ostream& err);
+
+// Every model read again from its file, its camera and settings kept (File > reload).
+void reloadModels(ViewSession& session, std::ostream& err);
 
 std::string statusText(const ViewSession& session);
 

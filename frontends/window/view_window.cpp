@@ -1,6 +1,7 @@
 #include "frontends/window/view_window.h"
 
 #include "formats/io/image_io.h"
+#include "frontends/viewer/recent_files.h"
 #include "frontends/viewer/sheet.h"
 #include "frontends/window/view_session.h"
 #include "frontends/window/window_surface.h"
@@ -147,7 +148,7 @@ std::string windowShotPath(const std::string& path) {
     return path + "-window.png";
 }
 
-void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop) {
+void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop, std::ostream& err) {
     switch (action.command) {
     case MenuCommand::Screenshot:
         loop.screenshot = true;
@@ -159,7 +160,7 @@ void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop) 
         loop.running = false;
         break;
     default:
-        menuSession(session, action);
+        menuSession(session, action, err);
         loop.dirty = true;
         break;
     }
@@ -169,6 +170,8 @@ void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop) 
 
 int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
     ViewSession session = makeViewSession(request);
+    session.recentFile = recentFilesPath();
+    session.recent = readRecentFiles(session.recentFile);
     openModels(session, request.start.models, true, err);
     const bool anyFailed = std::any_of(session.models.begin(), session.models.end(),
                                        [](const auto& m) { return !m->scene; });
@@ -199,9 +202,9 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
             const glm::ivec2 size = windowSize(*window);
             if (ui) {
                 loop.uiFrames = std::max(0, loop.uiFrames - 1);
-                for (const MenuAction& action :
-                     buildUiFrame(*ui, shownSettings(session), session.tiled, size.x, size.y))
-                    applyMenu(action, session, loop);
+                for (const MenuAction& action : buildUiFrame(*ui, shownSettings(session),
+                                                             menuContext(session), size.x, size.y))
+                    applyMenu(action, session, loop, err);
             }
             if (loop.dirty || size.x != session.layout.width || size.y != session.layout.height) {
                 loop.dirty = false;

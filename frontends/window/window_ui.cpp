@@ -50,8 +50,8 @@ bool uiWantsKeyboard(const WindowUi& ui) {
     return ImGui::GetIO().WantCaptureKeyboard;
 }
 
-std::vector<MenuAction> buildUiFrame(WindowUi& ui, const ViewSettings& shown, bool sheet, int width,
-                                     int height) {
+std::vector<MenuAction> buildUiFrame(WindowUi& ui, const ViewSettings& shown,
+                                     const MenuContext& context, int width, int height) {
     ImGui::SetCurrentContext(ui.context);
     ImGui_ImplSDL2_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
@@ -63,7 +63,7 @@ std::vector<MenuAction> buildUiFrame(WindowUi& ui, const ViewSettings& shown, bo
     io.MousePos =
         ui.mouseInside ? ImVec2(float(ui.mouse.x), float(ui.mouse.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
-    viewMenuBar(shown, sheet, ui.menus, actions);
+    viewMenuBar(shown, context, ui.menus, actions);
     ImGui::Render();
     return actions;
 }

@@ -13,9 +13,9 @@
 //   sees is the one of the last mouse event (none after the cursor left the window), not the
 //   back end's query of the pointer, so that a frame sees the events before it.
 // - buildUiFrame(): one ImGui frame at width x height window pixels (framebuffer scale 1: the
-//   window surface is in those pixels) with the menu bar against `shown` (`sheet`: several models);
-//   the items clicked. drawUiFrame() draws that frame's draw data into `window` (over what it
-//   holds).
+//   window surface is in those pixels) with the menu bar against `shown` (MenuContext: what else
+//   the menus show); the items clicked. drawUiFrame() draws that frame's draw data into `window`
+//   (over what it holds).
 // - kUiSettleFrames: frames to build after an input event, so that ImGui's state (a menu opened
 //   by a click appears one frame later, auto-sized windows one more) is on screen before the
 //   event loop sleeps again.
@@ -54,8 +54,8 @@ void uiEvent(WindowUi& ui, const SDL_Event& event);
 bool uiWantsMouse(const WindowUi& ui);
 bool uiWantsKeyboard(const WindowUi& ui);
 
-std::vector<MenuAction> buildUiFrame(WindowUi& ui, const ViewSettings& shown, bool sheet, int width,
-                                     int height);
+std::vector<MenuAction> buildUiFrame(WindowUi& ui, const ViewSettings& shown,
+                                     const MenuContext& context, int width, int height);
 void drawUiFrame(WindowUi& ui, Renderer& renderer, Framebuffer& window);
 
 } // namespace facet

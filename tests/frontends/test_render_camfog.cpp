@@ -58,6 +58,9 @@ TEST(RenderCamFog, EveryBadValueExitsTwoNamingTheOption) {
         {{"--fog", "linear", "--fog-density", "1"}, "--fog-density"},
         {{"--fog", "exp2", "--fog-start", "1"}, "--fog-start"},
         {{"--fog", "exp", "--fog-end", "1"}, "--fog-end"},
+        {{"--fog", "none", "--fog-start", "1"}, "--fog-start"},
+        {{"--fog", "none", "--fog-density", "1"}, "--fog-density"},
+        {{"--fog", "none", "--fog-color", "1,0,0"}, "--fog-color"},
         {{"--camera-azimuth-angle", "abc"}, "--camera-azimuth-angle"},
         {{"--camera-azimuth-angle", "nan"}, "--camera-azimuth-angle"},
         {{"--camera-elevation-angle", "inf"}, "--camera-elevation-angle"},
@@ -172,6 +175,9 @@ TEST(RenderCamFog, FogOptionReplacesTheFilesFogNode) {
               render(withoutFog, scratch("fog_b.png"), fog));
     EXPECT_NE(render(withFog, scratch("fog_c.png"), {}),
               render(withoutFog, scratch("fog_d.png"), {}));
+    // --fog none: no fog at all, the file's included.
+    EXPECT_EQ(render(withFog, scratch("fog_e.png"), {"--fog", "none"}),
+              render(withoutFog, scratch("fog_f.png"), {}));
 }
 
 void expectGolden(const std::string& name) {

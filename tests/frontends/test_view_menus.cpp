@@ -3,10 +3,13 @@
 #include "frontends/viewer/materials.h"
 #include "frontends/viewer/ui_draw.h"
 #include "frontends/viewer/view_menus.h"
+#include "tests/support/image_compare.h"
 #include "tests/support/parse_args.h"
 
 #include <algorithm>
 #include <cfloat>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <imgui.h>
 
@@ -36,7 +39,7 @@ public:
         io.MouseDown[0] = down;
         std::vector<MenuAction> actions;
         ImGui::NewFrame();
-        viewMenuBar(settings, sheet, state, actions);
+        viewMenuBar(settings, context, state, actions);
         ImGui::Render();
         return actions;
     }
@@ -55,7 +58,7 @@ public:
     }
 
     ViewSettings settings;
-    bool sheet = false;
+    MenuContext context;
     MenuBarState state;
 
 private:
@@ -93,7 +96,7 @@ TEST(ViewMenus, WhereTheWindowTestClicks) {
     const std::optional<MenuItemRect> wireframe = findMenuItem(ui.state, "Display/wireframe");
     ASSERT_TRUE(wireframe);
     EXPECT_EQ(wireframe->min, glm::vec2(95, 59));
-    EXPECT_EQ(wireframe->max, glm::vec2(231, 76));
+    EXPECT_EQ(wireframe->max, glm::vec2(309, 76)); // the menu is as wide as its colour editor
 }
 
 TEST(ViewMenus, ClickingDisplayThenWireframeGivesOneActionAndClosesTheMenu) {
@@ -132,6 +135,15 @@ TEST(ViewMenus, EveryMenuOpensAndItsItemsGiveTheirActions) {
         {"Environment", "Environment/grid", {MenuCommand::Grid, 1}},
         {"Stereo", "Stereo/anaglyph", {MenuCommand::Stereo, int(StereoMode::Anaglyph)}},
         {"Stereo", "Stereo/pop out", {MenuCommand::Pop, int(StereoPop::Out)}},
+        {"File", "File/reload", {MenuCommand::Reload}},
+        {"View", "View/fit", {MenuCommand::Fit}},
+        {"View", "View/thesis", {MenuCommand::MouseMap, int(MouseMap::Thesis)}},
+        {"Display", "Display/one-sided", {MenuCommand::Lighting, 0}},
+        {"Section", "Section/hatch", {MenuCommand::CutHatch, 1}},
+        {"Stereo", "Stereo/red/cyan", {MenuCommand::Glasses, int(AnaglyphGlasses::RedCyan)}},
+        {"Stereo",
+         "Stereo/green/magenta",
+         {MenuCommand::Glasses, int(AnaglyphGlasses::GreenMagenta)}},
     };
     for (const Case& c : cases) {
         MenuFrames ui;
@@ -195,7 +207,7 @@ TEST(ViewMenus, StereoIsDisabledOnASheetAndWithOrthographicAndViceVersa) {
                  std::exception);
 
     MenuFrames sheet;
-    sheet.sheet = true;
+    sheet.context.sheet = true;
     sheet.click("Stereo");
     EXPECT_TRUE(sheet.click("Stereo/anaglyph").empty());
     MenuFrames stereo;
@@ -301,9 +313,205 @@ TEST(ViewMenus, SettingsChangesAreTheRenderOptions) {
     EXPECT_EQ(applied({{MenuCommand::Pop, int(StereoPop::Out)}}).stereo.pop, StereoPop::Out);
 }
 
+MenuAction withValue(MenuCommand command, glm::vec3 value) {
+    MenuAction a{command};
+    a.value = value;
+    return a;
+}
+
+MenuAction withPath(MenuCommand command, std::string path) {
+    MenuAction a{command};
+    a.path = std::move(path);
+    return a;
+}
+
+TEST(ViewMenus, SliderColourAndTextureChangesAreTheRenderOptions) {
+    const ViewSettings color = applied({withValue(MenuCommand::Color, {0.25f, 0.5f, 0.75f})});
+    const ViewSettings cliColor = rendered({"--color", "0.25,0.5,0.75"});
+    EXPECT_EQ(color.material.ambient, cliColor.material.ambient);
+    EXPECT_EQ(color.material.diffuse, cliColor.material.diffuse);
+    EXPECT_EQ(color.material.specular, cliColor.material.specular);
+    EXPECT_TRUE(color.overrideFileMaterials);
+    EXPECT_EQ(applied({{MenuCommand::Lighting, 0}}).twoSidedLighting,
+              rendered({"--lighting", "one-sided"}).twoSidedLighting);
+    EXPECT_FALSE(applied({{MenuCommand::Lighting, 0}}).twoSidedLighting);
+    EXPECT_TRUE(applied({{MenuCommand::Lighting, 0}, {MenuCommand::Lighting, 1}}).twoSidedLighting);
+
+    const std::string image = std::string(FACET_TEST_DATA_DIR) + "/images/wood.png";
+    const ViewSettings textured =
+        applied({withPath(MenuCommand::TextureImage, image),
+                 {MenuCommand::TextureMapping, int(TextureMapping::Box)}});
+    const ViewSettings cliTextured = rendered({"--texture", image, "--texture-mapping", "box"});
+    EXPECT_EQ(textured.texture.image, cliTextured.texture.image);
+    EXPECT_EQ(textured.texture.mapping, cliTextured.texture.mapping);
+    EXPECT_FALSE(applied({withPath(MenuCommand::TextureImage, image),
+                          {MenuCommand::TextureMapping, int(TextureMapping::Box)},
+                          {MenuCommand::TextureMapping, -1}})
+                     .texture.mapping);
+    EXPECT_TRUE(applied({withPath(MenuCommand::TextureImage, image),
+                         withPath(MenuCommand::TextureImage, "")})
+                    .texture.image.empty());
+
+    const ViewSettings cut = applied({{MenuCommand::Cut, int(CutPlaneKind::XY)},
+                                      withValue(MenuCommand::CutOffset, {-2.5f, 0, 0}),
+                                      {MenuCommand::CutHatch, 1}});
+    const ViewSettings cliCut =
+        rendered({"--cut", "xy", "--cut-offset", "-2.5", "--cut-cap", "--cut-hatch"});
+    EXPECT_EQ(cut.cut.namedOffset, cliCut.cut.namedOffset);
+    EXPECT_EQ(cut.cut.hatch, cliCut.cut.hatch);
+
+    const ViewSettings linear = applied({{MenuCommand::Fog, 1 + int(FogMode::Linear)},
+                                         withValue(MenuCommand::FogStart, {2.0f, 0, 0}),
+                                         withValue(MenuCommand::FogEnd, {30.0f, 0, 0})});
+    const ViewSettings cliLinear =
+        rendered({"--fog", "linear", "--fog-start", "2", "--fog-end", "30"});
+    EXPECT_EQ(linear.fog.start, cliLinear.fog.start);
+    EXPECT_EQ(linear.fog.end, cliLinear.fog.end);
+    const ViewSettings exp = applied({{MenuCommand::Fog, 1 + int(FogMode::Exp)},
+                                      withValue(MenuCommand::FogDensity, {0.125f, 0, 0})});
+    EXPECT_EQ(exp.fog.density, rendered({"--fog", "exp", "--fog-density", "0.125"}).fog.density);
+    const ViewSettings none = applied({{MenuCommand::Fog, -1}});
+    EXPECT_TRUE(none.fog.none);
+    EXPECT_FALSE(none.fog.mode);
+    EXPECT_TRUE(rendered({"--fog", "none"}).fog.none);
+    EXPECT_FALSE(applied({{MenuCommand::Fog, -1}, {MenuCommand::Fog, 0}}).fog.none);
+    EXPECT_FALSE(applied({{MenuCommand::Fog, -1}, {MenuCommand::Fog, 2}}).fog.none);
+
+    EXPECT_EQ(applied({withValue(MenuCommand::Background, {1, 0.5f, 0})}).background,
+              rendered({"--background-color", "1,0.5,0"}).background);
+
+    const ViewSettings stereo = applied({{MenuCommand::Stereo, int(StereoMode::Anaglyph)},
+                                         {MenuCommand::Glasses, int(AnaglyphGlasses::RedCyan)},
+                                         withValue(MenuCommand::EyeSeparation, {0.5f, 0, 0}),
+                                         withValue(MenuCommand::FocalDistance, {40.0f, 0, 0})});
+    const ViewSettings cliStereo = rendered({"--stereo", "anaglyph", "--anaglyph", "red-cyan",
+                                             "--eye-separation", "0.5", "--focal-distance", "40"});
+    EXPECT_EQ(stereo.stereo.glasses, cliStereo.stereo.glasses);
+    EXPECT_EQ(stereo.stereo.eyeSeparation, cliStereo.stereo.eyeSeparation);
+    EXPECT_EQ(stereo.stereo.focalDistance, cliStereo.stereo.focalDistance);
+}
+
+TEST(ViewMenus, TheFilesFogHasItsOwnItemAndNoFogTurnsItOff) {
+    MenuFrames ui;
+    ui.context.fileFog = true;
+    ui.click("Environment");
+    EXPECT_EQ(ui.click("Environment/no fog"), (std::vector<MenuAction>{{MenuCommand::Fog, -1}}));
+    ui.settings.fog.none = true;
+    ui.click("Environment");
+    EXPECT_EQ(ui.click("Environment/the file's fog"),
+              (std::vector<MenuAction>{{MenuCommand::Fog, 0}}));
+    MenuFrames plain;
+    plain.click("Environment");
+    EXPECT_FALSE(findMenuItem(plain.state, "Environment/the file's fog"));
+}
+
+// A press on a slider's left end sets its least value (ImGui puts the grab under the cursor).
+float pressOnLeftEnd(MenuFrames& ui, const std::string& label) {
+    const std::optional<MenuItemRect> item = findMenuItem(ui.state, label);
+    EXPECT_TRUE(item) << label;
+    if (!item) return NAN;
+    const ImVec2 at(item->min.x + 2.0f, (item->min.y + item->max.y) * 0.5f);
+    std::vector<MenuAction> actions;
+    for (bool down : {false, true, true})
+        for (const MenuAction& a : ui.frame(at, down)) actions.push_back(a);
+    ui.frame(at, false);
+    EXPECT_FALSE(actions.empty()) << label;
+    return actions.empty() ? NAN : actions.back().value.x;
+}
+
+TEST(ViewMenus, SlidersReachTheEndsOfTheirRanges) {
+    MenuFrames ui;
+    ui.context.bounds.extend(glm::vec3(0, 0, -4));
+    ui.context.bounds.extend(glm::vec3(1, 1, 6));
+    ui.settings.cut.planes.push_back(CutPlaneChoice{CutPlaneKind::XY});
+    ui.click("Section");
+    EXPECT_FLOAT_EQ(pressOnLeftEnd(ui, "Section/offset"), -5.0f) << "half the z extent";
+    MenuFrames stereo;
+    stereo.context.focalDistance = 20.0f;
+    stereo.settings.stereo.mode = StereoMode::Anaglyph;
+    stereo.click("Stereo");
+    EXPECT_FLOAT_EQ(pressOnLeftEnd(stereo, "Stereo/eye separation"), 0.0f);
+    MenuFrames focal;
+    focal.context.focalDistance = 20.0f;
+    focal.click("Stereo");
+    EXPECT_FLOAT_EQ(pressOnLeftEnd(focal, "Stereo/focal distance"), 2.0f) << "F / 10";
+    MenuFrames fog;
+    fog.context.fog = FogDistances{1.0f, 9.0f, 0.5f};
+    fog.settings.fog.mode = FogMode::Exp;
+    fog.click("Environment");
+    EXPECT_NEAR(pressOnLeftEnd(fog, "Environment/fog density"), 0.05f, 1e-6f);
+    MenuFrames noCut;
+    noCut.click("Section");
+    EXPECT_FALSE(findMenuItem(noCut.state, "Section/offset")) << "no named plane: no slider";
+}
+
+TEST(ViewMenus, TheFileBrowserListsFoldersAndModelsAndOpensOne) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(test::testOutputPath("menus_browser/x")).parent_path();
+    fs::remove_all(dir);
+    fs::create_directories(dir / "parts");
+    for (const char* name : {"b.stl", "a.WRL.gz", "notes.txt", ".hidden.stl", "c.wrz", "d.png"})
+        std::ofstream(dir / name) << "x";
+    MenuFrames ui;
+    ui.context.directory = dir.string();
+    ui.click("File");
+    EXPECT_TRUE(ui.click("File/open...").empty());
+    ASSERT_TRUE(ui.state.browser.open);
+    EXPECT_EQ(ui.state.browser.folders, (std::vector<std::string>{"..", "parts"}));
+    EXPECT_EQ(ui.state.browser.files, (std::vector<std::string>{"a.WRL.gz", "b.stl", "c.wrz"}));
+    EXPECT_EQ(ui.click("Browser/b.stl"),
+              (std::vector<MenuAction>{withPath(MenuCommand::Open, (dir / "b.stl").string())}));
+    EXPECT_FALSE(ui.state.browser.open);
+    // Into a folder and back out.
+    ui.click("File");
+    ui.click("File/open...");
+    EXPECT_TRUE(ui.click("Browser/parts/").empty());
+    EXPECT_EQ(ui.state.browser.directory, (dir / "parts").lexically_normal().string());
+    EXPECT_TRUE(ui.state.browser.files.empty());
+    ui.click("Browser/../");
+    EXPECT_EQ(ui.state.browser.directory, dir.lexically_normal().string());
+    // Texture images list pictures.
+    MenuFrames images;
+    images.context.directory = dir.string();
+    images.click("Display");
+    images.click("Display/texture image...");
+    ASSERT_TRUE(images.state.browser.open);
+    EXPECT_EQ(images.state.browser.files, (std::vector<std::string>{"d.png"}));
+    EXPECT_EQ(
+        images.click("Browser/d.png"),
+        (std::vector<MenuAction>{withPath(MenuCommand::TextureImage, (dir / "d.png").string())}));
+    // A folder that cannot be listed says why.
+    MenuFrames missing;
+    missing.context.directory = (dir / "no such folder").string();
+    missing.click("File");
+    missing.click("File/open...");
+    EXPECT_FALSE(missing.state.browser.error.empty());
+}
+
+TEST(ViewMenus, BrowserListsModelsAndImagesByExtension) {
+    for (const char* name : {"a.stl", "A.STL", "b.wrl", "c.wrz", "d.vrml", "e.stl.gz", "f.wrl.gz"})
+        EXPECT_TRUE(browserListsFile(BrowserPurpose::Model, name)) << name;
+    for (const char* name : {"a.stl.txt", "stl", "x.gz", "a.png", "wrl"})
+        EXPECT_FALSE(browserListsFile(BrowserPurpose::Model, name)) << name;
+    for (const char* name : {"a.png", "b.JPG", "c.jpeg", "d.bmp", "e.tga", "f.gif", "g.ppm"})
+        EXPECT_TRUE(browserListsFile(BrowserPurpose::TextureImage, name)) << name;
+    EXPECT_FALSE(browserListsFile(BrowserPurpose::TextureImage, "a.stl"));
+}
+
+TEST(ViewMenus, RecentFilesAreListedAndOpen) {
+    MenuFrames ui;
+    ui.context.recent = {"/parts/one.stl", "/parts/two.wrl"};
+    ui.click("File");
+    ui.click("recent"); // a submenu, named as it is labelled
+    ASSERT_TRUE(findMenuItem(ui.state, "recent//parts/two.wrl"));
+    EXPECT_EQ(ui.click("recent//parts/two.wrl"),
+              (std::vector<MenuAction>{withPath(MenuCommand::Open, "/parts/two.wrl")}));
+}
+
 TEST(ViewMenus, CameraAndWindowCommandsLeaveTheSettingsAlone) {
     for (MenuCommand command : {MenuCommand::View, MenuCommand::Reset, MenuCommand::Screenshot,
-                                MenuCommand::WindowScreenshot, MenuCommand::Quit}) {
+                                MenuCommand::WindowScreenshot, MenuCommand::Quit, MenuCommand::Fit,
+                                MenuCommand::MouseMap, MenuCommand::Open, MenuCommand::Reload}) {
         EXPECT_FALSE(changesSettings(command));
         ViewSettings s;
         applyMenuAction(s, {command, 3});

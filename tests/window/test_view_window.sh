@@ -55,7 +55,9 @@ DISPLAY=:$(head -n 1 "$scratch/display")
 # X11 only: SDL would otherwise fall back to a driver without a window, and the test would
 # not see one.
 SDL_VIDEODRIVER=x11
-export DISPLAY SDL_VIDEODRIVER
+# The recent files go to the scratch folder, not the home of whoever runs the tests.
+XDG_STATE_HOME=$scratch/state
+export DISPLAY SDL_VIDEODRIVER XDG_STATE_HOME
 echo "Xvfb on $DISPLAY"
 
 same() { cmp "$1" "$2" >/dev/null || fail "$1 and $2 differ"; }
@@ -141,7 +143,7 @@ same "$scratch/live.png" "$scratch/resized.png"
 echo "ok: wheel zoom, resize"
 
 # The menu bar: Display, then wireframe (the places tests/frontends/test_view_menus.cpp
-# WhereTheWindowTestClicks checks: Display x 92-157, y 1-18; its wireframe item x 95-231,
+# WhereTheWindowTestClicks checks: Display x 92-157, y 1-18; its wireframe item x 95-309,
 # y 59-76). A pause after each move lets the window draw a UI frame with the cursor there.
 xdotool mousemove --window "$window" 124 9
 sleep 0.3
