@@ -37,6 +37,9 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
                   "No menu bar (File, View, Display, Section, Environment, Stereo, Help: Dear "
                   "ImGui, drawn by Facet's rasterizer): the window shows the picture and the "
                   "status line only");
+    cmd->add_flag("--watch", line.watch,
+                  "Read a file again when it changes on disk (checked four times a second; "
+                  "once it has stopped changing), keeping the camera: edit, export, look");
     return cmd;
 }
 
@@ -50,6 +53,7 @@ ViewRequest makeViewRequest(const ViewCommandLine& line) {
         throw CLI::ValidationError("--exit-after-screenshot", "needs --screenshot FILE");
     r.statusLine = !line.noStatus;
     r.ui = !line.noUi;
+    r.watch = line.watch;
     return r;
 }
 

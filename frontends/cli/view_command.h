@@ -8,7 +8,8 @@
 //   modern|thesis (frontends/viewer/view_controller.h), --screenshot FILE (the model picture of
 //   the first frame shown, without the status line, written as PNG: the bytes `facet render`
 //   writes for the same settings at the picture's size), --exit-after-screenshot, --no-status,
-//   --no-ui (no menu bar: the window shows the picture and the status line only).
+//   --no-ui (no menu bar: the window shows the picture and the status line only), --watch
+//   (frontends/window/view_session.h reloadChangedModels(), polled by the window).
 // - makeViewRequest() validates (CLI::ValidationError naming the option: render's own checks
 //   via applySharedViewOptions(), and --exit-after-screenshot needs --screenshot).
 // - ViewRunner is what runs the request: the window (frontends/window/view_window.h runView),
@@ -33,6 +34,7 @@ struct ViewCommandLine {
     bool exitAfterScreenshot = false;
     bool noStatus = false;
     bool noUi = false;
+    bool watch = false;
 };
 
 struct ViewRequest {
@@ -41,7 +43,8 @@ struct ViewRequest {
     std::string screenshot; // empty: none
     bool exitAfterScreenshot = false;
     bool statusLine = true;
-    bool ui = true; // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
+    bool ui = true;     // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
+    bool watch = false; // --watch: files read again when they change on disk
 };
 
 using ViewRunner = int (*)(const ViewRequest& request, std::ostream& out, std::ostream& err);

@@ -104,6 +104,7 @@ std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRe
                                          ProgressLine& progress, std::ostream& err) {
     auto model = std::make_unique<ViewModel>();
     model->path = path;
+    model->loaded = fileStamp(path);
     progress.show("loading " + path + " ...", true);
     model->scene = loadRenderModel(path, start, progress, err, model->error);
     if (model->scene) {
@@ -149,19 +150,56 @@ void openModels(ViewSession& session, const std::vector<std::string>& paths, boo
     restartControllers(session);
 }
 
+namespace {
+
+void reloadModel(ViewSession& session, std::unique_ptr<ViewModel>& model, ProgressLine& progress,
+                 std::ostream& err) {
+    // The settings the model shows now (a texture chosen from the menus included).
+    RenderRequest start = session.request.start;
+    start.view = model->controller.settings;
+    std::unique_ptr<ViewModel> fresh = loadViewModel(model->path, start, progress, err);
+    fresh->controller = model->controller;
+    fresh->controller.bounds = fresh->resources.bounds;
+    fresh->lastCamera = model->lastCamera;
+    fresh->picture = model->picture;
+    model = std::move(fresh);
+}
+
+} // namespace
+
+FileStamp fileStamp(const std::string& path) {
+    std::error_code ec;
+    const auto modified = std::filesystem::last_write_time(path, ec);
+    if (ec) return {};
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) return {};
+    return FileStamp{static_cast<std::int64_t>(modified.time_since_epoch().count()), size};
+}
+
 void reloadModels(ViewSession& session, std::ostream& err) {
     ProgressLine progress;
+    for (auto& model : session.models) reloadModel(session, model, progress, err);
+}
+
+bool reloadChangedModels(ViewSession& session, std::ostream& err) {
+    ProgressLine progress;
+    bool any = false;
     for (auto& model : session.models) {
-        // The settings the model shows now (a texture chosen from the menus included).
-        RenderRequest start = session.request.start;
-        start.view = model->controller.settings;
-        std::unique_ptr<ViewModel> fresh = loadViewModel(model->path, start, progress, err);
-        fresh->controller = model->controller;
-        fresh->controller.bounds = fresh->resources.bounds;
-        fresh->lastCamera = model->lastCamera;
-        fresh->picture = model->picture;
-        model = std::move(fresh);
+        const FileStamp now = fileStamp(model->path);
+        if (now == model->loaded) {
+            model->changed = now;
+            continue;
+        }
+        if (now != model->changed) {
+            model->changed = now; // changing: look again next time
+            continue;
+        }
+        err << model->path << ": changed on disk, reading it again\n";
+        reloadModel(session, model, progress, err);
+        model->changed = model->loaded;
+        any = true;
     }
+    return any;
 }
 
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height) {

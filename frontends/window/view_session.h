@@ -38,6 +38,7 @@
 // - openModels() and the menus' Open add every file read to `recent` (and write recentFile).
 // - reloadModels(): as openModels() loads, each model's controller (camera, pivot, settings)
 //   kept with the new box; a file that fails now shows its error in its place.
+//   reloadChangedModels() compares FileStamps (modification time and size), never contents.
 // - Input: drags and the wheel move every model's camera the same way (the cursor taken
 //   relative to the cell under it, so the cells of a sheet stay comparable); a double-click
 //   re-centres only the model under the cursor, on the surface point read back from the depth
@@ -77,8 +78,19 @@ struct WindowLayout {
 };
 WindowLayout windowLayout(int width, int height, bool statusLine);
 
+// What a file looked like on disk: its modification time and size (both 0: it could not be
+// looked at).
+struct FileStamp {
+    std::int64_t modified = 0; // the filesystem clock's ticks
+    std::uintmax_t size = 0;
+    bool operator==(const FileStamp&) const = default;
+};
+FileStamp fileStamp(const std::string& path);
+
 struct ViewModel {
     std::string path;
+    FileStamp loaded;           // the file as it was read
+    FileStamp changed;          // as the last reloadChangedModels() saw it, when it differed
     std::optional<Scene> scene; // unset: it could not be read (error)
     std::string error;
     FrameResources resources;
@@ -119,6 +131,10 @@ void menuSession(ViewSession& session, const MenuAction& action, std::ostream& e
 
 // Every model read again from its file, its camera and settings kept (File > reload).
 void reloadModels(ViewSession& session, std::ostream& err);
+// --watch, called a few times a second: each model whose file differs from what was read and
+// looked the same at the previous call (so a file still being written is left until it is
+// complete) is read again as reloadModels() reads it. True when any was.
+bool reloadChangedModels(ViewSession& session, std::ostream& err);
 
 std::string statusText(const ViewSession& session);
 

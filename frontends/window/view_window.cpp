@@ -15,6 +15,8 @@ namespace facet {
 
 namespace {
 
+constexpr Uint64 kWatchMilliseconds = 250; // --watch: how often the files are looked at
+
 struct LoopState {
     bool running = true;
     bool dirty = true;       // something changed: draw a frame
@@ -196,6 +198,7 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
     const std::string screenshotPath =
         request.screenshot.empty() ? std::string(kDefaultScreenshot) : request.screenshot;
     int code = anyFailed ? 1 : 0;
+    Uint64 lastWatch = SDL_GetTicks64();
     while (loop.running) {
         if (loop.dirty || loop.uiFrames > 0 || loop.windowShot) {
             loop.present = false; // this frame is shown anyway
@@ -240,7 +243,17 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
             continue;
         }
         SDL_Event event;
-        if (!SDL_WaitEvent(&event)) {
+        if (request.watch) {
+            // Wake at least every kWatchMilliseconds to look at the files.
+            const Uint64 now = SDL_GetTicks64();
+            if (now - lastWatch >= kWatchMilliseconds) {
+                lastWatch = now;
+                if (reloadChangedModels(session, err)) loop.dirty = true;
+                continue;
+            }
+            if (!SDL_WaitEventTimeout(&event, int(kWatchMilliseconds - (now - lastWatch))))
+                continue; // the time is up (SDL 2 reports errors the same way)
+        } else if (!SDL_WaitEvent(&event)) {
             err << "facet view: error: " << SDL_GetError() << "\n";
             code = 1;
             break;

@@ -11,6 +11,9 @@
 //   (motion folded) and then one frame is drawn, so an idle window uses no CPU; an exposed
 //   window gets the last frame again without drawing. The model is redrawn only when it
 //   changed; a frame in which only the menus changed composes the last model picture again.
+//   With --watch it wakes every kWatchMilliseconds (250) as well, to look at the files
+//   (view_session.h reloadChangedModels(): a file changed on disk is read again once it has
+//   stopped changing, the camera kept, and drawn).
 // - Menus (frontends/window/window_ui.h, unless --no-ui): every event goes to ImGui first; the
 //   mouse and keys it wants (WantCaptureMouse / WantCaptureKeyboard) do not reach the camera.
 //   After an event kUiSettleFrames UI frames are built (then the loop sleeps again), each one

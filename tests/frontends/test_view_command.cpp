@@ -70,7 +70,7 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     std::ostringstream out, err;
     ASSERT_EQ(runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
                                    "thesis", "--view", "top", "--screenshot", "s.png",
-                                   "--no-status", "--no-ui"},
+                                   "--no-status", "--no-ui", "--watch"},
                                   out, err, runner),
               0)
         << err.str();
@@ -84,9 +84,11 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     EXPECT_FALSE(seen.exitAfterScreenshot);
     EXPECT_FALSE(seen.statusLine);
     EXPECT_FALSE(seen.ui);
+    EXPECT_TRUE(seen.watch);
     ASSERT_EQ(runFacetCommandLine({"view", kSample}, out, err, runner), 0) << err.str();
     EXPECT_TRUE(seen.statusLine);
     EXPECT_TRUE(seen.ui) << "the menu bar is on by default";
+    EXPECT_FALSE(seen.watch);
 }
 
 TEST(ViewCommand, BadOptionsExit2NamingThem) {
@@ -101,6 +103,7 @@ TEST(ViewCommand, BadOptionsExit2NamingThem) {
         {{"view", kSample, "--camera-clipping-range", "5,1"}, "--camera-clipping-range"},
         {{"view", kSample, "--material", "plutonium"}, "plutonium"},
         {{"view", kSample, "--no-ui=maybe"}, "--no-ui"},
+        {{"view", kSample, "--watch=often"}, "--watch"},
     };
     for (const auto& [args, named] : cases) {
         std::ostringstream out, err;

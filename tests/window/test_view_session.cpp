@@ -242,6 +242,41 @@ TEST(ViewSessionMenus, ReloadReadsTheFileAgainAndKeepsTheCamera) {
     EXPECT_NE(session.models.front()->error.find(path), std::string::npos);
 }
 
+TEST(ViewSessionWatch, AChangedFileIsReadAgainOnceItHasStoppedChanging) {
+    const std::string path = writeTriangleStl("watch.stl", 1.0f);
+    ViewRequest request;
+    request.start = test::parseRenderArgs({path, "-o", "x.png"});
+    ViewSession session = makeViewSession(request);
+    std::ostringstream err;
+    openModels(session, {path}, true, err);
+    ASSERT_TRUE(session.models.front()->scene);
+    EXPECT_FALSE(reloadChangedModels(session, err)) << "unchanged";
+    writeTriangleStl("watch.stl", 12.5f); // a different size: a different stamp
+    EXPECT_FALSE(reloadChangedModels(session, err)) << "just changed: wait one more look";
+    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(1, 1, 0));
+    EXPECT_TRUE(reloadChangedModels(session, err));
+    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(12.5f, 12.5f, 0));
+    EXPECT_NE(err.str().find(path + ": changed on disk, reading it again"), std::string::npos);
+    EXPECT_FALSE(reloadChangedModels(session, err)) << "read: unchanged again";
+    // Still changing at every look: left alone.
+    writeTriangleStl("watch.stl", 2.0f);
+    EXPECT_FALSE(reloadChangedModels(session, err));
+    writeTriangleStl("watch.stl", 30.0f);
+    EXPECT_FALSE(reloadChangedModels(session, err));
+    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(12.5f, 12.5f, 0));
+    // Removed: read again, its error shown in its place; back: read again.
+    std::filesystem::remove(path);
+    EXPECT_FALSE(reloadChangedModels(session, err));
+    EXPECT_TRUE(reloadChangedModels(session, err));
+    EXPECT_FALSE(session.models.front()->scene);
+    EXPECT_FALSE(reloadChangedModels(session, err));
+    writeTriangleStl("watch.stl", 4.0f);
+    reloadChangedModels(session, err);
+    EXPECT_TRUE(reloadChangedModels(session, err));
+    ASSERT_TRUE(session.models.front()->scene);
+    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(4, 4, 0));
+}
+
 TEST(ViewSessionMenus, OpenReplacesOrAddsAndRemembersTheFile) {
     ViewSession session = openSession({});
     session.recentFile = test::testOutputPath("view_session/state/facet/recent-files");

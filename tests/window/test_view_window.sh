@@ -15,7 +15,8 @@
 #     wireframe`; F12 writes the window as shown;
 #  4. an idle window uses no CPU (event-driven: SDL_WaitEvent);
 #  5. F12's picture is the window as shown: with --no-ui --no-status the S key's picture; with
-#     the menu bar not (the bar is drawn), while the S key's picture stays the same.
+#     the menu bar not (the bar is drawn), while the S key's picture stays the same;
+#  6. --watch: a file replaced on disk is read again and drawn.
 # Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
 set -u
 facet=$1 sample=$2 scratch=$3
@@ -217,4 +218,30 @@ shot ui
 same "$scratch/ui.png" "$scratch/noui.png"
 cmp -s "$scratch/ui-window.png" "$scratch/noui.png" && fail "F12's window has no menu bar"
 echo "ok: F12 writes the window as shown: the menu bar on the model, none with --no-ui"
+
+# 6. --watch: a file replaced on disk is read again and drawn; the S key's picture is then
+# facet render's of the new file.
+watched="$scratch/watched.stl"
+cp "$sample" "$watched"
+"$facet" view "$watched" --resolution 320,253 --watch --screenshot "$scratch/watch.png" \
+    >"$scratch/watch.out" 2>&1 &
+view_pid=$!
+wait_for 20 grep -q "wrote $scratch/watch.png" "$scratch/watch.out" ||
+    fail "no first screenshot with --watch: $(cat "$scratch/watch.out")"
+window=$(xdotool search --name "facet view: watched.stl" | head -n 1)
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' \
+    >"$scratch/triangle.stl"
+cp "$scratch/triangle.stl" "$watched.tmp" && mv "$watched.tmp" "$watched"
+wait_for 10 grep -q "$watched: changed on disk" "$scratch/watch.out" ||
+    fail "the changed file was not read again: $(cat "$scratch/watch.out")"
+xdotool key --window "$window" s
+wait_for 20 sh -c "[ \$(grep -c 'wrote $scratch/watch.png' '$scratch/watch.out') -ge 2 ]" ||
+    fail "no screenshot after the reload"
+"$facet" render "$scratch/triangle.stl" --resolution 320,240 -o "$scratch/triangle.png" >/dev/null
+same "$scratch/watch.png" "$scratch/triangle.png"
+xdotool key --window "$window" q 2>/dev/null
+wait_for 10 sh -c "! kill -0 $view_pid" || fail "Q did not close the window"
+wait "$view_pid"
+view_pid=""
+echo "ok: --watch reads a file replaced on disk again"
 echo "PASSED"
