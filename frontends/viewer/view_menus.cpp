@@ -97,6 +97,19 @@ struct MenuBuilder {
     }
 };
 
+constexpr std::array<const char*, 7> kMenuLabels = {"File",        "View",   "Display", "Section",
+                                                    "Environment", "Stereo", "Help"};
+
+// Whether the menu bar holds the seven labels: each is its text plus ImGui's spacing on both
+// sides (ImGui::BeginMenu in a menu bar), after the bar's own padding.
+bool menusFit() {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float width = style.FramePadding.x;
+    for (const char* label : kMenuLabels)
+        width += ImGui::CalcTextSize(label).x + 2.0f * style.ItemSpacing.x;
+    return width <= ImGui::GetIO().DisplaySize.x;
+}
+
 bool sameMaterial(const Material& a, const Material& b) {
     return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
            a.emission == b.emission && a.shininess == b.shininess;
@@ -567,13 +580,20 @@ void viewMenuBar(const ViewSettings& shown, const MenuContext& context, MenuBarS
     MenuBuilder b{shown, context, state, actions, std::move(state.items), {}};
     state.items.clear();
     if (ImGui::BeginMainMenuBar()) {
-        fileMenu(b);
-        viewMenu(b, shown);
-        displayMenu(b, shown);
-        sectionMenu(b, shown);
-        environmentMenu(b, shown);
-        stereoMenu(b, shown);
-        helpMenu(b);
+        // A window too narrow for the seven menus gets them in one "Menu" (else the last ones
+        // would be cut off the bar, out of reach).
+        const bool compact = !menusFit();
+        const bool open = !compact || b.begin("Menu");
+        if (open) {
+            fileMenu(b);
+            viewMenu(b, shown);
+            displayMenu(b, shown);
+            sectionMenu(b, shown);
+            environmentMenu(b, shown);
+            stereoMenu(b, shown);
+            helpMenu(b);
+        }
+        if (compact && open) ImGui::EndMenu();
         ImGui::EndMainMenuBar();
     }
     helpWindows(state);

@@ -5,7 +5,8 @@
 // Contract
 // - viewMenuBar() builds, inside an ImGui frame (between NewFrame and Render), the main menu bar
 //   File, View, Display, Section, Environment, Stereo, Help, with a check mark on every item
-//   that `shown` (the settings on screen) already has, plus the windows that are open
+//   that `shown` (the settings on screen) already has (a window too narrow for the seven gets
+//   them as submenus of one "Menu"), plus the windows that are open
 //   (MenuBarState: Help > Keys, Help > About, the file browser). Each item clicked (or slider
 //   or colour changed) this frame appends one MenuAction; nothing else changes (Help items and
 //   File > open... / Display > texture image... only open their window, in `state`).

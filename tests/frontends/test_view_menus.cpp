@@ -99,6 +99,28 @@ TEST(ViewMenus, WhereTheWindowTestClicks) {
     EXPECT_EQ(wireframe->max, glm::vec2(309, 76)); // the menu is as wide as its colour editor
 }
 
+TEST(ViewMenus, ANarrowWindowGetsTheSevenMenusInOne) {
+    MenuFrames wide;
+    const std::optional<MenuItemRect> help = findMenuItem(wide.state, "Help");
+    ASSERT_TRUE(help);
+    EXPECT_EQ(help->max.x, 417.0f) << "the bar's labels end here";
+    EXPECT_FALSE(findMenuItem(wide.state, "Menu"));
+    for (float width : {417.0f, 416.0f, 320.0f}) {
+        MenuFrames ui;
+        ImGui::GetIO().DisplaySize = ImVec2(width, 240);
+        ui.frame(ImVec2(-FLT_MAX, -FLT_MAX), false);
+        const bool compact = width < 417.0f;
+        EXPECT_EQ(findMenuItem(ui.state, "Menu").has_value(), compact) << width;
+        EXPECT_EQ(findMenuItem(ui.state, "Help").has_value(), !compact) << width;
+        if (!compact) continue;
+        ui.click("Menu");
+        ASSERT_TRUE(findMenuItem(ui.state, "Stereo"));
+        ui.click("Stereo");
+        EXPECT_EQ(ui.click("Stereo/anaglyph"),
+                  (std::vector<MenuAction>{{MenuCommand::Stereo, int(StereoMode::Anaglyph)}}));
+    }
+}
+
 TEST(ViewMenus, ClickingDisplayThenWireframeGivesOneActionAndClosesTheMenu) {
     MenuFrames ui;
     EXPECT_TRUE(ui.click("Display").empty());

@@ -134,12 +134,13 @@ xdotool mousemove --window "$window" 160 120 click 4
 snap 6
 cmp -s "$scratch/live.png" "$scratch/live_start.png" && fail "the wheel changed nothing"
 xdotool key --window "$window" r
-xdotool windowsize "$window" 400 313
-wait_for 10 sh -c "xdotool getwindowgeometry $window | grep -q 'Geometry: 400x313'" ||
+# (480 wide: the seven menus fit on the bar; narrower windows get them in one "Menu".)
+xdotool windowsize "$window" 480 373
+wait_for 10 sh -c "xdotool getwindowgeometry $window | grep -q 'Geometry: 480x373'" ||
     fail "the window was not resized"
 snap 7
-grep -q "wrote $scratch/live.png (400x300)" "$scratch/live.out" || fail "no 400x300 picture after the resize"
-"$facet" render "$sample" --resolution 400,300 -o "$scratch/resized.png" >/dev/null
+grep -q "wrote $scratch/live.png (480x360)" "$scratch/live.out" || fail "no 480x360 picture after the resize"
+"$facet" render "$sample" --resolution 480,360 -o "$scratch/resized.png" >/dev/null
 same "$scratch/live.png" "$scratch/resized.png"
 echo "ok: wheel zoom, resize"
 
@@ -154,11 +155,11 @@ xdotool mousemove --window "$window" 160 67
 sleep 0.3
 xdotool click 1
 snap 8
-"$facet" render "$sample" --resolution 400,300 --mode wireframe -o "$scratch/wireframe.png" >/dev/null
+"$facet" render "$sample" --resolution 480,360 --mode wireframe -o "$scratch/wireframe.png" >/dev/null
 same "$scratch/live.png" "$scratch/wireframe.png"
 xdotool key --window "$window" F12
-wait_for 20 grep -q "wrote $scratch/live-window.png (400x313)" "$scratch/live.out" ||
-    fail "F12 wrote no 400x313 window screenshot: $(cat "$scratch/live.out")"
+wait_for 20 grep -q "wrote $scratch/live-window.png (480x373)" "$scratch/live.out" ||
+    fail "F12 wrote no 480x373 window screenshot: $(cat "$scratch/live.out")"
 echo "ok: Display > wireframe from the menu bar is facet render --mode wireframe; F12"
 
 # 4. Idle: no CPU time over two seconds (clock ticks of /proc/PID/stat, 14 + 15).
