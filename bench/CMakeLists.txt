@@ -16,3 +16,7 @@ if(TARGET facet_osmesa_reference)
   target_link_libraries(bench_raster PRIVATE facet_raster facet_test_scenes facet_osmesa_reference
     benchmark::benchmark)
 endif()
+
+# bench_measure: facet view's measure-mode snap over 1,000,000 vertices.
+add_executable(bench_measure bench_measure.cpp)
+target_link_libraries(bench_measure PRIVATE facet_viewer benchmark::benchmark)

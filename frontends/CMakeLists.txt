@@ -15,6 +15,8 @@ add_library(facet_viewer
   viewer/load_model.cpp
   viewer/luma_colors.cpp
   viewer/materials.cpp
+  viewer/measure.cpp
+  viewer/measure_overlay.cpp
   viewer/model_texture.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
@@ -52,7 +54,8 @@ target_link_libraries(facet_cli PUBLIC facet_viewer)
 find_package(SDL2 CONFIG QUIET)
 if(SDL2_FOUND)
   add_library(facet_window window/view_session.cpp window/view_window.cpp window/window_ui.cpp
-    window/window_surface.cpp)
+    window/window_surface.cpp window/view_measure.cpp window/view_script.cpp
+    window/view_script_player.cpp)
   target_link_libraries(facet_window PUBLIC facet_cli facet_ui SDL2::SDL2)
   add_executable(facet window/main.cpp)
   target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)

@@ -37,6 +37,11 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
                   "No menu bar (File, View, Display, Section, Environment, Stereo, Help: Dear "
                   "ImGui, drawn by Facet's rasterizer): the window shows the picture and the "
                   "status line only");
+    cmd->add_option("--script", line.script,
+                    "Replay the input events of this file, one per line (move, press, release, "
+                    "click, double-click, drag, wheel, key, drop, resize, wait, screenshot, "
+                    "window-screenshot, quit; see the README), as real window events; the M key "
+                    "measures, in a script too");
     return cmd;
 }
 
@@ -48,6 +53,11 @@ ViewRequest makeViewRequest(const ViewCommandLine& line) {
     r.exitAfterScreenshot = line.exitAfterScreenshot;
     if (r.exitAfterScreenshot && r.screenshot.empty())
         throw CLI::ValidationError("--exit-after-screenshot", "needs --screenshot FILE");
+    r.script = line.script;
+    if (!r.script.empty() && r.exitAfterScreenshot)
+        throw CLI::ValidationError("--script",
+                                   "cannot be used with --exit-after-screenshot: end the script "
+                                   "with quit");
     r.statusLine = !line.noStatus;
     r.ui = !line.noUi;
     return r;

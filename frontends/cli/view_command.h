@@ -8,9 +8,12 @@
 //   modern|thesis (frontends/viewer/view_controller.h), --screenshot FILE (the model picture of
 //   the first frame shown, without the status line, written as PNG: the bytes `facet render`
 //   writes for the same settings at the picture's size), --exit-after-screenshot, --no-status,
-//   --no-ui (no menu bar: the window shows the picture and the status line only).
+//   --no-ui (no menu bar: the window shows the picture and the status line only), --script FILE
+//   (input events replayed, frontends/window/view_script.h: the window reads and checks the
+//   file before it opens, exit 2 with "--script: FILE:LINE: problem").
 // - makeViewRequest() validates (CLI::ValidationError naming the option: render's own checks
-//   via applySharedViewOptions(), and --exit-after-screenshot needs --screenshot).
+//   via applySharedViewOptions(), --exit-after-screenshot needs --screenshot and is not for
+//   --script, whose `quit` ends it).
 // - ViewRunner is what runs the request: the window (frontends/window/view_window.h runView),
 //   handed to runFacetCommandLine() by the `facet` executable built with SDL2
 //   (frontends/window/main.cpp); frontends/cli does not include the window.
@@ -33,6 +36,7 @@ struct ViewCommandLine {
     bool exitAfterScreenshot = false;
     bool noStatus = false;
     bool noUi = false;
+    std::string script;
 };
 
 struct ViewRequest {
@@ -41,7 +45,8 @@ struct ViewRequest {
     std::string screenshot; // empty: none
     bool exitAfterScreenshot = false;
     bool statusLine = true;
-    bool ui = true; // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
+    bool ui = true;     // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
+    std::string script; // --script FILE (frontends/window/view_script.h); empty: none
 };
 
 using ViewRunner = int (*)(const ViewRequest& request, std::ostream& out, std::ostream& err);

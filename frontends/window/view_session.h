@@ -77,6 +77,7 @@ struct ViewModel {
     ViewController controller;
     std::optional<Camera> lastCamera; // the camera of the last frame drawn
     CellRect picture;                 // where that frame is in the picture framebuffer
+    std::vector<glm::vec3> measured;  // measure mode: its points, model units (view_measure.h)
 };
 
 struct ViewSession {
@@ -89,6 +90,7 @@ struct ViewSession {
     Framebuffer window; // picture + status line (+ menus): what the window shows
     double frameMilliseconds = 0.0;
     glm::ivec2 cursor{0, 0}; // window pixels, for the status line's model
+    bool measuring = false;  // measure mode (frontends/window/view_measure.h)
 };
 
 ViewSession makeViewSession(const ViewRequest& request);

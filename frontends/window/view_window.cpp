@@ -2,6 +2,8 @@
 
 #include "formats/io/image_io.h"
 #include "frontends/viewer/sheet.h"
+#include "frontends/window/view_measure.h"
+#include "frontends/window/view_script_player.h"
 #include "frontends/window/view_session.h"
 #include "frontends/window/window_surface.h"
 #include "frontends/window/window_ui.h"
@@ -16,12 +18,13 @@ namespace {
 
 struct LoopState {
     bool running = true;
-    bool dirty = true;       // something changed: draw a frame
-    bool present = false;    // the window lost its pixels (exposed): show the last frame again
-    bool screenshot = false; // write the picture once the next frame is shown
-    bool windowShot = false; // write the window as shown once the UI has settled
-    int uiFrames = 0;        // UI frames still to build after input (kUiSettleFrames)
-    int droppedFiles = 0;    // files of the current drop so far
+    bool dirty = true;         // something changed: draw a frame
+    bool present = false;      // the window lost its pixels (exposed): show the last frame again
+    bool screenshot = false;   // write the picture once the next frame is shown
+    bool windowShot = false;   // write the window as shown once the UI has settled
+    int uiFrames = 0;          // UI frames still to build after input (kUiSettleFrames)
+    int droppedFiles = 0;      // files of the current drop so far
+    MeasureClick measureClick; // measure mode: the left press that may be a click
 };
 
 MouseButtons buttonsOf(Uint32 state) {
@@ -33,15 +36,49 @@ bool shiftHeld() {
     return (SDL_GetModState() & KMOD_SHIFT) != 0;
 }
 
+// Measure mode (frontends/window/view_measure.h): M toggles it; Escape while measuring leaves
+// it instead of quitting; a left click measures, and a left press no longer starts the
+// double-click re-centring (drags still move the camera). True: the event was the mode's.
+bool measureEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, bool uiMouse,
+                  bool uiKeys, std::ostream& out) {
+    switch (e.type) {
+    case SDL_KEYDOWN: {
+        if (uiKeys) return false;
+        const std::string_view name = SDL_GetKeyName(e.key.keysym.sym);
+        if (name != kMeasureKey && !(name == "Escape" && session.measuring)) return false;
+        setMeasureMode(session, name == kMeasureKey && !session.measuring);
+        loop.dirty = true;
+        return true;
+    }
+    case SDL_MOUSEBUTTONDOWN:
+        if (!session.measuring || uiMouse || e.button.button != SDL_BUTTON_LEFT) return false;
+        measurePress(loop.measureClick, {e.button.x, e.button.y});
+        return true;
+    case SDL_MOUSEMOTION:
+        measureMotion(loop.measureClick, {e.motion.x, e.motion.y});
+        return false;
+    case SDL_MOUSEBUTTONUP: {
+        if (e.button.button != SDL_BUTTON_LEFT) return false;
+        const std::optional<glm::ivec2> at =
+            measureRelease(loop.measureClick, {e.button.x, e.button.y});
+        if (at && !uiMouse && measureClick(session, *at, !shiftHeld(), out)) loop.dirty = true;
+        return at.has_value();
+    }
+    default:
+        return false;
+    }
+}
+
 // `ui` null: --no-ui. Events go to ImGui first; what it wants does not reach the camera.
 void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, WindowUi* ui,
-                 std::ostream& err) {
+                 std::ostream& out, std::ostream& err) {
     if (ui) {
         uiEvent(*ui, e);
         loop.uiFrames = kUiSettleFrames;
     }
     const bool uiMouse = ui && uiWantsMouse(*ui);
     const bool uiKeys = ui && uiWantsKeyboard(*ui);
+    if (measureEvent(e, session, loop, uiMouse, uiKeys, out)) return;
     switch (e.type) {
     case SDL_QUIT:
         loop.running = false;
@@ -90,9 +127,7 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
         if (uiMouse) break;
         float notches = e.wheel.preciseY;
         if (e.wheel.direction == SDL_MOUSEWHEEL_FLIPPED) notches = -notches;
-        int x = 0, y = 0;
-        SDL_GetMouseState(&x, &y);
-        wheelSession(session, notches, {x, y});
+        wheelSession(session, notches, {e.wheel.mouseX, e.wheel.mouseY}); // the cursor then
         loop.dirty = true;
         break;
     }
@@ -165,9 +200,48 @@ void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop) 
     }
 }
 
+// The next event to handle: a queued one, else (--script) the script's next lines pushed
+// until one is queued; false at a barrier, at the script's end or without a script.
+bool nextEvent(SDL_Event& event, ScriptPlayer* player, SDL_Window* window) {
+    while (!SDL_PollEvent(&event))
+        if (!player || feedScript(*player, window) != ScriptStep::Pushed) return false;
+    return true;
+}
+
+// --script, where the loop would sleep (every event handled, its frame shown): the barriers
+// passed (screenshots written of what is shown) and the next lines pushed, until an event is
+// queued (true) or the script has ended (false: sleep).
+bool scriptedEvent(SDL_Event& event, ScriptPlayer& player, SDL_Window* window,
+                   const ViewSession& session, std::ostream& out, std::ostream& err, int& code) {
+    while (!SDL_PollEvent(&event)) {
+        if (const ScriptEvent* barrier = scriptBarrier(player)) {
+            if (barrier->kind == ScriptEvent::Kind::Screenshot &&
+                !writeScreenshot(session.picture, barrier->text, out, err))
+                code = 1;
+            if (barrier->kind == ScriptEvent::Kind::WindowScreenshot &&
+                !writeScreenshot(session.window, barrier->text, out, err))
+                code = 1;
+            passBarrier(player);
+        } else if (feedScript(player, window) == ScriptStep::Done) {
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
+    std::optional<ScriptPlayer> player;
+    if (!request.script.empty()) {
+        std::string problem;
+        std::optional<ViewScript> script = readViewScript(request.script, problem);
+        if (!script) {
+            err << "--script: " << problem << "\n";
+            return 2;
+        }
+        player = ScriptPlayer{std::move(*script)};
+    }
     ViewSession session = makeViewSession(request);
     openModels(session, request.start.models, true, err);
     const bool anyFailed = std::any_of(session.models.begin(), session.models.end(),
@@ -208,6 +282,7 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
                 drawSession(session, renderer, size.x, size.y);
             }
             composeWindow(session);
+            drawMeasure(session, renderer);
             if (ui) drawUiFrame(*ui, renderer, session.window);
             pixels = topDownRgba(session.window);
             // The surface goes away when the window is resized meanwhile: draw again at the
@@ -237,13 +312,15 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
             continue;
         }
         SDL_Event event;
-        if (!SDL_WaitEvent(&event)) {
+        if (!(player && scriptedEvent(event, *player, window->window, session, out, err, code)) &&
+            !SDL_WaitEvent(&event)) {
             err << "facet view: error: " << SDL_GetError() << "\n";
             code = 1;
             break;
         }
-        do handleEvent(event, session, loop, ui, err);
-        while (loop.running && SDL_PollEvent(&event));
+        ScriptPlayer* script = player ? &*player : nullptr;
+        do handleEvent(event, session, loop, ui, out, err);
+        while (loop.running && nextEvent(event, script, window->window));
     }
     if (ui) closeWindowUi(*ui);
     closeWindow(*window);

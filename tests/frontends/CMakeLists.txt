@@ -126,3 +126,8 @@ facet_exit_test(render_texture_wood 0 "wrote ${FACET_CLI_SCRATCH}/wood.png \\(80
 facet_add_gtest(test_view_menus unit
   SOURCES test_view_menus.cpp
   LIBS facet_ui facet_test_cli)
+# Measuring in `facet view`: snapping to vertices on screen, distances, the overlay
+# (frontends/viewer/measure.h, measure_overlay.h).
+facet_add_gtest(test_measure unit
+  SOURCES test_measure.cpp
+  LIBS facet_viewer)

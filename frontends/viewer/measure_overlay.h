@@ -1,0 +1,44 @@
+// frontends/viewer/measure_overlay.h: a measurement drawn over a picture by the rasterizer: the
+// picked points as markers, the line between them and the distance label (measure.h), and the
+// hint that says the measure mode is on.
+//
+// Contract
+// - drawMeasureOverlay(): into `cell` of fb (GL window coordinates: the viewport the camera's
+//   frame was drawn in, scissored to it), with the depth test off so the line is never hidden:
+//   each point a square marker (kMarkerPixels, dark under a kMeasureColor one of
+//   kMarkerPixels - 4), and with two points the segment between them as GL lines (width 3
+//   dark, then width 1 kMeasureColor, 3.4: clipped at the near plane like any line), and
+//   measurementLabel() in a box beside the segment's midpoint (above and right of it, moved
+//   inside the cell when it would leave it): white text (frontends/viewer/caption.h) on
+//   kLabelBackground, one font unit = labelScale() pixels.
+// - drawMeasureHint(): `text` in the same box at the bottom left of `area`.
+// - labelScale(): max(1, min(width, height) / 200), at most 4.
+// - Both draw over what fb holds and finish (Renderer::finish()) before they return (the
+//   draws' arrays are theirs); nothing else of fb changes. Not thread-safe (one Renderer per
+//   thread).
+#pragma once
+
+#include "frontends/viewer/camera.h"
+#include "frontends/viewer/tiling.h"
+#include "raster/framebuffer.h"
+#include "raster/renderer.h"
+
+#include <glm/glm.hpp>
+#include <span>
+#include <string_view>
+
+namespace facet {
+
+inline constexpr glm::vec3 kMeasureColor{1.0f, 0.85f, 0.1f};
+inline constexpr glm::vec3 kLabelBackground{0.1f, 0.1f, 0.1f};
+inline constexpr int kMarkerPixels = 9;
+
+int labelScale(int width, int height);
+
+void drawMeasureOverlay(Renderer& renderer, Framebuffer& fb, const CellRect& cell,
+                        const Camera& camera, std::span<const glm::vec3> points);
+
+void drawMeasureHint(Renderer& renderer, Framebuffer& fb, const CellRect& area,
+                     std::string_view text);
+
+} // namespace facet
