@@ -171,8 +171,9 @@ ScriptEvent parseLine(std::string_view line) {
     case Kind::Key:
         if (rest.empty()) throw LineError{"too few words: expected key NAME [shift]"};
         if (SDL_GetKeyFromName(std::string(rest).c_str()) == SDLK_UNKNOWN)
-            throw LineError{"unknown key '" + std::string(rest) +
-                            "' (names as SDL_GetKeyName spells them: A, Escape, F12, Page Up)"};
+            throw LineError{
+                "unknown key '" + std::string(rest) +
+                "' (names as SDL_GetKeyName spells them: A, Escape, F12, PageUp, Keypad 1)"};
         event.text = rest;
         break;
     case Kind::Drop:

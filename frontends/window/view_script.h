@@ -18,7 +18,7 @@
 //                                       events to X1 Y1 (default 1, at most 10000), release
 //     wheel N [X Y] [shift]             N notches (a number; > 0 away from the user), at X Y
 //     key NAME [shift]                  press and release; NAME as SDL_GetKeyName spells it,
-//                                       spaces included (key Page Up, key Keypad 1)
+//                                       spaces included (key PageUp, key Keypad 1)
 //     drop PATH [shift]                 a file dropped on the window (the rest of the line)
 //     resize W H                        the window resized to W x H (1..16384)
 //     wait                              until the frame of everything before is shown

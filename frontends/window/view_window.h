@@ -6,7 +6,7 @@
 // - runView() is the ViewRunner of frontends/cli/view_command.h: it opens a resizable window of
 //   the request's --resolution, loads the models (their warnings and errors on err; a file that
 //   fails shows its message in the window and the others keep working), and runs until the
-//   window is closed, Esc or Q, or --exit-after-screenshot.
+//   window is closed, Esc (outside the measure mode) or Q, or --exit-after-screenshot.
 // - Event-driven: it sleeps in SDL_WaitEvent; after each wake-up every queued event is applied
 //   (motion folded) and then one frame is drawn, so an idle window uses no CPU; an exposed
 //   window gets the last frame again without drawing. The model is redrawn only when it
@@ -18,7 +18,8 @@
 //   items clicked are applied (frontends/window/view_session.h menuSession(); File's
 //   screenshots and quit here).
 // - Input (frontends/viewer/view_controller.h for the maps and keys): drags by --mouse, the
-//   wheel, double-click picking, the view / reset / quit keys, window resizes, files dropped on
+//   wheel (toward the cursor the event carries, mouseX / mouseY), double-click picking, the
+//   view / reset / quit keys, window resizes, files dropped on
 //   the window (SDL_DROPFILE: the first of a drop replaces the models, the others are added;
 //   with Shift held every one is added as a tile).
 // - --screenshot: after the first frame is shown, the model picture (without the status line)
@@ -28,7 +29,21 @@
 //   screenshot) writes the window as shown, menus and status line included, once the menus
 //   have settled, to that file's name with "-window" before ".png".
 // - F1 or H opens / closes the menus' Keys window.
-// - Returns 0; 1 when the window cannot be opened (no display: SDL's message on err), the
+// - Measure mode (frontends/window/view_measure.h), before the keys and buttons above: M turns
+//   it on and off; while it is on, Escape turns it off (and does not quit: a second Escape
+//   does), a left click (press and release without a drag) picks a point (Shift held: not
+//   snapped) and the second prints the distance on out, and a left press does not re-centre;
+//   the points, line and label are drawn over the window after composeWindow(), never into
+//   the model picture (S, --screenshot).
+// - --script FILE (frontends/window/view_script.h): read and checked before the window opens
+//   (a bad one: "--script: FILE:LINE: problem" on err, return 2). Its lines are pushed as SDL
+//   events (frontends/window/view_script_player.h) whenever the queue is empty, so they reach
+//   handleEvent like the user's; wait and the screenshots are passed where the loop would
+//   sleep, i.e. once every event before them is handled and the frame of that state (menus
+//   settled) is shown: screenshot writes the model picture (as S), window-screenshot the window
+//   (as F12), each with "wrote FILE (WxH)" on out. After the last line the window stays open.
+// - Returns 0; 2 for a bad --script; 1 when the window cannot be opened (no display: SDL's message
+// on err), the
 //   screenshot cannot be written, or a file given on the command line could not be read.
 // - Must run on the process's main thread (SDL video).
 #pragma once

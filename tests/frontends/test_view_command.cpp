@@ -50,7 +50,8 @@ TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
         }
     }
     EXPECT_GT(shared, 40); // the help was really read
-    for (const char* own : {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status"})
+    for (const char* own :
+         {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status", "--script"})
         EXPECT_TRUE(viewNames.count(own)) << own;
 }
 
@@ -70,7 +71,7 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     std::ostringstream out, err;
     ASSERT_EQ(runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
                                    "thesis", "--view", "top", "--screenshot", "s.png",
-                                   "--no-status", "--no-ui"},
+                                   "--no-status", "--no-ui", "--script", "events.txt"},
                                   out, err, runner),
               0)
         << err.str();
@@ -84,9 +85,11 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     EXPECT_FALSE(seen.exitAfterScreenshot);
     EXPECT_FALSE(seen.statusLine);
     EXPECT_FALSE(seen.ui);
+    EXPECT_EQ(seen.script, "events.txt");
     ASSERT_EQ(runFacetCommandLine({"view", kSample}, out, err, runner), 0) << err.str();
     EXPECT_TRUE(seen.statusLine);
     EXPECT_TRUE(seen.ui) << "the menu bar is on by default";
+    EXPECT_EQ(seen.script, "");
 }
 
 TEST(ViewCommand, BadOptionsExit2NamingThem) {
@@ -101,6 +104,8 @@ TEST(ViewCommand, BadOptionsExit2NamingThem) {
         {{"view", kSample, "--camera-clipping-range", "5,1"}, "--camera-clipping-range"},
         {{"view", kSample, "--material", "plutonium"}, "plutonium"},
         {{"view", kSample, "--no-ui=maybe"}, "--no-ui"},
+        {{"view", kSample, "--script", "s.txt", "--screenshot", "a.png", "--exit-after-screenshot"},
+         "--script"},
     };
     for (const auto& [args, named] : cases) {
         std::ostringstream out, err;

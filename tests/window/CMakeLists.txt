@@ -15,3 +15,11 @@ if(TARGET facet_window)
     SOURCES test_view_session.cpp
     LIBS facet_window facet_test_cli)
 endif()
+
+# The --script file of `facet view` (frontends/window/view_script.h) and the measure mode of the
+# session (frontends/window/view_measure.h), without a display.
+if(TARGET facet_window)
+  facet_add_gtest(test_view_script unit
+    SOURCES test_view_script.cpp test_view_measure.cpp
+    LIBS facet_window facet_test_cli)
+endif()
