@@ -23,3 +23,13 @@ if(TARGET facet_window)
     SOURCES test_view_script.cpp test_view_measure.cpp
     LIBS facet_window facet_test_cli)
 endif()
+
+# `facet view --script` on SDL's dummy video driver: no display and no Xvfb, label `headless`
+# (tests/window/test_view_script.sh: drags, wheel, keys, drops, resize, the menus, measuring).
+if(TARGET facet_window)
+  add_test(NAME headless_view_script_replays_real_sdl_events
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_view_script.sh $<TARGET_FILE:facet>
+      ${PROJECT_SOURCE_DIR}/samples/bracket.stl ${CMAKE_BINARY_DIR}/test-output/view_script)
+  set_tests_properties(headless_view_script_replays_real_sdl_events PROPERTIES
+    LABELS headless TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
