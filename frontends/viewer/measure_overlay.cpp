@@ -26,8 +26,7 @@ PipelineState pixelState(const Framebuffer& fb, glm::vec3 color) {
 // `text` in a box whose bottom left corner is near `at` (fb pixels), kept inside `area`; the
 // draws finished here, while their arrays live.
 void drawLabel(Renderer& renderer, Framebuffer& fb, const CellRect& area, std::string_view text,
-               glm::ivec2 at) {
-    const int s = labelScale(area.width, area.height);
+               glm::ivec2 at, int s) {
     const int width = (textWidth(text) + 2 * kTextMarginUnits) * s;
     const int height = kCaptionUnits * s;
     const float left = float(std::max(area.x, std::min(at.x, area.x + area.width - width)));
@@ -73,8 +72,9 @@ void drawMeasureOverlay(Renderer& renderer, Framebuffer& fb, const CellRect& cel
         if (n == 2) renderer.drawLines(fb, state, arrays, kSegment);
         renderer.drawPoints(fb, state, arrays, std::span(kSegment).first(n));
     };
-    pass(3.0f, float(kMarkerPixels), kLabelBackground);
-    pass(1.0f, float(kMarkerPixels - 4), kMeasureColor);
+    const int s = labelScale(cell.width, cell.height);
+    pass(float(s + 3), float(kMarkerPixels * s), kLabelBackground);
+    pass(float(s + 1), float(kMarkerPixels * s - 4), kMeasureColor);
     if (n < 2) {
         renderer.finish();
         return;
@@ -86,12 +86,13 @@ void drawMeasureOverlay(Renderer& renderer, Framebuffer& fb, const CellRect& cel
         const glm::vec2 middle = (a->window + b->window) * 0.5f;
         at = glm::ivec2(cell.x + int(middle.x) + 6, cell.y + int(middle.y) + 6);
     }
-    drawLabel(renderer, fb, cell, measurementLabel(points[0], points[1]), at);
+    drawLabel(renderer, fb, cell, measurementLabel(points[0], points[1]), at, s);
 }
 
 void drawMeasureHint(Renderer& renderer, Framebuffer& fb, const CellRect& area,
-                     std::string_view text) {
-    drawLabel(renderer, fb, area, text, glm::ivec2(area.x, area.y));
+                     std::string_view text, int scale) {
+    const std::string line = fitText(text, area.width / scale - 2 * kTextMarginUnits);
+    drawLabel(renderer, fb, area, line, glm::ivec2(area.x, area.y), scale);
 }
 
 } // namespace facet

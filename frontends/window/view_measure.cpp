@@ -78,7 +78,7 @@ void drawMeasure(ViewSession& session, Renderer& renderer) {
     if (session.measuring)
         drawMeasureHint(renderer, session.window,
                         CellRect{0, layout.statusHeight, layout.width, layout.pictureHeight},
-                        kMeasureHint);
+                        kMeasureHint, layout.statusScale);
 }
 
 } // namespace facet

@@ -19,7 +19,7 @@
 // - drawMeasure(): after composeWindow() and before the menus: each model's points, line and
 //   label (measure_overlay.h drawMeasureOverlay) in its cell of session.window (the picture's
 //   rows above the status line) with the camera of its last frame, and, while the mode is on,
-//   kMeasureHint at the picture's bottom left.
+//   kMeasureHint at the picture's bottom left (at the status line's scale).
 // - Not thread-safe (the session's).
 #pragma once
 

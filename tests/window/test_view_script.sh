@@ -182,4 +182,24 @@ differ "$scratch/measure_window.png" "$scratch/start_window.png"
 same "$scratch/left_mode.png" "$scratch/start_window.png"
 [ -e "$scratch/never.png" ] && fail "the second Escape did not quit"
 echo "ok: measure mode: exact distance between the corners on stdout, the line on the window only, Esc"
+
+# The wheel zooms in toward the cursor, measured: the surface point under the cursor stays
+# there (its x to 6 digits), and the same two pixels now span less of the plate.
+play wheel <<SCRIPT
+key M
+wait
+click left 100 120 shift
+click left 220 120 shift
+wheel 1 100 120
+wait
+click left 100 120 shift
+click left 220 120 shift
+quit
+SCRIPT
+grep '^distance ' "$scratch/wheel.out" | tr -d '(),' | awk '
+    NR == 1 { d1 = $2; x1 = $7 }
+    NR == 2 { d2 = $2; x2 = $7 }
+    END { exit !(NR == 2 && x1 == x2 && d2 < d1) }' ||
+    fail "the wheel did not zoom toward the cursor: $(cat "$scratch/wheel.out")"
+echo "ok: the wheel zooms in toward the cursor (measured)"
 echo "PASSED"
