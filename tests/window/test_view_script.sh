@@ -28,13 +28,14 @@ render() { # render NAME OPTIONS...: facet render of the sample into NAME.png
     shift
     "$facet" render "$sample" "$@" -o "$scratch/$name.png" >/dev/null 2>&1 || fail "render $name failed"
 }
-# play NAME [OPTIONS...] < SCRIPT: facet view of the sample at 320x253 (a 320x240 picture), the
-# script from stdin, stdout in NAME.out; fails unless it exits 0.
+# play NAME [OPTIONS...] < SCRIPT: facet view of the sample at 320x253 (a 320x240 picture above
+# the status line; $window_size when set), the script from stdin, stdout in NAME.out; fails
+# unless it exits 0.
 play() {
     name=$1
     shift
     cat >"$scratch/$name.txt"
-    "$facet" view "$sample" --resolution 320,253 "$@" --script "$scratch/$name.txt" \
+    "$facet" view "$sample" --resolution "${window_size:-320,253}" "$@" --script "$scratch/$name.txt" \
         >"$scratch/$name.out" 2>"$scratch/$name.err" ||
         fail "view $name exited $?: $(cat "$scratch/$name.out" "$scratch/$name.err")"
 }
@@ -144,8 +145,10 @@ echo "ok: drops (Shift adds a tile), wheel, double-clicks"
 # 3. Measuring: M; a drag still turns the model and measures nothing; two clicks on the pixels
 # of the plate's corners (-60, -25, 10) and (60, 25, 10) snap to them: the exact distance. The
 # picture stays the model's; the window shows the line. Shift: no snap. Escape leaves the
-# mode, the second Escape quits.
-play measure <<SCRIPT
+# mode, the second Escape quits. Without the status line (its frame time changes), the window
+# is the 320x240 picture with the menu bar.
+window_size=320,240
+play measure --no-status <<SCRIPT
 window-screenshot $scratch/start_window.png
 key M
 drag left 100 100 220 100
@@ -182,6 +185,7 @@ differ "$scratch/measure_window.png" "$scratch/start_window.png"
 same "$scratch/left_mode.png" "$scratch/start_window.png"
 [ -e "$scratch/never.png" ] && fail "the second Escape did not quit"
 echo "ok: measure mode: exact distance between the corners on stdout, the line on the window only, Esc"
+window_size=
 
 # The wheel zooms in toward the cursor, measured: the surface point under the cursor stays
 # there (its x to 6 digits), and the same two pixels now span less of the plate.
