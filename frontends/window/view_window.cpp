@@ -18,13 +18,13 @@ namespace {
 
 struct LoopState {
     bool running = true;
-    bool dirty = true;         // something changed: draw a frame
-    bool present = false;      // the window lost its pixels (exposed): show the last frame again
-    bool screenshot = false;   // write the picture once the next frame is shown
-    bool windowShot = false;   // write the window as shown once the UI has settled
-    int uiFrames = 0;          // UI frames still to build after input (kUiSettleFrames)
-    int droppedFiles = 0;      // files of the current drop so far
-    MeasureClick measureClick; // measure mode: the left press that may be a click
+    bool dirty = true;       // something changed: draw a frame
+    bool present = false;    // the window lost its pixels (exposed): show the last frame again
+    bool screenshot = false; // write the picture once the next frame is shown
+    bool windowShot = false; // write the window as shown once the UI has settled
+    int uiFrames = 0;        // UI frames still to build after input (kUiSettleFrames)
+    int droppedFiles = 0;    // files of the current drop so far
+    MeasureClick click;      // measure mode: the left press that may be a click
 };
 
 MouseButtons buttonsOf(Uint32 state) {
@@ -52,15 +52,14 @@ bool measureEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, boo
     }
     case SDL_MOUSEBUTTONDOWN:
         if (!session.measuring || uiMouse || e.button.button != SDL_BUTTON_LEFT) return false;
-        measurePress(loop.measureClick, {e.button.x, e.button.y});
+        measurePress(loop.click, {e.button.x, e.button.y});
         return true;
     case SDL_MOUSEMOTION:
-        measureMotion(loop.measureClick, {e.motion.x, e.motion.y});
+        measureMotion(loop.click, {e.motion.x, e.motion.y});
         return false;
     case SDL_MOUSEBUTTONUP: {
         if (e.button.button != SDL_BUTTON_LEFT) return false;
-        const std::optional<glm::ivec2> at =
-            measureRelease(loop.measureClick, {e.button.x, e.button.y});
+        const std::optional<glm::ivec2> at = measureRelease(loop.click, {e.button.x, e.button.y});
         if (at && !uiMouse && measureClick(session, *at, !shiftHeld(), out)) loop.dirty = true;
         return at.has_value();
     }
