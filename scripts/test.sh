@@ -2,10 +2,13 @@
 # scripts/test.sh: set up, then every build and every test; exits non-zero on any failure.
 #
 # Stages, in order (build directories under the repository, reused when present):
-#   1. release  build/       GCC, Release               ctest -L 'unit|corpus|conformance|window'
-#                                                       (window: `facet view` on Xvfb, here only)
+#   1. release  build/       GCC, Release               ctest -L 'unit|corpus|conformance|window|
+#                                                       headless' (window: `facet view` on Xvfb,
+#                                                       here only; headless: --script on SDL's
+#                                                       dummy driver)
 #   2. clang    build-clang/ clang 14, Release,         the whole tree (warnings are errors
 #                            -DFACET_ARCH=x86-64-v3     with clang too), then the same ctest
+#                                                       without window
 #   3. portable build-x86-64/ GCC, -DFACET_ARCH=x86-64  facet_render_scenes (every golden scene)
 #                            (SSE2 only), plus build/   and test_conformance's facet pictures,
 #                            (native) and build-clang/  each at 1, 2 and 8 threads: PNG bytes
@@ -90,10 +93,10 @@ configure_and_build() {
 }
 
 stage_release() {
-    banner "[release] GCC Release build in build/, ctest -L 'unit|corpus|conformance|window'"
+    banner "[release] GCC Release build in build/, ctest -L 'unit|corpus|conformance|window|headless'"
     configure_and_build build -- -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ || { note="build failed"; return 1; }
-    run_ctest build build/ctest-release.log -L 'unit|corpus|conformance|window'
+    run_ctest build build/ctest-release.log -L 'unit|corpus|conformance|window|headless'
     local rc=$?
     loud_skips build/ctest-release.log
     note="tests $(counts build/ctest-release.log)"
@@ -101,10 +104,10 @@ stage_release() {
 }
 
 stage_clang() {
-    banner "[clang] clang 14 Release build of the whole tree at x86-64-v3 in build-clang/, ctest -L 'unit|corpus|conformance'"
+    banner "[clang] clang 14 Release build of the whole tree at x86-64-v3 in build-clang/, ctest -L 'unit|corpus|conformance|headless'"
     configure_and_build build-clang -- -DCMAKE_BUILD_TYPE=Release -DFACET_ARCH=x86-64-v3 \
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ || { note="build failed"; return 1; }
-    run_ctest build-clang build-clang/ctest-clang.log -L 'unit|corpus|conformance'
+    run_ctest build-clang build-clang/ctest-clang.log -L 'unit|corpus|conformance|headless'
     local rc=$?
     loud_skips build-clang/ctest-clang.log
     note="tests $(counts build-clang/ctest-clang.log)"

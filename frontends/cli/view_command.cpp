@@ -40,6 +40,11 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
     cmd->add_flag("--watch", line.watch,
                   "Read a file again when it changes on disk (checked four times a second; "
                   "once it has stopped changing), keeping the camera: edit, export, look");
+    cmd->add_option("--script", line.script,
+                    "Replay the input events of this file, one per line (move, press, release, "
+                    "click, double-click, drag, wheel, key, drop, resize, wait, screenshot, "
+                    "window-screenshot, quit; see the README), as real window events; the M key "
+                    "measures, in a script too");
     return cmd;
 }
 
@@ -51,6 +56,11 @@ ViewRequest makeViewRequest(const ViewCommandLine& line) {
     r.exitAfterScreenshot = line.exitAfterScreenshot;
     if (r.exitAfterScreenshot && r.screenshot.empty())
         throw CLI::ValidationError("--exit-after-screenshot", "needs --screenshot FILE");
+    r.script = line.script;
+    if (!r.script.empty() && r.exitAfterScreenshot)
+        throw CLI::ValidationError("--script",
+                                   "cannot be used with --exit-after-screenshot: end the script "
+                                   "with quit");
     r.statusLine = !line.noStatus;
     r.ui = !line.noUi;
     r.watch = line.watch;

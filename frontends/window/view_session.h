@@ -97,6 +97,7 @@ struct ViewModel {
     ViewController controller;
     std::optional<Camera> lastCamera; // the camera of the last frame drawn
     CellRect picture;                 // where that frame is in the picture framebuffer
+    std::vector<glm::vec3> measured;  // measure mode: its points, model units (view_measure.h)
 };
 
 struct ViewSession {
@@ -113,6 +114,7 @@ struct ViewSession {
     // that is set (the window sets it; sessions in tests keep nothing).
     std::vector<std::string> recent;
     std::string recentFile;
+    bool measuring = false;  // measure mode (frontends/window/view_measure.h)
 };
 
 ViewSession makeViewSession(const ViewRequest& request);
