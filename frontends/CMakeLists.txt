@@ -11,8 +11,10 @@ add_library(facet_viewer
   viewer/fog_settings.cpp
   viewer/cut_sections.cpp
   viewer/caption.cpp
+  viewer/coarse_mesh.cpp
   viewer/frame.cpp
   viewer/load_model.cpp
+  viewer/load_progress.cpp
   viewer/luma_colors.cpp
   viewer/materials.cpp
   viewer/model_texture.cpp
@@ -33,6 +35,10 @@ target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLU
 # stb_easy_font (libstb-dev) for the captions of frontends/viewer/caption.cpp.
 target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
+# meshoptimizer (libmeshoptimizer-dev): the simplified mesh `facet view` draws while the camera
+# moves (frontends/viewer/coarse_mesh.cpp).
+find_package(meshoptimizer CONFIG REQUIRED)
+target_link_libraries(facet_viewer PRIVATE meshoptimizer::meshoptimizer)
 
 # facet_ui: Dear ImGui's draw lists through the rasteriser and the menus of the window (no SDL).
 add_library(facet_ui viewer/ui_draw.cpp viewer/view_menus.cpp)
@@ -52,7 +58,7 @@ target_link_libraries(facet_cli PUBLIC facet_viewer)
 find_package(SDL2 CONFIG QUIET)
 if(SDL2_FOUND)
   add_library(facet_window window/view_session.cpp window/view_window.cpp window/window_ui.cpp
-    window/window_surface.cpp)
+    window/window_surface.cpp window/frame_worker.cpp window/model_loader.cpp)
   target_link_libraries(facet_window PUBLIC facet_cli facet_ui SDL2::SDL2)
   add_executable(facet window/main.cpp)
   target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)

@@ -28,7 +28,7 @@ ViewSettings startSettings(const ViewSession& session) {
 void restartControllers(ViewSession& session) {
     const ViewSettings start = startSettings(session);
     for (auto& model : session.models) {
-        model->controller = makeViewController(start, model->resources.bounds);
+        model->controller = makeViewController(start, model->resources->bounds);
         model->lastCamera.reset();
     }
 }
@@ -96,39 +96,49 @@ ViewSession makeViewSession(const ViewRequest& request) {
     return session;
 }
 
-void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
-                std::ostream& err) {
-    if (replace) session.models.clear();
+std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRequest& start,
+                                         std::ostream& err) {
+    auto model = std::make_unique<ViewModel>();
+    model->path = path;
     ProgressLine progress;
-    const RenderRequest& start = session.request.start;
-    for (const std::string& path : paths) {
-        auto model = std::make_unique<ViewModel>();
-        model->path = path;
-        progress.show("loading " + path + " ...", true);
-        model->scene = loadRenderModel(path, start, progress, err, model->error);
-        if (model->scene) {
-            const Scene& scene = *model->scene;
-            printWarnings(scene.warnings, start.verbose, err);
-            printEmptySceneWarning(scene, path, err);
-            printLightingNotes(scene, path, err);
-            model->resources = prepareFrameResources(scene);
-            const ViewSettings& view = start.view;
-            if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
-                err << path << ": warning: --viewpoint " << *view.viewpoint
-                    << ": no such viewpoint; the camera is fitted\n";
-            const float aspect = float(start.width) / float(std::max(1, start.height));
-            if (std::optional<std::string> warning =
-                    chooseViewpoint(scene, model->resources.bounds, view, aspect).warning)
-                err << path << ": warning: " << *warning << "\n";
-            if (!prepareTextureImage(scene, start.view, model->resources, err)) {
-                model->error = path + ": error: the --texture image cannot be read";
-                model->scene.reset();
-            }
-        }
-        session.models.push_back(std::move(model));
+    progress.show("loading " + path + " ...", true);
+    std::optional<Scene> loaded = loadRenderModel(path, start, progress, err, model->error);
+    if (!loaded) return model;
+    const Scene& scene = *loaded;
+    printWarnings(scene.warnings, start.verbose, err);
+    printEmptySceneWarning(scene, path, err);
+    printLightingNotes(scene, path, err);
+    FrameResources& resources = *model->resources;
+    resources = prepareFrameResources(scene);
+    const ViewSettings& view = start.view;
+    if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
+        err << path << ": warning: --viewpoint " << *view.viewpoint
+            << ": no such viewpoint; the camera is fitted\n";
+    const float aspect = float(start.width) / float(std::max(1, start.height));
+    if (std::optional<std::string> warning =
+            chooseViewpoint(scene, resources.bounds, view, aspect).warning)
+        err << path << ": warning: " << *warning << "\n";
+    if (!prepareTextureImage(scene, start.view, resources, err)) {
+        model->error = path + ": error: the --texture image cannot be read";
+        return model;
     }
+    model->scene = std::make_shared<const Scene>(std::move(*loaded));
+    return model;
+}
+
+void addModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models, bool replace) {
+    if (replace) session.models.clear();
+    for (auto& model : models) session.models.push_back(std::move(model));
     session.tiled = wantsTiles(session);
     restartControllers(session);
+}
+
+void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
+                std::ostream& err) {
+    std::vector<std::unique_ptr<ViewModel>> models;
+    for (const std::string& path : paths)
+        models.push_back(loadViewModel(path, session.request.start, err));
+    addModels(session, std::move(models), replace);
 }
 
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height) {
@@ -145,9 +155,9 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
                 settings.stereo.mode == StereoMode::SideBySide ? std::max(1, w / 2) : w;
             const std::optional<Camera> moved = movedCamera(m);
             m.lastCamera =
-                moved ? *moved : frameCamera(*m.scene, m.resources, settings, eyeWidth, h);
+                moved ? *moved : frameCamera(*m.scene, *m.resources, settings, eyeWidth, h);
             m.picture = CellRect{0, 0, eyeWidth, h};
-            renderFrame(renderer, *m.scene, settings, eyeWidth, h, m.resources, fb,
+            renderFrame(renderer, *m.scene, settings, eyeWidth, h, *m.resources, fb,
                         moved ? &*moved : nullptr);
         } else {
             if (fb.width != w || fb.height != h) fb.resize(w, h);
@@ -170,16 +180,54 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
             const CellLayout cell = cellLayout(cells[i]);
             const std::optional<Camera> moved = movedCamera(m);
             m.lastCamera = moved ? *moved
-                                 : frameCamera(*m.scene, m.resources, m.controller.settings,
+                                 : frameCamera(*m.scene, *m.resources, m.controller.settings,
                                                cell.picture.width, cell.picture.height);
             m.picture = cell.picture;
-            drawModelCell(renderer, *m.scene, m.controller.settings, cells[i], name, m.resources,
+            drawModelCell(renderer, *m.scene, m.controller.settings, cells[i], name, *m.resources,
                           fb, moved ? &*moved : nullptr);
         }
     }
     const auto t1 = std::chrono::steady_clock::now();
     session.frameMilliseconds = std::chrono::duration<double, std::milli>(t1 - t0).count();
     drawStatus(session, renderer);
+}
+
+ViewSession frameSnapshot(const ViewSession& session, bool coarse) {
+    ViewSession snapshot;
+    snapshot.request = session.request;
+    snapshot.tiled = session.tiled;
+    snapshot.layout = session.layout;
+    snapshot.frameMilliseconds = session.frameMilliseconds;
+    snapshot.cursor = session.cursor;
+    snapshot.models.reserve(session.models.size());
+    for (const auto& m : session.models) {
+        auto copy = std::make_unique<ViewModel>(*m);
+        if (coarse && m->scene && m->coarseScene) {
+            copy->scene = m->coarseScene;
+            copy->resources = m->coarseResources;
+        }
+        snapshot.models.push_back(std::move(copy));
+    }
+    return snapshot;
+}
+
+bool adoptFrame(ViewSession& session, ViewSession& drawn) {
+    if (drawn.models.size() != session.models.size()) return false;
+    for (std::size_t i = 0; i < drawn.models.size(); ++i) {
+        const ViewModel& d = *drawn.models[i];
+        const ViewModel& m = *session.models[i];
+        if (d.path != m.path || (d.resources != m.resources && d.resources != m.coarseResources))
+            return false;
+    }
+    for (std::size_t i = 0; i < drawn.models.size(); ++i) {
+        session.models[i]->lastCamera = drawn.models[i]->lastCamera;
+        session.models[i]->picture = drawn.models[i]->picture;
+    }
+    session.layout = drawn.layout;
+    session.frameMilliseconds = drawn.frameMilliseconds;
+    std::swap(session.picture, drawn.picture);
+    std::swap(session.status, drawn.status);
+    return true;
 }
 
 void composeWindow(ViewSession& session) {
@@ -237,7 +285,7 @@ std::string statusText(const ViewSession& session) {
     std::string text = captionName(shown->path);
     if (!shown->scene) return text + "   error: could not be read";
     const glm::vec3 size =
-        shown->resources.bounds.empty ? glm::vec3(0) : shown->resources.bounds.size();
+        shown->resources->bounds.empty ? glm::vec3(0) : shown->resources->bounds.size();
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.1f ms", session.frameMilliseconds);
     return text + "   size " + formatNumber(size.x) + " x " + formatNumber(size.y) + " x " +

@@ -37,7 +37,10 @@
 // - openModels(): each file loaded (frontends/cli/render_command.h loadRenderModel, its warnings
 //   and errors printed on err as `facet render` prints them); replace: the session's models are
 //   replaced, else added (then always tiled).
-// - Not thread-safe: one session per thread; drawing uses the given Renderer's workers.
+// - Not thread-safe: one session per thread; drawing uses the given Renderer's workers. A
+//   frameSnapshot() is a separate session (it may be drawn on another thread while the
+//   original is used) but shares each model's FrameResources: draw one frame of a model at a
+//   time.
 #pragma once
 
 #include "formats/scene.h"
@@ -69,11 +72,18 @@ struct WindowLayout {
 };
 WindowLayout windowLayout(int width, int height, bool statusLine);
 
+// Shared pointers so that a frame job (frontends/window/frame_worker.h) keeps what it draws
+// alive: the Scene is read-only once loaded; the FrameResources are used by one frame at a
+// time (the render thread's), the loop reads only their bounds, set before the first frame.
 struct ViewModel {
     std::string path;
-    std::optional<Scene> scene; // unset: it could not be read (error)
+    std::shared_ptr<const Scene> scene; // null: it could not be read (error)
     std::string error;
-    FrameResources resources;
+    std::shared_ptr<FrameResources> resources = std::make_shared<FrameResources>();
+    // The simplified mesh drawn while moving (frontends/viewer/coarse_mesh.h); null until built
+    // in the background, or when the model is small enough to draw exactly.
+    std::shared_ptr<const Scene> coarseScene;
+    std::shared_ptr<FrameResources> coarseResources;
     ViewController controller;
     std::optional<Camera> lastCamera; // the camera of the last frame drawn
     CellRect picture;                 // where that frame is in the picture framebuffer
@@ -94,9 +104,24 @@ struct ViewSession {
 ViewSession makeViewSession(const ViewRequest& request);
 void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
                 std::ostream& err);
+// openModels() in two steps, so that the first can run on another thread (model_loader.h):
+// loadViewModel() reads and prepares one file (its messages on err; reads only `start`);
+// addModels() puts them in the session (replace: instead of the others).
+std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRequest& start,
+                                         std::ostream& err);
+void addModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models, bool replace);
 
 // Draws the picture and the status line for a window of width x height.
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height);
+
+// What a frame on another thread needs (frontends/window/frame_worker.h): frameSnapshot() is
+// a session of its own whose models share the scenes and resources (no framebuffers copied);
+// coarse: models with a coarse mesh draw it instead. adoptFrame() takes a drawn snapshot's
+// picture, status line, layout, frame time and each model's lastCamera / picture into the
+// session (framebuffers swapped: the snapshot gets the old ones back) when the session still
+// holds the same models; false (nothing changed) when they were replaced meanwhile.
+ViewSession frameSnapshot(const ViewSession& session, bool coarse);
+bool adoptFrame(ViewSession& session, ViewSession& drawn);
 
 // The window's pixels into session.window: the picture above the status line.
 void composeWindow(ViewSession& session);

@@ -1,18 +1,32 @@
 #include "frontends/window/view_window.h"
 
 #include "formats/io/image_io.h"
+#include "frontends/viewer/frame_detail.h"
+#include "frontends/viewer/load_progress.h"
 #include "frontends/viewer/sheet.h"
+#include "frontends/window/frame_worker.h"
+#include "frontends/window/model_loader.h"
 #include "frontends/window/view_session.h"
 #include "frontends/window/window_surface.h"
 #include "frontends/window/window_ui.h"
 
 #include <SDL2/SDL.h>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <ostream>
 
 namespace facet {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Files dropped on the window, for the loader (the first of a drop replaces the models).
+struct PendingOpen {
+    std::string path;
+    bool replace = false;
+};
 
 struct LoopState {
     bool running = true;
@@ -22,7 +36,27 @@ struct LoopState {
     bool windowShot = false; // write the window as shown once the UI has settled
     int uiFrames = 0;        // UI frames still to build after input (kUiSettleFrames)
     int droppedFiles = 0;    // files of the current drop so far
+    std::vector<PendingOpen> opens;
+    // The frames drawn on the render thread (frontends/window/frame_worker.h).
+    bool compose = false;        // a frame was taken, or the progress bar moved: show the window
+    std::uint64_t submitted = 0; // serial of the last frame job
+    std::uint64_t shown = 0;     // serial of the frame in the session (0: none yet)
+    bool submittedCoarse = false;
+    bool shownCoarse = false;
+    glm::ivec2 submittedSize{0, 0};
+    double lastExactMilliseconds = 0.0; // frontends/viewer/frame_detail.h
+    Clock::time_point lastMotion{};     // the last drag or wheel event
+    Clock::time_point loadStart{};      // of the batch the progress bar shows
+    bool firstBatch = true;             // the command line's files are not in yet
 };
+
+void noteMotion(LoopState& loop) {
+    loop.lastMotion = Clock::now();
+}
+
+double millisecondsSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 MouseButtons buttonsOf(Uint32 state) {
     return MouseButtons{(state & SDL_BUTTON_LMASK) != 0, (state & SDL_BUTTON_MMASK) != 0,
@@ -35,7 +69,7 @@ bool shiftHeld() {
 
 // `ui` null: --no-ui. Events go to ImGui first; what it wants does not reach the camera.
 void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, WindowUi* ui,
-                 std::ostream& err) {
+                 [[maybe_unused]] std::ostream& err) {
     if (ui) {
         uiEvent(*ui, e);
         loop.uiFrames = kUiSettleFrames;
@@ -80,6 +114,7 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
             dragMotion(session.request.mouse, buttonsOf(e.motion.state), shiftHeld());
         if (motion != CameraMotion::None && !uiMouse) {
             dragSession(session, motion, glm::vec2(float(e.motion.xrel), float(e.motion.yrel)));
+            noteMotion(loop);
             loop.dirty = true;
         } else if (session.tiled && statusText(session) != before) {
             loop.dirty = true; // the status line names the model under the cursor
@@ -93,6 +128,7 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
         int x = 0, y = 0;
         SDL_GetMouseState(&x, &y);
         wheelSession(session, notches, {x, y});
+        noteMotion(loop);
         loop.dirty = true;
         break;
     }
@@ -102,9 +138,9 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
     case SDL_DROPFILE: {
         const std::string path = e.drop.file;
         SDL_free(e.drop.file);
-        openModels(session, {path}, loop.droppedFiles == 0 && !shiftHeld(), err);
+        loop.opens.push_back(
+            {path, loop.droppedFiles == 0 && !shiftHeld()}); // loaded in the background
         ++loop.droppedFiles;
-        loop.dirty = true;
         break;
     }
     case SDL_DROPCOMPLETE:
@@ -165,13 +201,196 @@ void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop) 
     }
 }
 
+// The window's own work beside the events: frames on the render thread, files on the loader's.
+struct Loop {
+    const ViewRequest& request;
+    AppWindow& window;
+    WindowUi* ui;
+    ViewSession& session;
+    FrameWorker& worker;
+    ModelLoader& loader;
+    Renderer& uiRenderer; // the menus and the progress bar, on this thread
+    LoopState state;
+    std::vector<std::uint8_t> pixels;
+    std::string screenshotPath;
+    int code = 0;
+};
+
+// The picture in the session is the latest state drawn exactly (what a screenshot may write).
+bool showsCurrentState(const Loop& l) {
+    return l.state.shown == l.state.submitted && !l.state.dirty && !l.loader.loading();
+}
+
+// A frame job of the session's current state; coarse meshes while the camera moves and the
+// exact frame is slow (frontends/viewer/frame_detail.h).
+void submitFrame(Loop& l, glm::ivec2 size) {
+    LoopState& loop = l.state;
+    DetailInput in;
+    in.sinceMotionMilliseconds = millisecondsSince(loop.lastMotion);
+    in.coarseAvailable = std::any_of(l.session.models.begin(), l.session.models.end(),
+                                     [](const auto& m) { return m->coarseScene != nullptr; });
+    in.exactRequired = loop.screenshot || loop.windowShot;
+    in.lastExactMilliseconds = loop.lastExactMilliseconds;
+    const bool coarse = chooseDetail(in) == FrameDetail::Coarse;
+    l.worker.submit(
+        FrameJob{frameSnapshot(l.session, coarse), size.x, size.y, ++loop.submitted, coarse});
+    loop.submittedCoarse = coarse;
+    loop.submittedSize = size;
+    loop.dirty = false;
+}
+
+// The latest finished frame into the session (a frame of models replaced meanwhile is dropped:
+// their own frame is on its way).
+void takeFrame(Loop& l, std::ostream& err) {
+    std::optional<FinishedFrame> frame = l.worker.takeFinished();
+    if (!frame) return;
+    if (!frame->error.empty()) {
+        err << "facet view: error: " << frame->error << "\n";
+    } else if (adoptFrame(l.session, frame->session)) {
+        l.state.shown = frame->serial;
+        l.state.shownCoarse = frame->coarse;
+        l.state.compose = true;
+        if (!frame->coarse) l.state.lastExactMilliseconds = frame->milliseconds;
+    }
+    l.worker.recycle(std::move(*frame));
+}
+
+// Files loaded in the background into the session, and drops handed to the loader.
+void takeLoads(Loop& l, std::ostream& err) {
+    LoopState& loop = l.state;
+    for (PendingOpen& open : loop.opens) {
+        if (!l.loader.loading()) loop.loadStart = Clock::now();
+        l.loader.open({open.path}, open.replace, l.session.request.start);
+        loop.compose = true; // the progress bar
+    }
+    loop.opens.clear();
+    while (std::optional<LoadedBatch> batch = l.loader.takeLoaded()) {
+        err << batch->messages << std::flush;
+        const bool failed = std::any_of(batch->models.begin(), batch->models.end(),
+                                        [](const auto& m) { return !m->scene; });
+        if (loop.firstBatch && failed) l.code = 1;
+        loop.firstBatch = false;
+        addModels(l.session, std::move(batch->models), batch->replace);
+        loop.dirty = true;
+    }
+    attachCoarse(l.session, l.loader.takeCoarse());
+}
+
+// Menus, the window composed (picture, status line, progress bar, menus) and shown; the
+// screenshots written once the shown picture is the exact current state. false: stop.
+bool showWindow(Loop& l, std::ostream& out, std::ostream& err) {
+    LoopState& loop = l.state;
+    ViewSession& session = l.session;
+    loop.compose = false;
+    loop.present = false; // this frame is shown anyway
+    const int width = session.layout.width, height = session.layout.height;
+    if (l.ui) {
+        loop.uiFrames = std::max(0, loop.uiFrames - 1);
+        for (const MenuAction& action :
+             buildUiFrame(*l.ui, shownSettings(session), session.tiled, width, height))
+            applyMenu(action, session, loop);
+    }
+    composeWindow(session);
+    if (l.loader.loading())
+        drawLoadProgress(l.uiRenderer, session.window, l.loader.progress(),
+                         millisecondsSince(loop.loadStart) / 1000.0);
+    if (l.ui) drawUiFrame(*l.ui, l.uiRenderer, session.window);
+    l.pixels = topDownRgba(session.window);
+    std::string error;
+    // The surface goes away when the window is resized meanwhile: a frame of the new size is
+    // on its way (submitFrame), so a failing surface cannot spin the loop.
+    presentFrame(l.window, l.pixels, width, height, error);
+    const bool current = showsCurrentState(l);
+    if (loop.screenshot && current && !loop.shownCoarse) {
+        loop.screenshot = false;
+        if (!writeScreenshot(session.picture, l.screenshotPath, out, err)) l.code = 1;
+        if (l.request.exitAfterScreenshot) return false;
+    }
+    if (loop.windowShot && current && !loop.shownCoarse && loop.uiFrames == 0) {
+        loop.windowShot = false;
+        if (!writeScreenshot(session.window, windowShotPath(l.screenshotPath), out, err))
+            l.code = 1;
+    }
+    return loop.running;
+}
+
+// How long the loop may sleep in SDL_WaitEventTimeout: -1 for ever (SDL_WaitEvent); 0 when
+// there is something to do now.
+int sleepMilliseconds(Loop& l) {
+    LoopState& loop = l.state;
+    int timeout = -1;
+    if (loop.submittedCoarse && !loop.dirty) {
+        // The motion stopped: the exact frame (frontends/viewer/frame_detail.h).
+        const double since = millisecondsSince(loop.lastMotion);
+        if (motionStopped(since)) {
+            loop.dirty = true;
+            return 0;
+        }
+        timeout = static_cast<int>(std::ceil(kMotionQuietMilliseconds - since));
+    }
+    if (l.loader.loading()) timeout = timeout < 0 ? 100 : std::min(timeout, 100);
+    return timeout;
+}
+
+int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, std::ostream& out,
+            std::ostream& err) {
+    // The render and loader threads wake the loop with an event of their own.
+    const Uint32 wakeEvent = SDL_RegisterEvents(1);
+    auto wake = [wakeEvent] {
+        SDL_Event e{};
+        e.type = wakeEvent;
+        SDL_PushEvent(&e);
+    };
+    ViewSession session = makeViewSession(request);
+    FrameWorker worker(request.start.threads, wake);
+    ModelLoader loader(wake);
+    Renderer uiRenderer(1);
+    Loop l{request, window, ui, session, worker, loader, uiRenderer, {}, {}, {}, 0};
+    LoopState& loop = l.state;
+    loop.screenshot = !request.screenshot.empty();
+    l.screenshotPath =
+        request.screenshot.empty() ? std::string(kDefaultScreenshot) : request.screenshot;
+    loop.loadStart = Clock::now();
+    loader.open(request.start.models, true, request.start);
+    while (loop.running) {
+        takeFrame(l, err);
+        takeLoads(l, err);
+        const glm::ivec2 size = windowSize(window);
+        if (size != loop.submittedSize) loop.dirty = true; // resized
+        if (loop.dirty) submitFrame(l, size);
+        if (loop.shown > 0 &&
+            (loop.compose || loop.uiFrames > 0 || (loop.windowShot && showsCurrentState(l)))) {
+            if (!showWindow(l, out, err)) break;
+            continue; // check the queue before sleeping
+        }
+        if (loop.present) {
+            loop.present = false;
+            std::string error;
+            if (loop.shown > 0)
+                presentFrame(window, l.pixels, session.layout.width, session.layout.height, error);
+            continue;
+        }
+        const int timeout = sleepMilliseconds(l);
+        if (timeout == 0) continue;
+        SDL_Event event;
+        if (timeout < 0 ? !SDL_WaitEvent(&event) : !SDL_WaitEventTimeout(&event, timeout)) {
+            if (timeout >= 0) {
+                loop.compose = loader.loading(); // the progress bar's sweep
+                continue;
+            }
+            err << "facet view: error: " << SDL_GetError() << "\n";
+            l.code = 1;
+            break;
+        }
+        do handleEvent(event, session, loop, ui, err);
+        while (loop.running && SDL_PollEvent(&event));
+    }
+    return l.code;
+}
+
 } // namespace
 
 int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
-    ViewSession session = makeViewSession(request);
-    openModels(session, request.start.models, true, err);
-    const bool anyFailed = std::any_of(session.models.begin(), session.models.end(),
-                                       [](const auto& m) { return !m->scene; });
     std::string error;
     std::optional<AppWindow> window =
         openWindow(windowTitle(request), request.start.width, request.start.height, error);
@@ -179,72 +398,14 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
         err << "facet view: error: cannot open a window: " << error << "\n";
         return 1;
     }
-    Renderer renderer(request.start.threads);
     WindowUi uiState;
     WindowUi* ui = nullptr;
     if (request.ui) {
         openWindowUi(uiState, window->window);
         ui = &uiState;
     }
-    std::vector<std::uint8_t> pixels;
-    LoopState loop;
-    loop.screenshot = !request.screenshot.empty();
-    const bool exitAfterScreenshot = request.exitAfterScreenshot;
-    const std::string screenshotPath =
-        request.screenshot.empty() ? std::string(kDefaultScreenshot) : request.screenshot;
-    int code = anyFailed ? 1 : 0;
-    while (loop.running) {
-        if (loop.dirty || loop.uiFrames > 0 || loop.windowShot) {
-            loop.present = false; // this frame is shown anyway
-            const glm::ivec2 size = windowSize(*window);
-            if (ui) {
-                loop.uiFrames = std::max(0, loop.uiFrames - 1);
-                for (const MenuAction& action :
-                     buildUiFrame(*ui, shownSettings(session), session.tiled, size.x, size.y))
-                    applyMenu(action, session, loop);
-            }
-            if (loop.dirty || size.x != session.layout.width || size.y != session.layout.height) {
-                loop.dirty = false;
-                drawSession(session, renderer, size.x, size.y);
-            }
-            composeWindow(session);
-            if (ui) drawUiFrame(*ui, renderer, session.window);
-            pixels = topDownRgba(session.window);
-            // The surface goes away when the window is resized meanwhile: draw again at the
-            // new size (only then, so a failing surface cannot spin the loop).
-            if (!presentFrame(*window, pixels, session.layout.width, session.layout.height, error))
-                loop.dirty = windowSize(*window) != size;
-            if (loop.screenshot && !loop.dirty) {
-                loop.screenshot = false;
-                if (!writeScreenshot(session.picture, screenshotPath, out, err)) code = 1;
-                if (exitAfterScreenshot) break;
-            }
-            if (loop.windowShot && !loop.dirty && loop.uiFrames == 0) {
-                loop.windowShot = false;
-                if (!writeScreenshot(session.window, windowShotPath(screenshotPath), out, err))
-                    code = 1;
-            }
-            if (!loop.running) break;
-            continue; // presentFrame's failure or nothing: check the queue before sleeping
-        }
-        if (loop.present) {
-            loop.present = false;
-            const glm::ivec2 size = windowSize(*window);
-            if (size.x != session.layout.width || size.y != session.layout.height)
-                loop.dirty = true;
-            else
-                presentFrame(*window, pixels, size.x, size.y, error);
-            continue;
-        }
-        SDL_Event event;
-        if (!SDL_WaitEvent(&event)) {
-            err << "facet view: error: " << SDL_GetError() << "\n";
-            code = 1;
-            break;
-        }
-        do handleEvent(event, session, loop, ui, err);
-        while (loop.running && SDL_PollEvent(&event));
-    }
+    // The render and loader threads are joined before the window (and SDL) go away.
+    const int code = runLoop(request, *window, ui, out, err);
     if (ui) closeWindowUi(*ui);
     closeWindow(*window);
     return code;

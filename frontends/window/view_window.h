@@ -4,13 +4,23 @@
 //
 // Contract
 // - runView() is the ViewRunner of frontends/cli/view_command.h: it opens a resizable window of
-//   the request's --resolution, loads the models (their warnings and errors on err; a file that
-//   fails shows its message in the window and the others keep working), and runs until the
-//   window is closed, Esc or Q, or --exit-after-screenshot.
+//   the request's --resolution, loads the models in the background (frontends/window/
+//   model_loader.h: a progress bar in the window meanwhile, frontends/viewer/load_progress.h;
+//   their warnings and errors on err; a file that fails shows its message in the window and the
+//   others keep working), and runs until the window is closed, Esc or Q, or
+//   --exit-after-screenshot.
 // - Event-driven: it sleeps in SDL_WaitEvent; after each wake-up every queued event is applied
-//   (motion folded) and then one frame is drawn, so an idle window uses no CPU; an exposed
-//   window gets the last frame again without drawing. The model is redrawn only when it
-//   changed; a frame in which only the menus changed composes the last model picture again.
+//   (motion folded) and a frame job of the new state handed to the render thread
+//   (frontends/window/frame_worker.h; a job not started yet is replaced: input arriving during a
+//   frame is folded into the next one); the loop never waits for a frame: it keeps taking events
+//   and building the menus, and shows the latest finished frame when the render thread wakes it
+//   (an SDL user event). An idle window uses no CPU; an exposed window gets the last frame again
+//   without drawing. The model is redrawn only when it changed; a frame in which only the menus
+//   changed composes the last model picture again.
+// - While the camera moves (a drag or the wheel) and the last exact frame took more than 16 ms,
+//   models with a coarse mesh (frontends/viewer/coarse_mesh.h, built by the loader after
+//   loading) draw it (frontends/viewer/frame_detail.h chooseDetail()); kMotionQuietMilliseconds
+//   after the last motion the exact frame is drawn and shown.
 // - Menus (frontends/window/window_ui.h, unless --no-ui): every event goes to ImGui first; the
 //   mouse and keys it wants (WantCaptureMouse / WantCaptureKeyboard) do not reach the camera.
 //   After an event kUiSettleFrames UI frames are built (then the loop sleeps again), each one
@@ -21,10 +31,11 @@
 //   wheel, double-click picking, the view / reset / quit keys, window resizes, files dropped on
 //   the window (SDL_DROPFILE: the first of a drop replaces the models, the others are added;
 //   with Shift held every one is added as a tile).
-// - --screenshot: after the first frame is shown, the model picture (without the status line)
-//   is written as PNG (formats/io/image_io.h writePng) and "wrote FILE (WxH)" printed on out;
-//   the S key (or File > screenshot) writes it again, after the next frame, to the same file
-//   (without --screenshot: kDefaultScreenshot in the current directory). F12 (or File > window
+// - --screenshot: after the first exact frame of the loaded models is shown, the model
+//   picture (without the status line) is written as PNG (formats/io/image_io.h writePng) and
+//   "wrote FILE (WxH)" printed on out; the S key (or File > screenshot) writes it again, after
+//   the next exact frame of the current state (never a coarse one), to the same file (without
+//   --screenshot: kDefaultScreenshot in the current directory). F12 (or File > window
 //   screenshot) writes the window as shown, menus and status line included, once the menus
 //   have settled, to that file's name with "-window" before ".png".
 // - F1 or H opens / closes the menus' Keys window.
