@@ -82,11 +82,11 @@ void FrameWorker::run() {
 
         lock.lock();
         finished_ = std::move(frame); // an older one not taken is dropped
-        drawing_ = false;
         lock.unlock();
-        wake_.notify_all();
         if (onFinished_) onFinished_();
         lock.lock();
+        drawing_ = false; // after onFinished: waitIdle() returns once it has run
+        wake_.notify_all();
     }
 }
 

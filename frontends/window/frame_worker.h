@@ -15,7 +15,8 @@
 // - busy(): a job is queued or drawing. serial: FrameJob::serial comes back in the FinishedFrame
 //   (the loop numbers its jobs to know whether a frame shows the latest state).
 // - onFinished (optional, set before the first submit): called on the render thread after each
-//   frame, to wake the event loop (e.g. SDL_PushEvent, which is thread-safe).
+//   frame (the frame is already there for takeFinished(); busy() until it returns), to wake
+//   the event loop (e.g. SDL_PushEvent, which is thread-safe).
 // - recycle(): gives a taken frame's framebuffers back, so that a steady drag does not
 //   allocate them per frame.
 // - Errors: what drawSession() throws is caught on the render thread and returned in

@@ -46,7 +46,7 @@ LoadProgress ModelLoader::progress() const {
 
 bool ModelLoader::loading() const {
     std::lock_guard lock(mutex_);
-    return !queued_.empty() || progress_.files > 0;
+    return !queued_.empty() || progress_.files > 0 || !loaded_.empty();
 }
 
 void ModelLoader::waitIdle() {

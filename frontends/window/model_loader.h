@@ -13,8 +13,8 @@
 //   bounds); takeCoarse() returns those finished since the last call and attachCoarse() gives
 //   each to the session's model that owns the same FrameResources (none when it was replaced).
 // - progress(): the batch being read (LoadProgress::files 0: none); loading(): a batch is
-//   queued or being read (coarse builds not counted); waitIdle(): blocks until everything
-//   queued is loaded and every coarse scene built (for tests).
+//   queued, being read, or loaded and not taken yet (coarse builds not counted); waitIdle(): blocks
+//   until everything queued is loaded and every coarse scene built (for tests).
 // - onChange (optional): called on the loader thread after each file and each coarse scene,
 //   to wake the event loop (SDL_PushEvent is thread-safe).
 // - Thread-safety: every member may be called from one thread (the loop's) while the loader

@@ -126,3 +126,8 @@ facet_exit_test(render_texture_wood 0 "wrote ${FACET_CLI_SCRATCH}/wood.png \\(80
 facet_add_gtest(test_view_menus unit
   SOURCES test_view_menus.cpp
   LIBS facet_ui facet_test_cli)
+# A smooth `facet view`: the coarse mesh drawn while moving, the detail of each frame, the
+# loading progress bar (frontends/viewer/coarse_mesh.h, frame_detail.h, load_progress.h).
+facet_add_gtest(test_view_smooth unit
+  SOURCES test_view_smooth.cpp
+  LIBS facet_viewer)

@@ -15,3 +15,11 @@ if(TARGET facet_window)
     SOURCES test_view_session.cpp
     LIBS facet_window facet_test_cli)
 endif()
+
+# The render thread and the loader thread of the window (frontends/window/frame_worker.h,
+# model_loader.h): jobs in, the same frames out, input folded, files and coarse meshes loaded.
+if(TARGET facet_window)
+  facet_add_gtest(test_frame_worker unit
+    SOURCES test_frame_worker.cpp
+    LIBS facet_window facet_test_cli)
+endif()
