@@ -16,3 +16,11 @@ if(TARGET facet_osmesa_reference)
   target_link_libraries(bench_raster PRIVATE facet_raster facet_test_scenes facet_osmesa_reference
     benchmark::benchmark)
 endif()
+
+# bench_view: `facet view` during a drag (frontends/window: session, render thread, coarse mesh)
+# over the sphere of tests/reference/test_scenes.h; needs the window library (SDL2) and the
+# test scenes (FACET_MESA).
+if(TARGET facet_window AND TARGET facet_test_scenes)
+  add_executable(bench_view bench_view.cpp)
+  target_link_libraries(bench_view PRIVATE facet_window facet_test_scenes benchmark::benchmark)
+endif()

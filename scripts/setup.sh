@@ -18,6 +18,7 @@ packages=(
     xvfb xdotool                           # the `window` tests: an X server without a display,
                                            # and mouse and keys sent to facet view on it
     libimgui-dev                           # the window's menus (Dear ImGui), drawn by Facet
+    libmeshoptimizer-dev                   # facet view's simplified mesh while the camera moves
 )
 
 missing=()

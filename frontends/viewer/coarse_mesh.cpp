@@ -57,8 +57,19 @@ Mesh simplifyMesh(const Mesh& mesh, std::size_t targetTriangles) {
         if (hasColors) out.colors.push_back(mesh.colors[from]);
         if (hasTexcoords) out.texcoords.push_back(mesh.texcoords[from]);
     };
-    if (welded == vertexCount) {
-        // Smooth: the kept vertices with their own normals, renumbered densely.
+    // An edge collapse may leave a sliver turned over (about 2 % of the triangles of a
+    // sphere taken from 2M to 300k): turn it back so that it faces where its corners' normals
+    // point, or it shows as a dark speck.
+    for (std::size_t t = 0; t < kept.size(); t += 3) {
+        const std::uint32_t a = first[kept[t]], b = first[kept[t + 1]], c = first[kept[t + 2]];
+        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
+                                       mesh.positions[c] - mesh.positions[a]);
+        if (glm::dot(n, mesh.normals[a] + mesh.normals[b] + mesh.normals[c]) < 0.0f)
+            std::swap(kept[t + 1], kept[t + 2]);
+    }
+    if (welded * 10 >= vertexCount * 9) {
+        // Smooth (at most a tenth of the vertices split by a crease or a seam): the kept
+        // vertices with their own normals, renumbered densely.
         std::vector<std::uint32_t> renumber(welded, UINT32_MAX);
         out.indices.reserve(kept.size());
         for (unsigned v : kept) {

@@ -8,9 +8,11 @@
 //   when that stops above the target; at most max(targetTriangles, 1) triangles unless the
 //   mesh already has fewer (then it is returned unchanged). Every vertex kept is one of the
 //   mesh's positions, so the result lies inside the mesh's bounds; its colour and texture
-//   coordinate are those of the first original vertex at that position. Normals: a mesh whose
-//   vertices were all distinct positions (smooth) keeps the kept vertices' normals; one with
-//   shared positions (flat facets, creases) gets 3 vertices per triangle with the face normal.
+//   coordinate are those of the first original vertex at that position. A triangle facing
+//   away from its corners' normals (a collapse turned it over) has its winding turned back.
+//   Normals: a smooth mesh (at most a tenth more vertices than distinct positions) keeps the
+//   kept vertices' normals; one with more shared positions (flat facets, creases) gets 3
+//   vertices per triangle with the face normal.
 //   polygonEdges is empty (every triangle edge is drawn as an edge).
 // - coarseScene(): nullopt when the scene has at most triangleBudget triangles (it is drawn
 //   exactly); else the scene with every mesh of more than kCoarseKeepTriangles triangles

@@ -72,6 +72,14 @@ TEST(CoarseMesh, ASmoothMeshIsSimplifiedWithinItsBudgetKeepingBoundsAndColours) 
     ASSERT_EQ(coarse.colors.size(), coarse.positions.size());
     const auto fullColors = colorSet(full);
     for (const auto& c : colorSet(coarse)) EXPECT_TRUE(fullColors.count(c));
+    // No triangle turned over: each faces where its corners' normals point.
+    for (std::size_t t = 0; t < coarse.triangleCount(); ++t) {
+        const std::uint32_t a = coarse.indices[3 * t], b = coarse.indices[3 * t + 1],
+                            c = coarse.indices[3 * t + 2];
+        const glm::vec3 n = glm::cross(coarse.positions[b] - coarse.positions[a],
+                                       coarse.positions[c] - coarse.positions[a]);
+        EXPECT_GE(glm::dot(n, coarse.normals[a] + coarse.normals[b] + coarse.normals[c]), 0.0f);
+    }
     for (std::size_t v = 0; v < coarse.positions.size(); ++v) {
         const auto it =
             std::find(full.positions.begin(), full.positions.end(), coarse.positions[v]);
