@@ -4,8 +4,10 @@
 // window runs: frontends/window/view_session.h dragSession(), a frame job on the render thread
 // (frontends/window/frame_worker.h, 2 renderer threads), adoptFrame() and composeWindow() into
 // the window's framebuffer with its RGBA copy (what presentFrame() blits; no SDL window).
-// Each event waits for its frame (the window folds events into the next frame instead), so
-// fps = 120 / the replay's wall time and worst_ms is the slowest event-to-frame time.
+// Each event waits for the frame before it (the window folds events into the next frame
+// instead), then its job is handed over and the frame before it composed and copied meanwhile,
+// as the window's loop does: fps = 120 / the replay's wall time, worst_ms the longest time
+// between two frames, draw_ms the render thread's mean drawSession() time.
 // exact: every frame of the full mesh; coarse: of frontends/viewer/coarse_mesh.h's simplified
 // mesh (kCoarseTriangleBudget), what the window draws while moving when the exact frame is slow.
 //
@@ -71,33 +73,47 @@ void BM_Drag(benchmark::State& state, int triangles, bool coarse) {
     std::uint64_t serial = 0;
     std::vector<std::uint8_t> pixels;
     double renderMs = 0.0;
-    auto frame = [&](bool useCoarse) {
-        worker.submit(FrameJob{frameSnapshot(session, useCoarse), kWidth, kHeight, ++serial,
-                               useCoarse});
+    auto submit = [&](bool useCoarse) {
+        worker.submit(
+            FrameJob{frameSnapshot(session, useCoarse), kWidth, kHeight, ++serial, useCoarse});
+    };
+    // As the window's loop: wait for the frame, take it into the session, hand the next job to
+    // the render thread, then compose and copy the window while that frame is drawn.
+    auto take = [&] {
         worker.waitIdle();
         std::optional<FinishedFrame> done = worker.takeFinished();
         if (!done || !done->error.empty() || !adoptFrame(session, done->session))
             state.SkipWithError("the frame was not drawn");
         if (done) renderMs += done->milliseconds;
         if (done) worker.recycle(std::move(*done));
+    };
+    auto present = [&] {
         composeWindow(session);
         pixels = topDownRgba(session.window);
         benchmark::DoNotOptimize(pixels.data());
     };
-    frame(false); // the start frame: the camera the drag starts from
-    frame(coarse); // and one of the detail measured (its buffers allocated once, as in a window)
+    submit(false); // the start frame: the camera the drag starts from
+    take();
+    submit(coarse); // and one of the detail measured (its buffers allocated once, as in a window)
+    take();
     double worst = 0.0, total = 0.0;
     for (auto _ : state) {
         worst = 0.0;
         renderMs = 0.0;
         const auto start = std::chrono::steady_clock::now();
-        for (int step = 0; step < kSteps; ++step) {
-            const auto t0 = std::chrono::steady_clock::now();
-            dragSession(session, CameraMotion::Rotate, glm::vec2(float(kStepPixels), 0.0f));
-            frame(coarse);
-            worst = std::max(worst, std::chrono::duration<double, std::milli>(
-                                        std::chrono::steady_clock::now() - t0)
-                                        .count());
+        auto last = start;
+        dragSession(session, CameraMotion::Rotate, glm::vec2(float(kStepPixels), 0.0f));
+        submit(coarse);
+        for (int step = 1; step <= kSteps; ++step) {
+            take();
+            const auto now = std::chrono::steady_clock::now();
+            worst = std::max(worst, std::chrono::duration<double, std::milli>(now - last).count());
+            last = now;
+            if (step < kSteps) {
+                dragSession(session, CameraMotion::Rotate, glm::vec2(float(kStepPixels), 0.0f));
+                submit(coarse);
+            }
+            present();
         }
         total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         state.SetIterationTime(total);
@@ -105,9 +121,8 @@ void BM_Drag(benchmark::State& state, int triangles, bool coarse) {
     state.counters["fps"] = double(kSteps) / total;
     state.counters["worst_ms"] = worst;
     state.counters["draw_ms"] = renderMs / kSteps; // the render thread's drawSession()
-    state.counters["triangles_drawn"] =
-        double(coarse ? coarseSphere(triangles)->triangleCount()
-                      : sphereScene(triangles)->triangleCount());
+    state.counters["triangles_drawn"] = double(coarse ? coarseSphere(triangles)->triangleCount()
+                                                      : sphereScene(triangles)->triangleCount());
 }
 
 void registerBenchmarks() {
