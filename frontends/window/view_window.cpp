@@ -358,8 +358,8 @@ int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, std::os
         const glm::ivec2 size = windowSize(window);
         if (size != loop.submittedSize) loop.dirty = true; // resized
         if (loop.dirty) submitFrame(l, size);
-        if (loop.shown > 0 &&
-            (loop.compose || loop.uiFrames > 0 || (loop.windowShot && showsCurrentState(l)))) {
+        if (loop.shown > 0 && (loop.compose || loop.uiFrames > 0 ||
+                               (loop.windowShot && !loop.shownCoarse && showsCurrentState(l)))) {
             if (!showWindow(l, out, err)) break;
             continue; // check the queue before sleeping
         }
