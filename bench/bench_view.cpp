@@ -7,7 +7,8 @@
 // Each event waits for the frame before it (the window folds events into the next frame
 // instead), then its job is handed over and the frame before it composed and copied meanwhile,
 // as the window's loop does: fps = 120 / the replay's wall time, worst_ms the longest time
-// between two frames, draw_ms the render thread's mean drawSession() time.
+// between two frames, draw_ms the render thread's mean drawSession() time, first_ms that of
+// the detail's first frame (drawn before the replay: it allocates its buffers).
 // exact: every frame of the full mesh; coarse: of frontends/viewer/coarse_mesh.h's simplified
 // mesh (kCoarseTriangleBudget), what the window draws while moving when the exact frame is slow.
 //
@@ -94,8 +95,10 @@ void BM_Drag(benchmark::State& state, int triangles, bool coarse) {
     };
     submit(false); // the start frame: the camera the drag starts from
     take();
+    renderMs = 0.0;
     submit(coarse); // and one of the detail measured (its buffers allocated once, as in a window)
     take();
+    const double firstMs = renderMs;
     double worst = 0.0, total = 0.0;
     for (auto _ : state) {
         worst = 0.0;
@@ -120,6 +123,7 @@ void BM_Drag(benchmark::State& state, int triangles, bool coarse) {
     }
     state.counters["fps"] = double(kSteps) / total;
     state.counters["worst_ms"] = worst;
+    state.counters["first_ms"] = firstMs; // the detail's first frame, before the replay
     state.counters["draw_ms"] = renderMs / kSteps; // the render thread's drawSession()
     state.counters["triangles_drawn"] = double(coarse ? coarseSphere(triangles)->triangleCount()
                                                       : sphereScene(triangles)->triangleCount());
