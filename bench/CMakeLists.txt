@@ -20,3 +20,10 @@ endif()
 # bench_measure: facet view's measure-mode snap over 1,000,000 vertices.
 add_executable(bench_measure bench_measure.cpp)
 target_link_libraries(bench_measure PRIVATE facet_viewer benchmark::benchmark)
+# bench_view: `facet view` during a drag (frontends/window: session, render thread, coarse mesh)
+# over the sphere of tests/reference/test_scenes.h; needs the window library (SDL2) and the
+# test scenes (FACET_MESA).
+if(TARGET facet_window AND TARGET facet_test_scenes)
+  add_executable(bench_view bench_view.cpp)
+  target_link_libraries(bench_view PRIVATE facet_window facet_test_scenes benchmark::benchmark)
+endif()

@@ -36,7 +36,7 @@ bool measureClick(ViewSession& session, glm::ivec2 window, bool snap, std::ostre
     const int glRow = session.layout.pictureHeight - 1 - window.y;
     const glm::ivec2 pixel(window.x - m->picture.x, glRow - m->picture.y);
     const ViewSettings& settings = m->controller.settings;
-    const CutSections cut = resolveCutSections(settings.cut, *m->scene, m->resources.bounds,
+    const CutSections cut = resolveCutSections(settings.cut, *m->scene, m->resources->bounds,
                                                settings.material, settings.overrideFileMaterials);
     const std::optional<glm::vec3> point =
         pickMeasurePoint(*m->scene, *m->lastCamera, session.picture, m->picture, pixel, snap,

@@ -1,5 +1,6 @@
 #include "frontends/window/view_session.h"
 
+#include "formats/texture_file.h"
 #include "frontends/cli/cli.h"
 #include "frontends/cli/progress.h"
 #include "frontends/cli/render_command.h"
@@ -30,7 +31,7 @@ ViewSettings startSettings(const ViewSession& session) {
 void restartControllers(ViewSession& session) {
     const ViewSettings start = startSettings(session);
     for (auto& model : session.models) {
-        model->controller = makeViewController(start, model->resources.bounds);
+        model->controller = makeViewController(start, model->resources->bounds);
         model->lastCamera.reset();
     }
 }
@@ -98,35 +99,42 @@ ViewSession makeViewSession(const ViewRequest& request) {
     return session;
 }
 
-namespace {
-
 std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRequest& start,
-                                         ProgressLine& progress, std::ostream& err) {
+                                         std::ostream& err) {
     auto model = std::make_unique<ViewModel>();
     model->path = path;
     model->loaded = fileStamp(path);
+    ProgressLine progress;
     progress.show("loading " + path + " ...", true);
-    model->scene = loadRenderModel(path, start, progress, err, model->error);
-    if (model->scene) {
-        const Scene& scene = *model->scene;
-        printWarnings(scene.warnings, start.verbose, err);
-        printEmptySceneWarning(scene, path, err);
-        printLightingNotes(scene, path, err);
-        model->resources = prepareFrameResources(scene);
-        const ViewSettings& view = start.view;
-        if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
-            err << path << ": warning: --viewpoint " << *view.viewpoint
-                << ": no such viewpoint; the camera is fitted\n";
-        const float aspect = float(start.width) / float(std::max(1, start.height));
-        if (std::optional<std::string> warning =
-                chooseViewpoint(scene, model->resources.bounds, view, aspect).warning)
-            err << path << ": warning: " << *warning << "\n";
-        if (!prepareTextureImage(scene, start.view, model->resources, err)) {
-            model->error = path + ": error: the --texture image cannot be read";
-            model->scene.reset();
-        }
+    std::optional<Scene> loaded = loadRenderModel(path, start, progress, err, model->error);
+    if (!loaded) return model;
+    const Scene& scene = *loaded;
+    printWarnings(scene.warnings, start.verbose, err);
+    printEmptySceneWarning(scene, path, err);
+    printLightingNotes(scene, path, err);
+    FrameResources& resources = *model->resources;
+    resources = prepareFrameResources(scene);
+    const ViewSettings& view = start.view;
+    if (view.viewpoint && !findViewpoint(scene, *view.viewpoint))
+        err << path << ": warning: --viewpoint " << *view.viewpoint
+            << ": no such viewpoint; the camera is fitted\n";
+    const float aspect = float(start.width) / float(std::max(1, start.height));
+    if (std::optional<std::string> warning =
+            chooseViewpoint(scene, resources.bounds, view, aspect).warning)
+        err << path << ": warning: " << *warning << "\n";
+    if (!prepareTextureImage(scene, start.view, resources, err)) {
+        model->error = path + ": error: the --texture image cannot be read";
+        return model;
     }
+    model->scene = std::make_shared<const Scene>(std::move(*loaded));
     return model;
+}
+
+void addModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models, bool replace) {
+    if (replace) session.models.clear();
+    for (auto& model : models) session.models.push_back(std::move(model));
+    session.tiled = wantsTiles(session);
+    restartControllers(session);
 }
 
 void rememberFile(ViewSession& session, const std::string& path, std::ostream& err) {
@@ -136,36 +144,15 @@ void rememberFile(ViewSession& session, const std::string& path, std::ostream& e
         err << "facet view: warning: the recent files are not kept: " << error << "\n";
 }
 
-} // namespace
-
 void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
                 std::ostream& err) {
-    if (replace) session.models.clear();
-    ProgressLine progress;
+    std::vector<std::unique_ptr<ViewModel>> models;
     for (const std::string& path : paths) {
-        session.models.push_back(loadViewModel(path, session.request.start, progress, err));
-        if (session.models.back()->scene) rememberFile(session, path, err);
+        models.push_back(loadViewModel(path, session.request.start, err));
+        if (models.back()->scene) rememberFile(session, path, err);
     }
-    session.tiled = wantsTiles(session);
-    restartControllers(session);
+    addModels(session, std::move(models), replace);
 }
-
-namespace {
-
-void reloadModel(ViewSession& session, std::unique_ptr<ViewModel>& model, ProgressLine& progress,
-                 std::ostream& err) {
-    // The settings the model shows now (a texture chosen from the menus included).
-    RenderRequest start = session.request.start;
-    start.view = model->controller.settings;
-    std::unique_ptr<ViewModel> fresh = loadViewModel(model->path, start, progress, err);
-    fresh->controller = model->controller;
-    fresh->controller.bounds = fresh->resources.bounds;
-    fresh->lastCamera = model->lastCamera;
-    fresh->picture = model->picture;
-    model = std::move(fresh);
-}
-
-} // namespace
 
 FileStamp fileStamp(const std::string& path) {
     std::error_code ec;
@@ -176,14 +163,34 @@ FileStamp fileStamp(const std::string& path) {
     return FileStamp{static_cast<std::int64_t>(modified.time_since_epoch().count()), size};
 }
 
-void reloadModels(ViewSession& session, std::ostream& err) {
-    ProgressLine progress;
-    for (auto& model : session.models) reloadModel(session, model, progress, err);
+void reloadedModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models) {
+    std::vector<bool> taken(session.models.size(), false);
+    for (auto& fresh : models) {
+        for (std::size_t i = 0; i < session.models.size(); ++i) {
+            std::unique_ptr<ViewModel>& old = session.models[i];
+            if (taken[i] || old->path != fresh->path) continue;
+            fresh->controller = old->controller;
+            fresh->controller.bounds = fresh->resources->bounds;
+            fresh->lastCamera = old->lastCamera;
+            fresh->picture = old->picture;
+            fresh->measured = old->measured;
+            fresh->changed = fresh->loaded;
+            old = std::move(fresh);
+            taken[i] = true;
+            break;
+        }
+    }
 }
 
-bool reloadChangedModels(ViewSession& session, std::ostream& err) {
-    ProgressLine progress;
-    bool any = false;
+void reloadModels(ViewSession& session, std::ostream& err) {
+    std::vector<std::unique_ptr<ViewModel>> models;
+    for (const auto& m : session.models)
+        models.push_back(loadViewModel(m->path, session.request.start, err));
+    reloadedModels(session, std::move(models));
+}
+
+std::vector<std::string> changedModelFiles(ViewSession& session) {
+    std::vector<std::string> paths;
     for (auto& model : session.models) {
         const FileStamp now = fileStamp(model->path);
         if (now == model->loaded) {
@@ -194,12 +201,23 @@ bool reloadChangedModels(ViewSession& session, std::ostream& err) {
             model->changed = now; // changing: look again next time
             continue;
         }
-        err << model->path << ": changed on disk, reading it again\n";
-        reloadModel(session, model, progress, err);
-        model->changed = model->loaded;
-        any = true;
+        model->changed = FileStamp{-1, 0}; // asked for once; the reload sets it
+        if (std::find(paths.begin(), paths.end(), model->path) == paths.end())
+            paths.push_back(model->path);
     }
-    return any;
+    return paths;
+}
+
+bool reloadChangedModels(ViewSession& session, std::ostream& err) {
+    const std::vector<std::string> paths = changedModelFiles(session);
+    std::vector<std::unique_ptr<ViewModel>> models;
+    for (const std::string& path : paths) {
+        err << path << ": changed on disk, reading it again\n";
+        for (const auto& m : session.models)
+            if (m->path == path) models.push_back(loadViewModel(path, session.request.start, err));
+    }
+    reloadedModels(session, std::move(models));
+    return !paths.empty();
 }
 
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height) {
@@ -216,9 +234,9 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
                 settings.stereo.mode == StereoMode::SideBySide ? std::max(1, w / 2) : w;
             const std::optional<Camera> moved = movedCamera(m);
             m.lastCamera =
-                moved ? *moved : frameCamera(*m.scene, m.resources, settings, eyeWidth, h);
+                moved ? *moved : frameCamera(*m.scene, *m.resources, settings, eyeWidth, h);
             m.picture = CellRect{0, 0, eyeWidth, h};
-            renderFrame(renderer, *m.scene, settings, eyeWidth, h, m.resources, fb,
+            renderFrame(renderer, *m.scene, settings, eyeWidth, h, *m.resources, fb,
                         moved ? &*moved : nullptr);
         } else {
             if (fb.width != w || fb.height != h) fb.resize(w, h);
@@ -241,16 +259,54 @@ void drawSession(ViewSession& session, Renderer& renderer, int width, int height
             const CellLayout cell = cellLayout(cells[i]);
             const std::optional<Camera> moved = movedCamera(m);
             m.lastCamera = moved ? *moved
-                                 : frameCamera(*m.scene, m.resources, m.controller.settings,
+                                 : frameCamera(*m.scene, *m.resources, m.controller.settings,
                                                cell.picture.width, cell.picture.height);
             m.picture = cell.picture;
-            drawModelCell(renderer, *m.scene, m.controller.settings, cells[i], name, m.resources,
+            drawModelCell(renderer, *m.scene, m.controller.settings, cells[i], name, *m.resources,
                           fb, moved ? &*moved : nullptr);
         }
     }
     const auto t1 = std::chrono::steady_clock::now();
     session.frameMilliseconds = std::chrono::duration<double, std::milli>(t1 - t0).count();
     drawStatus(session, renderer);
+}
+
+ViewSession frameSnapshot(const ViewSession& session, bool coarse) {
+    ViewSession snapshot;
+    snapshot.request = session.request;
+    snapshot.tiled = session.tiled;
+    snapshot.layout = session.layout;
+    snapshot.frameMilliseconds = session.frameMilliseconds;
+    snapshot.cursor = session.cursor;
+    snapshot.models.reserve(session.models.size());
+    for (const auto& m : session.models) {
+        auto copy = std::make_unique<ViewModel>(*m);
+        if (coarse && m->scene && m->coarseScene) {
+            copy->scene = m->coarseScene;
+            copy->resources = m->coarseResources;
+        }
+        snapshot.models.push_back(std::move(copy));
+    }
+    return snapshot;
+}
+
+bool adoptFrame(ViewSession& session, ViewSession& drawn) {
+    if (drawn.models.size() != session.models.size()) return false;
+    for (std::size_t i = 0; i < drawn.models.size(); ++i) {
+        const ViewModel& d = *drawn.models[i];
+        const ViewModel& m = *session.models[i];
+        if (d.path != m.path || (d.resources != m.resources && d.resources != m.coarseResources))
+            return false;
+    }
+    for (std::size_t i = 0; i < drawn.models.size(); ++i) {
+        session.models[i]->lastCamera = drawn.models[i]->lastCamera;
+        session.models[i]->picture = drawn.models[i]->picture;
+    }
+    session.layout = drawn.layout;
+    session.frameMilliseconds = drawn.frameMilliseconds;
+    std::swap(session.picture, drawn.picture);
+    std::swap(session.status, drawn.status);
+    return true;
 }
 
 void composeWindow(ViewSession& session) {
@@ -286,7 +342,7 @@ MenuContext menuContext(const ViewSession& session) {
     const std::filesystem::path directory = std::filesystem::path(first.path).parent_path();
     if (!directory.empty()) context.directory = directory.string();
     if (!first.scene) return context;
-    context.bounds = first.resources.bounds;
+    context.bounds = first.resources->bounds;
     context.fileFog = first.scene->fog.has_value();
     if (first.lastCamera) {
         const Camera& camera = currentCamera(first);
@@ -298,16 +354,15 @@ MenuContext menuContext(const ViewSession& session) {
 
 namespace {
 
-bool texturesPrepared(ViewSession& session, const MenuAction& action, std::ostream& err) {
-    for (auto& m : session.models) {
-        if (!m->scene) continue;
-        ViewSettings settings = m->controller.settings;
-        applyMenuAction(settings, action);
-        if (!prepareTextureImage(*m->scene, settings, m->resources, err)) {
-            // Back to the image the model had (it was readable).
-            prepareTextureImage(*m->scene, m->controller.settings, m->resources, err);
-            return false;
-        }
+// The image of a TextureImage action can be read (the frames read it again when they
+// prepare it: the resources are the render thread's).
+bool textureReadable(const MenuAction& action, std::ostream& err) {
+    if (action.path.empty()) return true; // no texture
+    try {
+        readTextureImageFile(action.path);
+    } catch (const std::exception& e) {
+        err << e.what() << "\n";
+        return false;
     }
     return true;
 }
@@ -327,8 +382,7 @@ void menuSession(ViewSession& session, const MenuAction& action, std::ostream& e
         reloadModels(session, err);
         return;
     case MenuCommand::TextureImage:
-    case MenuCommand::TextureMapping:
-        if (!texturesPrepared(session, action, err)) return;
+        if (!textureReadable(action, err)) return;
         break;
     default:
         break;
@@ -366,7 +420,7 @@ std::string statusText(const ViewSession& session) {
     std::string text = captionName(shown->path);
     if (!shown->scene) return text + "   error: could not be read";
     const glm::vec3 size =
-        shown->resources.bounds.empty ? glm::vec3(0) : shown->resources.bounds.size();
+        shown->resources->bounds.empty ? glm::vec3(0) : shown->resources->bounds.size();
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.1f ms", session.frameMilliseconds);
     return text + "   size " + formatNumber(size.x) + " x " + formatNumber(size.y) + " x " +

@@ -28,13 +28,14 @@
 //   View / Reset as the view keys; a settings change to the current settings, to the start the
 //   view keys and reset return to, and to the request's start (files opened later); the
 //   orthographic toggle also switches a moved camera (h = |focal point - eye| tan(fov / 2), as
-//   --camera-orthographic with an explicit camera); a texture image or mapping is prepared
-//   again for every model (an image that cannot be read: its error on err, the settings kept
-//   as they were). Fit: each model's view_controller.h fitView(); MouseMap: the drag map from
-//   then on; Open: openModels() of the path (choice 1: added); Reload: reloadModels().
-//   Window commands (screenshots, quit) are the event loop's. menuContext(): the first model's
-//   box, its fog defaults and stereo F for the camera last drawn, the mouse map, the first
-//   model's directory (else "."), the recent files.
+//   --camera-orthographic with an explicit camera); a texture image is read once first (one
+//   that cannot be read: its error on err, the settings kept as they were; the frames prepare
+//   the mapping, frontends/viewer/frame.h). Fit: each model's view_controller.h fitView();
+//   MouseMap: the drag map from then on; Open: openModels() of the path (choice 1: added); Reload:
+//   reloadModels() (the window loads both in the background instead,
+//   frontends/window/model_loader.h). Window commands (screenshots, quit) are the event loop's.
+//   menuContext(): the first model's box, its fog defaults and stereo F for the camera last drawn,
+//   the mouse map, the first model's directory (else "."), the recent files.
 // - openModels() and the menus' Open add every file read to `recent` (and write recentFile).
 // - reloadModels(): as openModels() loads, each model's controller (camera, pivot, settings)
 //   kept with the new box; a file that fails now shows its error in its place.
@@ -46,7 +47,10 @@
 // - openModels(): each file loaded (frontends/cli/render_command.h loadRenderModel, its warnings
 //   and errors printed on err as `facet render` prints them); replace: the session's models are
 //   replaced, else added (then always tiled).
-// - Not thread-safe: one session per thread; drawing uses the given Renderer's workers.
+// - Not thread-safe: one session per thread; drawing uses the given Renderer's workers. A
+//   frameSnapshot() is a separate session (it may be drawn on another thread while the
+//   original is used) but shares each model's FrameResources: draw one frame of a model at a
+//   time.
 #pragma once
 
 #include "formats/scene.h"
@@ -87,13 +91,21 @@ struct FileStamp {
 };
 FileStamp fileStamp(const std::string& path);
 
+// Shared pointers so that a frame job (frontends/window/frame_worker.h) keeps what it draws
+// alive: the Scene is read-only once loaded; the FrameResources are used by one frame at a
+// time (the render thread's), the loop reads only their bounds, set before the first frame.
+// Replacing a model's scene or resources means new pointers, never writing into them.
 struct ViewModel {
     std::string path;
-    FileStamp loaded;           // the file as it was read
-    FileStamp changed;          // as the last reloadChangedModels() saw it, when it differed
-    std::optional<Scene> scene; // unset: it could not be read (error)
+    FileStamp loaded;                   // the file as it was read
+    FileStamp changed;                  // as the last look (--watch) saw it, when it differed
+    std::shared_ptr<const Scene> scene; // null: it could not be read (error)
     std::string error;
-    FrameResources resources;
+    std::shared_ptr<FrameResources> resources = std::make_shared<FrameResources>();
+    // The simplified mesh drawn while moving (frontends/viewer/coarse_mesh.h); null until built
+    // in the background, or when the model is small enough to draw exactly.
+    std::shared_ptr<const Scene> coarseScene;
+    std::shared_ptr<FrameResources> coarseResources;
     ViewController controller;
     std::optional<Camera> lastCamera; // the camera of the last frame drawn
     CellRect picture;                 // where that frame is in the picture framebuffer
@@ -114,15 +126,33 @@ struct ViewSession {
     // that is set (the window sets it; sessions in tests keep nothing).
     std::vector<std::string> recent;
     std::string recentFile;
-    bool measuring = false;  // measure mode (frontends/window/view_measure.h)
+    bool measuring = false; // measure mode (frontends/window/view_measure.h)
 };
 
 ViewSession makeViewSession(const ViewRequest& request);
 void openModels(ViewSession& session, const std::vector<std::string>& paths, bool replace,
                 std::ostream& err);
+// openModels() in two steps, so that the first can run on another thread (model_loader.h):
+// loadViewModel() reads and prepares one file (its messages on err; reads only `start`);
+// addModels() puts them in the session (replace: instead of the others).
+std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRequest& start,
+                                         std::ostream& err);
+void addModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models, bool replace);
+// `path` to the front of the recent files (written to recentFile when set; a failure is a
+// warning on err). openModels() calls it for each file read; the window for its loads.
+void rememberFile(ViewSession& session, const std::string& path, std::ostream& err);
 
 // Draws the picture and the status line for a window of width x height.
 void drawSession(ViewSession& session, Renderer& renderer, int width, int height);
+
+// What a frame on another thread needs (frontends/window/frame_worker.h): frameSnapshot() is
+// a session of its own whose models share the scenes and resources (no framebuffers copied);
+// coarse: models with a coarse mesh draw it instead. adoptFrame() takes a drawn snapshot's
+// picture, status line, layout, frame time and each model's lastCamera / picture into the
+// session (framebuffers swapped: the snapshot gets the old ones back) when the session still
+// holds the same models; false (nothing changed) when they were replaced meanwhile.
+ViewSession frameSnapshot(const ViewSession& session, bool coarse);
+bool adoptFrame(ViewSession& session, ViewSession& drawn);
 
 // The window's pixels into session.window: the picture above the status line.
 void composeWindow(ViewSession& session);
@@ -133,9 +163,16 @@ void menuSession(ViewSession& session, const MenuAction& action, std::ostream& e
 
 // Every model read again from its file, its camera and settings kept (File > reload).
 void reloadModels(ViewSession& session, std::ostream& err);
-// --watch, called a few times a second: each model whose file differs from what was read and
-// looked the same at the previous call (so a file still being written is left until it is
-// complete) is read again as reloadModels() reads it. True when any was.
+// Models read again (loadViewModel(), e.g. on the loader thread) in place of the session's
+// models of the same paths, each keeping the controller (camera, pivot, settings with the new
+// box), last camera, cell and measured points of the one it replaces; a model whose path is no
+// longer open is dropped.
+void reloadedModels(ViewSession& session, std::vector<std::unique_ptr<ViewModel>> models);
+// --watch, called a few times a second: the files of the models whose file differs from what
+// was read and looked the same at the previous call (so a file still being written is left
+// until it is complete), each once; reloadChangedModels() reads them again on this thread
+// (true when any was), the window hands them to its loader.
+std::vector<std::string> changedModelFiles(ViewSession& session);
 bool reloadChangedModels(ViewSession& session, std::ostream& err);
 
 std::string statusText(const ViewSession& session);

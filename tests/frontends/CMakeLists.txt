@@ -131,3 +131,8 @@ facet_add_gtest(test_view_menus unit
 facet_add_gtest(test_measure unit
   SOURCES test_measure.cpp
   LIBS facet_viewer)
+# A smooth `facet view`: the coarse mesh drawn while moving, the detail of each frame, the
+# loading progress bar (frontends/viewer/coarse_mesh.h, frame_detail.h, load_progress.h).
+facet_add_gtest(test_view_smooth unit
+  SOURCES test_view_smooth.cpp
+  LIBS facet_viewer)

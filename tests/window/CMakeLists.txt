@@ -33,3 +33,10 @@ if(TARGET facet_window)
   set_tests_properties(headless_view_script_replays_real_sdl_events PROPERTIES
     LABELS headless TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+# The render thread and the loader thread of the window (frontends/window/frame_worker.h,
+# model_loader.h): jobs in, the same frames out, input folded, files and coarse meshes loaded.
+if(TARGET facet_window)
+  facet_add_gtest(test_frame_worker unit
+    SOURCES test_frame_worker.cpp
+    LIBS facet_window facet_test_cli)
+endif()

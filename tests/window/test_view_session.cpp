@@ -154,11 +154,11 @@ TEST(ViewSessionMenus, ContextHasTheModelsBoxFogDefaultsAndFocalDistance) {
     drawSession(session, renderer, 160, 133);
     const MenuContext context = menuContext(session);
     const ViewModel& m = *session.models.front();
-    EXPECT_EQ(context.bounds.min, m.resources.bounds.min);
-    EXPECT_EQ(context.bounds.max, m.resources.bounds.max);
+    EXPECT_EQ(context.bounds.min, m.resources->bounds.min);
+    EXPECT_EQ(context.bounds.max, m.resources->bounds.max);
     EXPECT_EQ(context.focalDistance,
               glm::length(m.lastCamera->focalPoint - m.lastCamera->position));
-    EXPECT_EQ(context.fog.end, defaultFogDistances(*m.lastCamera, m.resources.bounds).end);
+    EXPECT_EQ(context.fog.end, defaultFogDistances(*m.lastCamera, m.resources->bounds).end);
     EXPECT_EQ(context.directory, std::string(FACET_SOURCE_DIR) + "/samples");
     EXPECT_FALSE(context.fileFog);
     EXPECT_FALSE(context.sheet);
@@ -231,7 +231,7 @@ TEST(ViewSessionMenus, ReloadReadsTheFileAgainAndKeepsTheCamera) {
     menuSession(session, {MenuCommand::Reload}, err);
     const ViewModel& m = *session.models.front();
     ASSERT_TRUE(m.scene) << err.str();
-    EXPECT_EQ(m.resources.bounds.max, glm::vec3(3, 3, 0));
+    EXPECT_EQ(m.resources->bounds.max, glm::vec3(3, 3, 0));
     EXPECT_EQ(m.controller.bounds.max, glm::vec3(3, 3, 0));
     ASSERT_TRUE(m.controller.camera);
     EXPECT_EQ(m.controller.camera->position, moved.position);
@@ -253,9 +253,9 @@ TEST(ViewSessionWatch, AChangedFileIsReadAgainOnceItHasStoppedChanging) {
     EXPECT_FALSE(reloadChangedModels(session, err)) << "unchanged";
     writeTriangleStl("watch.stl", 12.5f); // a different size: a different stamp
     EXPECT_FALSE(reloadChangedModels(session, err)) << "just changed: wait one more look";
-    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(1, 1, 0));
+    EXPECT_EQ(session.models.front()->resources->bounds.max, glm::vec3(1, 1, 0));
     EXPECT_TRUE(reloadChangedModels(session, err));
-    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(12.5f, 12.5f, 0));
+    EXPECT_EQ(session.models.front()->resources->bounds.max, glm::vec3(12.5f, 12.5f, 0));
     EXPECT_NE(err.str().find(path + ": changed on disk, reading it again"), std::string::npos);
     EXPECT_FALSE(reloadChangedModels(session, err)) << "read: unchanged again";
     // Still changing at every look: left alone.
@@ -263,7 +263,7 @@ TEST(ViewSessionWatch, AChangedFileIsReadAgainOnceItHasStoppedChanging) {
     EXPECT_FALSE(reloadChangedModels(session, err));
     writeTriangleStl("watch.stl", 30.0f);
     EXPECT_FALSE(reloadChangedModels(session, err));
-    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(12.5f, 12.5f, 0));
+    EXPECT_EQ(session.models.front()->resources->bounds.max, glm::vec3(12.5f, 12.5f, 0));
     // Removed: read again, its error shown in its place; back: read again.
     std::filesystem::remove(path);
     EXPECT_FALSE(reloadChangedModels(session, err));
@@ -274,7 +274,7 @@ TEST(ViewSessionWatch, AChangedFileIsReadAgainOnceItHasStoppedChanging) {
     reloadChangedModels(session, err);
     EXPECT_TRUE(reloadChangedModels(session, err));
     ASSERT_TRUE(session.models.front()->scene);
-    EXPECT_EQ(session.models.front()->resources.bounds.max, glm::vec3(4, 4, 0));
+    EXPECT_EQ(session.models.front()->resources->bounds.max, glm::vec3(4, 4, 0));
 }
 
 TEST(ViewSessionMenus, OpenReplacesOrAddsAndRemembersTheFile) {
