@@ -27,6 +27,7 @@ add_library(facet_viewer
   viewer/view_controller.cpp
   viewer/view_settings.cpp
   viewer/walk.cpp
+  viewer/walk_motion.cpp
   viewer/warning_summary.cpp
 )
 target_include_directories(facet_viewer PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
@@ -35,7 +36,7 @@ target_include_directories(facet_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(facet_viewer PUBLIC facet_raster facet_formats facet_options)
 
 # facet_ui: Dear ImGui's draw lists through the rasteriser and the menus of the window (no SDL).
-add_library(facet_ui viewer/ui_draw.cpp viewer/view_menus.cpp)
+add_library(facet_ui viewer/ui_draw.cpp viewer/view_keys.cpp viewer/view_menus.cpp)
 target_include_directories(facet_ui PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_include_directories(facet_ui SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR})
 target_link_libraries(facet_ui PUBLIC facet_viewer facet_raster facet_options ${IMGUI_LIBRARY})
@@ -43,7 +44,7 @@ target_link_libraries(facet_ui PUBLIC facet_viewer facet_raster facet_options ${
 # facet_cli: the subcommands, as a library so that tests run them in-process.
 add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp cli/view_command.cpp
   cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
-  cli/grid_options.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
+  cli/grid_options.cpp cli/render_arguments.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 

@@ -25,12 +25,28 @@ void addCameraOptions(CLI::App& render, CameraCommandLine& line) {
                     "fitted to the bounding box, or with --camera-position, --camera-focal-point, "
                     "--camera-view-angle or a file viewpoint h = |focal point - position| "
                     "tan(view angle / 2)");
+    line.parallelScaleOption =
+        render
+            .add_option("--camera-parallel-scale", line.parallelScale,
+                        "With --camera-orthographic: h, the half height of the picture in model "
+                        "units (VTK's parallel scale), instead of the h above")
+            ->check(finiteNumberIn(0, 3.0e38, true, false));
 }
 
 void applyCameraOptions(const CameraCommandLine& line, ViewSettings& settings) {
     if (optionGiven(line.azimuthOption)) settings.camera.azimuthDegrees = line.azimuthDegrees;
     if (optionGiven(line.elevationOption)) settings.camera.elevationDegrees = line.elevationDegrees;
     settings.camera.orthographic = line.orthographic;
+    if (optionGiven(line.parallelScaleOption)) {
+        if (!line.orthographic)
+            throw CLI::ValidationError("--camera-parallel-scale", "needs --camera-orthographic");
+        // The check reads a double; a positive value below the floats' range would be 0 here.
+        if (!(line.parallelScale > 0))
+            throw CLI::ValidationError("--camera-parallel-scale",
+                                       "must be a number > 0, got " +
+                                           std::to_string(line.parallelScale));
+        settings.camera.orthographicHalfHeight = line.parallelScale;
+    }
 }
 
 } // namespace facet

@@ -3,18 +3,22 @@
 #include "frontends/cli/option_checks.h"
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace facet {
 
 namespace {
 
-constexpr const char* kModes[] = {"solid", "wireframe", "points", "solid+edges", "solid+wireframe"};
+std::vector<std::string> modeNames() {
+    std::vector<std::string> names;
+    for (int i = 0; i < kDisplayStyleCount; ++i) names.push_back(displayStyleName(DisplayStyle(i)));
+    return names;
+}
 
 DisplayStyle styleOf(const std::string& mode) {
-    if (mode == "wireframe") return DisplayStyle::Wireframe;
-    if (mode == "points") return DisplayStyle::Points;
-    if (mode == "solid+edges") return DisplayStyle::SolidEdges;
-    if (mode == "solid+wireframe") return DisplayStyle::SolidWireframe;
+    for (int i = 0; i < kDisplayStyleCount; ++i)
+        if (mode == displayStyleName(DisplayStyle(i))) return DisplayStyle(i);
     return DisplayStyle::Solid;
 }
 
@@ -22,7 +26,7 @@ DisplayStyle styleOf(const std::string& mode) {
 
 void addDisplayOptions(CLI::App& command, DisplayCommandLine& line) {
     std::string modes;
-    for (const char* m : kModes) modes += std::string(modes.empty() ? "" : "|") + m;
+    for (const std::string& m : modeNames()) modes += (modes.empty() ? "" : "|") + m;
     line.modeOption =
         command
             .add_option("--mode", line.mode,
@@ -35,7 +39,7 @@ void addDisplayOptions(CLI::App& command, DisplayCommandLine& line) {
                             "same solid, then only the feature edges: where two facets meet at "
                             "more than --feature-angle, and open edges (STL and VRML alike)")
             ->capture_default_str()
-            ->check(CLI::IsMember(std::vector<std::string>(std::begin(kModes), std::end(kModes))));
+            ->check(CLI::IsMember(modeNames()));
     command.add_flag("-e,--edges", line.edges, "Same as --mode solid+edges");
     command
         .add_option("--line-width", line.lineWidth,

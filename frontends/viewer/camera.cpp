@@ -83,6 +83,7 @@ void turnAndProject(Camera& camera, const CameraOverrides& o, const Bounds& boun
         camera.orthographicHalfHeight = focalPlaneHalfHeight(camera);
     else
         fitOrthographic(camera, bounds, aspect);
+    if (o.orthographicHalfHeight) camera.orthographicHalfHeight = *o.orthographicHalfHeight;
 }
 
 // sin and cos of an angle in degrees; exact for multiples of 90 degrees, so that a quarter turn

@@ -120,7 +120,9 @@ struct CameraOverrides {
     // position| tan(viewAngle / 2), so the focal plane shows what the perspective shows there;
     // a fitted camera instead gets the h (and the focal point moved across the view) that
     // frames the box as seen along the final view direction, with the fit's 4 % margin.
+    // orthographicHalfHeight (--camera-parallel-scale) then replaces h in either case.
     bool orthographic = false;
+    std::optional<float> orthographicHalfHeight;
     bool walk = false; // --walk: the start is frontends/viewer/walk.h walkCamera()
 };
 // Fitted camera, then the overrides. A focal point alone moves the fitted eye with it (same

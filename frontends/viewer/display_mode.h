@@ -18,6 +18,7 @@
 // - lineWidth (pixels) is the width of the lines these modes draw (Wireframe, the edges of
 //   SolidWireframe and SolidEdges), pointSize (pixels) the size of Points' points; the scene's
 //   own line and point sets keep width and size 1. Defaults draw as today.
+// - displayStyleName(): each style as --mode spells it (DisplayStyle order is --mode's list).
 // - Plain data: thread-safe.
 #pragma once
 
@@ -32,6 +33,24 @@ inline constexpr float kEdgeOffsetUnits = 1.0f;
 inline constexpr float kFeatureAngleDegrees = 30.0f;
 
 enum class DisplayStyle { Solid, Wireframe, Points, SolidEdges, SolidWireframe };
+inline constexpr int kDisplayStyleCount = 5;
+
+// The --mode spelling ("solid", "wireframe", "points", "solid+edges", "solid+wireframe"), also
+// the menus' label and the status line's word.
+constexpr const char* displayStyleName(DisplayStyle style) {
+    switch (style) {
+    case DisplayStyle::Wireframe:
+        return "wireframe";
+    case DisplayStyle::Points:
+        return "points";
+    case DisplayStyle::SolidEdges:
+        return "solid+edges";
+    case DisplayStyle::SolidWireframe:
+        return "solid+wireframe";
+    default:
+        return "solid";
+    }
+}
 
 struct DisplayMode {
     DisplayStyle style = DisplayStyle::Solid;

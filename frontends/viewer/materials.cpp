@@ -111,4 +111,9 @@ std::vector<std::string> materialNames() {
     return names;
 }
 
+bool sameMaterial(const Material& a, const Material& b) {
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
+           a.emission == b.emission && a.shininess == b.shininess;
+}
+
 } // namespace facet

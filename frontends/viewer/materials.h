@@ -40,4 +40,7 @@ std::optional<Material> findMaterial(std::string_view name);
 // "default" followed by every preset name, for --help and error messages.
 std::vector<std::string> materialNames();
 
+// Equal colours and shininess: the same material on screen.
+bool sameMaterial(const Material& a, const Material& b);
+
 } // namespace facet

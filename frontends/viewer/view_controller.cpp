@@ -225,7 +225,8 @@ std::optional<KeyAction> keyAction(std::string_view keyName) {
     if (digit.size() == 1 && digit[0] >= '1' && digit[0] <= '7')
         return KeyAction{KeyAction::Kind::View, kViews[std::size_t(digit[0] - '1')]};
     if (keyName == "R" || keyName == "Home") return KeyAction{KeyAction::Kind::Reset};
-    if (keyName == "S") return KeyAction{KeyAction::Kind::Screenshot};
+    if (keyName == "S" || keyName == "F2") return KeyAction{KeyAction::Kind::Screenshot};
+    if (keyName == "P") return KeyAction{KeyAction::Kind::PrintCommand};
     if (keyName == "F12") return KeyAction{KeyAction::Kind::WindowScreenshot};
     if (keyName == "F1" || keyName == "H") return KeyAction{KeyAction::Kind::Help};
     if (keyName == "Escape" || keyName == "Q") return KeyAction{KeyAction::Kind::Quit};

@@ -38,10 +38,13 @@
 //   back at the bounding-box centre. recentre(): the pivot moved to a picked point and the
 //   camera moved across the view (not closer) so that the point is at the picture's centre.
 // - keyAction(): what a key does, by the key's name as SDL_GetKeyName spells it: "1".."7" the
-//   views front, back, left, right, top, bottom, iso; "R" or "Home" reset; "S" screenshot (the
-//   model picture as `facet render` writes it); "F12" window screenshot (the window as shown,
-//   menus included); "F1" or "H" help (the list of keys); "Escape" or "Q" quit; "Keypad
-//   1".."Keypad 7" as "1".."7"; nullopt for any other key.
+//   views front, back, left, right, top, bottom, iso; "R" or "Home" reset; "S" or "F2"
+//   screenshot (the model picture as `facet render` writes it); "F12" window screenshot (the
+//   window as shown, menus included); "P" print the view as a `facet render` command line
+//   (frontends/cli/render_arguments.h); "F1" or "H" help (the list of keys); "Escape" or "Q"
+//   quit; "Keypad 1".."Keypad 7" as "1".."7"; nullopt for any other key. The keys that change
+//   the settings or walk are frontends/viewer/view_keys.h viewKey(), asked first (in
+//   walkthrough S walks back).
 // - Pure functions on plain data: thread-safe.
 #pragma once
 
@@ -110,7 +113,15 @@ void chooseView(ViewController& controller, ViewName view);
 void resetView(ViewController& controller);
 
 struct KeyAction {
-    enum class Kind { View, Reset, Screenshot, WindowScreenshot, Help, Quit } kind = Kind::Reset;
+    enum class Kind {
+        View,
+        Reset,
+        Screenshot,
+        WindowScreenshot,
+        Help,
+        Quit,
+        PrintCommand
+    } kind = Kind::Reset;
     ViewName view = ViewName::Front; // for Kind::View
 };
 std::optional<KeyAction> keyAction(std::string_view keyName);

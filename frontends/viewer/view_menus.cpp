@@ -69,11 +69,6 @@ struct MenuBuilder {
     }
 };
 
-bool sameMaterial(const Material& a, const Material& b) {
-    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-           a.emission == b.emission && a.shininess == b.shininess;
-}
-
 std::optional<CutPlaneKind> singleNamedCut(const CutSettings& cut) {
     if (cut.planes.size() != 1 || cut.planes[0].keepLarger) return std::nullopt;
     return cut.planes[0].kind;
@@ -275,21 +270,6 @@ void applyMenuAction(ViewSettings& settings, const MenuAction& action) {
         break;
     default: // the camera's and the window's
         break;
-    }
-}
-
-const char* displayStyleName(DisplayStyle style) {
-    switch (style) {
-    case DisplayStyle::Wireframe:
-        return "wireframe";
-    case DisplayStyle::Points:
-        return "points";
-    case DisplayStyle::SolidEdges:
-        return "solid+edges";
-    case DisplayStyle::SolidWireframe:
-        return "solid+wireframe";
-    default:
-        return "solid";
     }
 }
 

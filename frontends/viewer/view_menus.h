@@ -82,9 +82,6 @@ bool changesSettings(MenuCommand command);
 bool menuActionAllowed(const ViewSettings& shown, const MenuAction& action, bool sheet);
 void applyMenuAction(ViewSettings& settings, const MenuAction& action);
 
-// The menu item's label for settings that match it, for the status line ("solid+edges", ...).
-const char* displayStyleName(DisplayStyle style);
-
 void viewMenuBar(const ViewSettings& shown, bool sheet, MenuBarState& state,
                  std::vector<MenuAction>& actions);
 

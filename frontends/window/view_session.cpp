@@ -7,6 +7,7 @@
 #include "frontends/viewer/caption.h"
 #include "frontends/viewer/sheet.h"
 #include "frontends/viewer/tiling.h"
+#include "frontends/window/view_window.h"
 
 #include <algorithm>
 #include <chrono>
@@ -302,6 +303,52 @@ void keySession(ViewSession& session, const KeyAction& action) {
         if (action.kind == KeyAction::Kind::View) chooseView(m->controller, action.view);
         if (action.kind == KeyAction::Kind::Reset) resetView(m->controller);
     }
+}
+
+bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift) {
+    const std::optional<ViewKey> key = viewKey(keyName, shift, shownSettings(session));
+    if (!key) return false;
+    if (!viewKeyAllowed(shownSettings(session), *key, session.tiled)) return true;
+    for (auto& m : session.models) {
+        const ViewKeyContext context{m->lastCamera ? &*m->lastCamera : nullptr,
+                                     &session.request.start.view.texture};
+        applyViewKey(m->controller, *key, context);
+    }
+    if (!session.models.empty())
+        applyViewKeyToStart(session.request.start.view, *key,
+                            session.models.front()->controller.settings);
+    return true;
+}
+
+RenderArguments sessionRenderArguments(const ViewSession& session) {
+    RenderRequest request = session.request.start;
+    request.models.clear();
+    for (const auto& m : session.models) request.models.push_back(m->path);
+    request.output =
+        session.request.screenshot.empty() ? kDefaultScreenshot : session.request.screenshot;
+    request.width = session.layout.width;
+    request.height = session.layout.pictureHeight;
+    std::optional<Camera> camera;
+    bool sheetMoved = false;
+    if (!session.models.empty()) {
+        const ViewModel& first = *session.models.front();
+        request.view = first.controller.settings;
+        if (!session.tiled && request.view.stereo.mode == StereoMode::SideBySide)
+            request.width = std::max(1, request.width / 2);
+        if (!session.tiled) camera = movedCamera(first);
+        for (const auto& m : session.models) sheetMoved |= session.tiled && m->controller.camera;
+    }
+    RenderArguments arguments = renderArguments(request, camera ? &*camera : nullptr);
+    if (sheetMoved)
+        arguments.notes.push_back("the moved cameras of a sheet are not printed: 'facet render' "
+                                  "fits every cell's camera");
+    return arguments;
+}
+
+void printRenderCommand(const ViewSession& session, std::ostream& out, std::ostream& err) {
+    const RenderArguments arguments = sessionRenderArguments(session);
+    for (const std::string& note : arguments.notes) err << "facet view: note: " << note << "\n";
+    out << shellCommand(arguments.words) << std::endl;
 }
 
 } // namespace facet

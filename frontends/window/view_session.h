@@ -34,6 +34,17 @@
 //   relative to the cell under it, so the cells of a sheet stay comparable); a double-click
 //   re-centres only the model under the cursor, on the surface point read back from the depth
 //   buffer of the last frame (a background pixel does nothing); keys act on every model.
+// - Keys: viewKeySession() applies a frontends/viewer/view_keys.h key (by SDL's name, Shift
+//   held) to every model, as menuSession() does (none that viewKeyAllowed() refuses; the walk
+//   moves to the moved or last frame's camera; T shows the request's --texture again) and to the
+//   request's start (files opened later: applyViewKeyToStart()); true when the key is one of
+//   them (refused or not), false for the others (keyAction()'s: keySession()).
+// - sessionRenderArguments(): the `facet render` command line of the picture shown
+//   (frontends/cli/render_arguments.h): the models, -o the screenshot file (--screenshot, else
+//   kDefaultScreenshot), --resolution the picture's size (side by side: one eye's), the first
+//   model's settings and, for one model, its moved camera as drawn; a sheet's moved cameras
+//   are not expressible (named in the notes). printRenderCommand(): it on out as one shell
+//   line, the notes on err as "facet view: note: ...".
 // - openModels(): each file loaded (frontends/cli/render_command.h loadRenderModel, its warnings
 //   and errors printed on err as `facet render` prints them); replace: the session's models are
 //   replaced, else added (then always tiled).
@@ -41,9 +52,11 @@
 #pragma once
 
 #include "formats/scene.h"
+#include "frontends/cli/render_arguments.h"
 #include "frontends/cli/view_command.h"
 #include "frontends/viewer/frame.h"
 #include "frontends/viewer/view_controller.h"
+#include "frontends/viewer/view_keys.h"
 #include "frontends/viewer/view_menus.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
@@ -54,6 +67,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace facet {
@@ -114,5 +128,9 @@ void dragSession(ViewSession& session, CameraMotion motion, glm::vec2 deltaPixel
 void wheelSession(ViewSession& session, float notches, glm::ivec2 window);
 bool pickSession(ViewSession& session, glm::ivec2 window); // true: a pivot was set
 void keySession(ViewSession& session, const KeyAction& action);
+bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift);
+
+RenderArguments sessionRenderArguments(const ViewSession& session);
+void printRenderCommand(const ViewSession& session, std::ostream& out, std::ostream& err);
 
 } // namespace facet

@@ -35,7 +35,7 @@ bool shiftHeld() {
 
 // `ui` null: --no-ui. Events go to ImGui first; what it wants does not reach the camera.
 void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, WindowUi* ui,
-                 std::ostream& err) {
+                 std::ostream& out, std::ostream& err) {
     if (ui) {
         uiEvent(*ui, e);
         loop.uiFrames = kUiSettleFrames;
@@ -50,9 +50,12 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
         if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) loop.dirty = true;
         if (e.window.event == SDL_WINDOWEVENT_EXPOSED) loop.present = true;
         break;
-    case SDL_KEYDOWN:
+    case SDL_KEYDOWN: {
         if (uiKeys) break;
-        if (std::optional<KeyAction> action = keyAction(SDL_GetKeyName(e.key.keysym.sym))) {
+        const char* name = SDL_GetKeyName(e.key.keysym.sym);
+        if (viewKeySession(session, name, (e.key.keysym.mod & KMOD_SHIFT) != 0)) {
+            loop.dirty = true;
+        } else if (std::optional<KeyAction> action = keyAction(name)) {
             if (action->kind == KeyAction::Kind::Quit) {
                 loop.running = false;
             } else if (action->kind == KeyAction::Kind::Screenshot) {
@@ -62,12 +65,15 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
                 loop.windowShot = true;
             } else if (action->kind == KeyAction::Kind::Help) {
                 if (ui) ui->menus.keysOpen = !ui->menus.keysOpen;
+            } else if (action->kind == KeyAction::Kind::PrintCommand) {
+                printRenderCommand(session, out, err);
             } else {
                 keySession(session, *action);
                 loop.dirty = true;
             }
         }
         break;
+    }
     case SDL_MOUSEBUTTONDOWN:
         if (!uiMouse && e.button.button == SDL_BUTTON_LEFT && e.button.clicks == 2 &&
             pickSession(session, {e.button.x, e.button.y}))
@@ -242,7 +248,7 @@ int runView(const ViewRequest& request, std::ostream& out, std::ostream& err) {
             code = 1;
             break;
         }
-        do handleEvent(event, session, loop, ui, err);
+        do handleEvent(event, session, loop, ui, out, err);
         while (loop.running && SDL_PollEvent(&event));
     }
     if (ui) closeWindowUi(*ui);

@@ -18,6 +18,12 @@ facet_add_corpus_gtest(test_frontends_corpus
 facet_add_gtest(test_view_controller unit
   SOURCES test_view_controller.cpp test_view_command.cpp
   LIBS facet_cli)
+# The keys of `facet view` (frontends/viewer/view_keys.h), its walkthrough motion
+# (frontends/viewer/walk_motion.h) and the `facet render` command line it prints
+# (frontends/cli/render_arguments.h).
+facet_add_gtest(test_view_keys unit
+  SOURCES test_view_keys.cpp test_walk_motion.cpp test_render_arguments.cpp
+  LIBS facet_ui facet_test_cli)
 # Several models in one picture: the sheet's layout, captions and `facet render a b c`.
 facet_add_gtest(test_tiling unit
   SOURCES test_tiling.cpp test_render_tiling.cpp

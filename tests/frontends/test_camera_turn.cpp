@@ -134,6 +134,33 @@ TEST(CameraOrthographic, ExplicitCameraShowsTheFocalPlaneAsThePerspective) {
     }
 }
 
+TEST(CameraOrthographic, AGivenHalfHeightReplacesTheExplicitAndTheFittedOne) {
+    const Bounds b = box({-1, -1, -1}, {1, 1, 1});
+    CameraOverrides o;
+    o.position = glm::vec3(0, 0, 8);
+    o.focalPoint = glm::vec3(0, 0, 0);
+    o.orthographic = true;
+    o.orthographicHalfHeight = 0.75f;
+    const Camera explicitCamera = resolveCamera(b, ViewName::Front, UpAxis::PosY, o, 2.0f);
+    EXPECT_TRUE(explicitCamera.orthographic);
+    EXPECT_EQ(explicitCamera.orthographicHalfHeight, 0.75f);
+    EXPECT_EQ(explicitCamera.position, glm::vec3(0, 0, 8));
+    CameraOverrides fitted;
+    fitted.orthographic = true;
+    const Camera plain = resolveCamera(b, ViewName::Iso, UpAxis::PosY, fitted, 1.0f);
+    fitted.orthographicHalfHeight = 3.0f;
+    const Camera scaled = resolveCamera(b, ViewName::Iso, UpAxis::PosY, fitted, 1.0f);
+    EXPECT_EQ(scaled.orthographicHalfHeight, 3.0f);
+    EXPECT_EQ(scaled.focalPoint, plain.focalPoint); // still centred by the fit
+    EXPECT_EQ(scaled.position, plain.position);
+    // Without --camera-orthographic it changes nothing.
+    CameraOverrides perspective = o;
+    perspective.orthographic = false;
+    const Camera p = resolveCamera(b, ViewName::Front, UpAxis::PosY, perspective, 2.0f);
+    EXPECT_FALSE(p.orthographic);
+    EXPECT_EQ(p.orthographicHalfHeight, Camera{}.orthographicHalfHeight);
+}
+
 TEST(CameraOrthographic, FittedCameraFramesTheBoxWithTheMargin) {
     const Bounds b = box({0, 0, 0}, {4, 1, 2});
     CameraOverrides o;

@@ -63,6 +63,12 @@ TEST(RenderCamFog, EveryBadValueExitsTwoNamingTheOption) {
         {{"--camera-elevation-angle", "inf"}, "--camera-elevation-angle"},
         {{"--camera-elevation-angle", "10deg"}, "--camera-elevation-angle"},
         {{"--camera-orthographic=yes please"}, "--camera-orthographic"},
+        {{"--camera-parallel-scale", "2"}, "--camera-parallel-scale"},
+        {{"--camera-orthographic", "--camera-parallel-scale", "0"}, "--camera-parallel-scale"},
+        {{"--camera-orthographic", "--camera-parallel-scale", "-1"}, "--camera-parallel-scale"},
+        {{"--camera-orthographic", "--camera-parallel-scale", "x"}, "--camera-parallel-scale"},
+        {{"--camera-orthographic", "--camera-parallel-scale", "inf"}, "--camera-parallel-scale"},
+        {{"--camera-orthographic", "--camera-parallel-scale", "1e-60"}, "--camera-parallel-scale"},
         {{"--grid-color", "1,2,3"}, "--grid-color"},
         {{"--grid=yes please"}, "--grid"},
         {{"--walk=maybe"}, "--walk"},
@@ -108,6 +114,7 @@ TEST(RenderCamFog, GoodValuesAreAccepted) {
           {"--fog", "exp", "--fog-density", "0.01", "--fog-color", "1,1,1"},
           {"--camera-azimuth-angle", "-725.5", "--camera-elevation-angle", "90"},
           {"--camera-orthographic", "--camera-position", "0,-200,50"},
+          {"--camera-orthographic", "--camera-parallel-scale", "30"},
           {"--grid", "--grid-color", "0,1,0"}}) {
         test::RunResult r = run(sampleArgs(scratch("good.png"), extra));
         EXPECT_EQ(r.code, 0) << r.err;

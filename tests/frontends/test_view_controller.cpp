@@ -286,10 +286,12 @@ TEST(ViewController, KeyActions) {
     EXPECT_EQ(keyAction("R")->kind, KeyAction::Kind::Reset);
     EXPECT_EQ(keyAction("Home")->kind, KeyAction::Kind::Reset);
     EXPECT_EQ(keyAction("S")->kind, KeyAction::Kind::Screenshot);
+    EXPECT_EQ(keyAction("F2")->kind, KeyAction::Kind::Screenshot);
+    EXPECT_EQ(keyAction("P")->kind, KeyAction::Kind::PrintCommand);
     EXPECT_EQ(keyAction("F12")->kind, KeyAction::Kind::WindowScreenshot);
     EXPECT_EQ(keyAction("F1")->kind, KeyAction::Kind::Help);
     EXPECT_EQ(keyAction("H")->kind, KeyAction::Kind::Help);
-    EXPECT_FALSE(keyAction("F2"));
+    EXPECT_FALSE(keyAction("F3"));
     EXPECT_EQ(keyAction("Escape")->kind, KeyAction::Kind::Quit);
     EXPECT_EQ(keyAction("Q")->kind, KeyAction::Kind::Quit);
     EXPECT_FALSE(keyAction("8"));

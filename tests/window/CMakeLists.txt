@@ -12,6 +12,6 @@ endif()
 # the window's composition (frontends/window/view_session.h).
 if(TARGET facet_window)
   facet_add_gtest(test_view_session unit
-    SOURCES test_view_session.cpp
+    SOURCES test_view_session.cpp test_view_keys_session.cpp
     LIBS facet_window facet_test_cli)
 endif()
