@@ -1,8 +1,29 @@
 #include "frontends/cli/view_command.h"
 
+#include "frontends/viewer/view_keys.h"
+
 #include <CLI/CLI.hpp>
+#include <string>
+#include <string_view>
 
 namespace facet {
+
+namespace {
+
+// frontends/viewer/view_keys.h kKeyHelp as one sentence: "1-7 front, ... view; R, Home ...".
+std::string keyList() {
+    std::string text;
+    for (const KeyHelp& key : kKeyHelp) {
+        if (std::string_view(key.keys).rfind("mouse", 0) == 0) continue; // said above
+        if (!text.empty()) text += "; ";
+        text += key.keys;
+        text += ' ';
+        text += key.action;
+    }
+    return text;
+}
+
+} // namespace
 
 CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
     CLI::App* cmd = app.add_subcommand(
@@ -13,21 +34,21 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
                     "(Shift: add as a tile)")
         ->required();
     addSharedViewOptions(*cmd, line.shared);
-    cmd->add_option("--mouse", line.mouse,
-                    "Mouse map: modern (left drag rotates, middle drag or Shift+left pans, right "
-                    "drag zooms: what users of every other viewer and of trackpads expect, so "
-                    "it is the default) or thesis (left drag translates, right drag zooms, "
-                    "left+right rotates, middle pans); the wheel zooms toward the cursor and a "
-                    "double-click centres the rotation on the surface point in both. Keys: 1-7 "
-                    "front, back, left, right, top, bottom, iso; R or Home reset; S screenshot; "
-                    "F12 screenshot of the window as shown (menus included); F1 or H the list "
-                    "of keys; Esc or Q quit")
+    cmd->add_option(
+           "--mouse", line.mouse,
+           std::string(
+               "Mouse map: modern (left drag rotates, middle drag or Shift+left pans, right "
+               "drag zooms: what users of every other viewer and of trackpads expect, so "
+               "it is the default) or thesis (left drag translates, right drag zooms, "
+               "left+right rotates, middle pans); the wheel zooms toward the cursor and a "
+               "double-click centres the rotation on the surface point in both. Keys: ") +
+               keyList())
         ->capture_default_str()
         ->check(CLI::IsMember({"modern", "thesis"}));
     cmd->add_option("--screenshot", line.screenshot,
                     "Write the first frame shown (the model picture, without the status line: "
                     "the bytes 'facet render' writes at that size) as this PNG file; the S key "
-                    "writes it again (default file: facet-view.png)");
+                    "(F2 in walkthrough) writes it again (default file: facet-view.png)");
     cmd->add_flag("--exit-after-screenshot", line.exitAfterScreenshot,
                   "Close the window once --screenshot is written");
     cmd->add_flag("--no-status", line.noStatus,

@@ -57,12 +57,15 @@
 // - applyViewKeyToStart(): the change a key made to `changed` (a model's settings after
 //   applyViewKey) applied to the settings files opened later start from: every settings key's
 //   group but the texture (files opened later start with --texture), walkthrough as above.
+// - kKeyHelp: every key of `facet view` (these, keyAction()'s and the mouse) as the Help > Keys
+//   window, `facet view --help` and the README list them.
 // - Pure functions on plain data: thread-safe.
 #pragma once
 
 #include "frontends/viewer/view_controller.h"
 #include "frontends/viewer/view_settings.h"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -99,6 +102,40 @@ enum class ViewKey : std::uint8_t {
     EyesWider,
     EyesNarrower,
 };
+
+struct KeyHelp {
+    const char* keys;
+    const char* action;
+};
+inline constexpr std::array<KeyHelp, 27> kKeyHelp{{
+    {"1-7", "front, back, left, right, top, bottom, iso view"},
+    {"R, Home", "reset the camera"},
+    {"Tab, Shift+Tab", "display mode next / previous"},
+    {"N, Shift+N", "material next / previous (default, presets)"},
+    {"T", "texture off / on again (--texture)"},
+    {"C", "cut on / off"},
+    {"X", "cut plane xy, xz, yz"},
+    {". ,", "move the cut plane 1/20 of the box in / out"},
+    {"] [", "tilt the cut plane +5 / -5 degrees"},
+    {"V", "cap on / off"},
+    {"F", "fog on / off"},
+    {"= -", "fog denser / thinner (x 1.25)"},
+    {"G", "floor grid on / off"},
+    {"Space", "walkthrough on / off"},
+    {"Up Down, W S", "walkthrough: walk 1/20 of the floor"},
+    {"Left Right, A D", "walkthrough: turn 5 degrees"},
+    {"PageUp PageDown", "walkthrough: look up / down 5 degrees"},
+    {"E", "anaglyph on / off"},
+    {"I, O", "pop in, pop out"},
+    {"Left Right", "stereo (not walking): eyes narrower / wider"},
+    {"S, F2", "screenshot: the picture (walking: F2 only)"},
+    {"F12", "screenshot of the window as shown"},
+    {"P", "print the view as a facet render command"},
+    {"F1, H", "this list"},
+    {"Esc, Q", "quit"},
+    {"mouse (modern)", "left rotate, right zoom, middle/Shift+left pan"},
+    {"mouse (thesis)", "left pan, right zoom, left+right rotate"},
+}};
 
 inline constexpr float kCutStepFraction = 1.0f / 20.0f;
 inline constexpr float kCutTiltDegrees = 5.0f;

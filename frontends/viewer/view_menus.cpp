@@ -1,8 +1,11 @@
 #include "frontends/viewer/view_menus.h"
 
 #include "frontends/viewer/materials.h"
+#include "frontends/viewer/view_keys.h"
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
 #include <imgui.h>
 
 namespace facet {
@@ -17,21 +20,6 @@ constexpr std::array<const char*, 7> kViewKeys = {"1", "2", "5", "6", "3", "4", 
 constexpr std::array<DisplayStyle, 5> kStyles = {DisplayStyle::Solid, DisplayStyle::Wireframe,
                                                  DisplayStyle::Points, DisplayStyle::SolidEdges,
                                                  DisplayStyle::SolidWireframe};
-
-// The keys and mouse of the Help > Keys window.
-constexpr std::array<const char*, 12> kKeyLines = {
-    "1-7          front, back, left, right, top, bottom, iso",
-    "R, Home      reset the camera",
-    "S            screenshot: the model picture (as facet render)",
-    "F12          screenshot of the window as shown",
-    "F1, H        this list",
-    "Esc, Q       quit",
-    "",
-    "mouse (modern)  left drag rotates, right drag zooms,",
-    "                middle or Shift+left drag pans",
-    "mouse (thesis)  left drag pans, right drag zooms,",
-    "                left+right drag rotates",
-    "wheel zooms toward the cursor; double-click re-centres"};
 
 struct MenuBuilder {
     const ViewSettings& shown;
@@ -190,8 +178,16 @@ void helpWindows(MenuBarState& state) {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse;
     if (state.keysOpen) {
         ImGui::SetNextWindowPos(ImVec2(20, 40), ImGuiCond_Appearing);
-        if (ImGui::Begin("Keys", &state.keysOpen, flags))
-            for (const char* line : kKeyLines) ImGui::TextUnformatted(line);
+        // No taller than the window: the list scrolls in a small one.
+        const float height = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 60.0f);
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, height));
+        const float lines = float(kKeyHelp.size() + 3) * ImGui::GetTextLineHeightWithSpacing();
+        const ImGuiWindowFlags scroll =
+            lines > height ? ImGuiWindowFlags_AlwaysVerticalScrollbar : ImGuiWindowFlags_None;
+        if (ImGui::Begin("Keys", &state.keysOpen, flags | scroll)) {
+            for (const KeyHelp& key : kKeyHelp) ImGui::Text("%-16s %s", key.keys, key.action);
+            ImGui::TextUnformatted("wheel zooms toward the cursor; double-click re-centres");
+        }
         ImGui::End();
     }
     if (state.aboutOpen) {

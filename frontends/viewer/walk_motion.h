@@ -14,7 +14,8 @@
 //     LookUp / LookDown: focal point and view-up turned about the eye's right axis
 //       normalize(f x U) by +-kWalkLookDegrees (up: the focal point rises), refused (the camera
 //       returned unchanged) when the view would then be more than kWalkMaxLookDegrees from
-//       level (half a step of slack for rounding), and when f is parallel to U.
+//       level (with half a step of slack for rounding: 16 steps from level reach 80 degrees,
+//       the 17th is refused), and when f is parallel to U.
 //   Turns are frontends/viewer/camera.h rotateAboutAxis() (Rodrigues in double), so the focal
 //   distance, the eye's height and the near/far planes are kept.
 // - walkStepLength(): kWalkStepFraction of the floor grid's model size L (floor_grid.h: the

@@ -3,6 +3,7 @@
 // (the in-process runFacetCommandLine) says so.
 #include "frontends/cli/cli.h"
 #include "frontends/cli/view_command.h"
+#include "frontends/viewer/view_keys.h"
 #include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,19 @@ TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
     EXPECT_GT(shared, 40); // the help was really read
     for (const char* own : {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status"})
         EXPECT_TRUE(viewNames.count(own)) << own;
+}
+
+TEST(ViewCommand, HelpListsEveryKey) {
+    test::RunResult view = test::runCapturing(runFacetCommandLine, {"view", "--help"});
+    ASSERT_EQ(view.code, 0);
+    int keys = 0;
+    for (const KeyHelp& key : kKeyHelp) {
+        if (std::string(key.keys).rfind("mouse", 0) == 0) continue;
+        EXPECT_NE(view.out.find(std::string(key.keys) + " " + key.action), std::string::npos)
+            << key.keys;
+        ++keys;
+    }
+    EXPECT_EQ(keys, 25);
 }
 
 TEST(ViewCommand, WithoutTheWindowItSaysSo) {
