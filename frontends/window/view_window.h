@@ -18,12 +18,16 @@
 //   items clicked are applied (frontends/window/view_session.h menuSession(); File's
 //   screenshots and quit here).
 // - Input (frontends/viewer/view_controller.h for the maps and keys): drags by --mouse, the
-//   wheel, double-click picking, the view / reset / quit keys, window resizes, files dropped on
+//   wheel, double-click picking, the view / reset / quit keys, the settings and walkthrough
+//   keys of frontends/viewer/view_keys.h (SDL's key name and Shift handed to
+//   frontends/window/view_session.h viewKeySession(), asked first), P printing the view as a
+//   `facet render` command line on out (printRenderCommand()), window resizes, files dropped on
 //   the window (SDL_DROPFILE: the first of a drop replaces the models, the others are added;
 //   with Shift held every one is added as a tile).
 // - --screenshot: after the first frame is shown, the model picture (without the status line)
 //   is written as PNG (formats/io/image_io.h writePng) and "wrote FILE (WxH)" printed on out;
-//   the S key (or File > screenshot) writes it again, after the next frame, to the same file
+//   the S key (F2; in walkthrough only F2) or File > screenshot writes it again, after the next
+//   frame, to the same file
 //   (without --screenshot: kDefaultScreenshot in the current directory). F12 (or File > window
 //   screenshot) writes the window as shown, menus and status line included, once the menus
 //   have settled, to that file's name with "-window" before ".png".
