@@ -201,6 +201,28 @@ TEST(ViewKeysSession, PrintedCommandOfAnAnaglyphAndOfOrthographic) {
     expectRenderMatches(ortho); // moved: --camera-parallel-scale
 }
 
+TEST(ViewKeysSession, PrintedCommandSideBySideAndWithTheTextureOffAndOn) {
+    Renderer renderer(2);
+    ViewSession session = openSession({"--stereo", "side-by-side"}, "side.png");
+    drawSession(session, renderer, kWidth, kHeight);
+    dragSession(session, CameraMotion::Rotate, glm::vec2(12, -7));
+    drawSession(session, renderer, kWidth, kHeight);
+    EXPECT_EQ(session.picture.width, kWidth); // two eyes of 80
+    expectRenderMatches(session);
+    const std::string wood = std::string(FACET_TEST_DATA_DIR) + "/images/wood.png";
+    ViewSession textured = openSession({"--texture", wood, "--view", "iso"}, "texture.png");
+    drawSession(textured, renderer, kWidth, kHeight);
+    const auto withTexture = textured.picture.color;
+    keys(textured, {"T"});
+    drawSession(textured, renderer, kWidth, kHeight);
+    EXPECT_NE(textured.picture.color, withTexture);
+    expectRenderMatches(textured);
+    keys(textured, {"T"});
+    drawSession(textured, renderer, kWidth, kHeight);
+    EXPECT_EQ(textured.picture.color, withTexture);
+    expectRenderMatches(textured);
+}
+
 TEST(ViewKeysSession, PrintsOneShellLine) {
     Renderer renderer(1);
     ViewSession session = openSession({}, "print one.png");
