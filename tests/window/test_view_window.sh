@@ -15,7 +15,10 @@
 #     wireframe`; F12 writes the window as shown;
 #  4. an idle window uses no CPU (event-driven: SDL_WaitEvent);
 #  5. F12's picture is the window as shown: with --no-ui --no-status the S key's picture; with
-#     the menu bar not (the bar is drawn), while the S key's picture stays the same.
+#     the menu bar not (the bar is drawn), while the S key's picture stays the same;
+#  6. the keys of frontends/viewer/view_keys.h (grid, modes, material, cut, cap, anaglyph, eye
+#     separation, walkthrough: S walks there, F2 is the screenshot) through real key events, and
+#     the P key's command line, run by the shell, writes the same picture as S.
 # Prints FAILED: WHY and exits 1 on the first failure; needs Xvfb and xdotool (scripts/setup.sh).
 set -u
 facet=$1 sample=$2 scratch=$3
@@ -215,4 +218,42 @@ shot ui
 same "$scratch/ui.png" "$scratch/noui.png"
 cmp -s "$scratch/ui-window.png" "$scratch/noui.png" && fail "F12's window has no menu bar"
 echo "ok: F12 writes the window as shown: the menu bar on the model, none with --no-ui"
+
+# 6. The keys of frontends/viewer/view_keys.h through real key events, and P's command line:
+# run by the shell, it writes the S (F2) key's picture byte for byte.
+"$facet" view "$sample" --resolution 320,253 --screenshot "$scratch/keys.png" >"$scratch/keys.out" 2>&1 &
+view_pid=$!
+keyshots() { [ "$(grep -c "wrote $scratch/keys.png" "$scratch/keys.out")" -ge "$1" ]; }
+wait_for 20 keyshots 1 || fail "no first screenshot: $(cat "$scratch/keys.out")"
+window=$(xdotool search --name "facet view: bracket.stl" | head -n 1)
+# print_matches N: P's Nth line, run as given, writes the picture last written.
+print_matches() {
+    xdotool key --window "$window" p
+    wait_for 20 sh -c "[ \$(grep -c '^facet render ' '$scratch/keys.out') -ge $1 ]" ||
+        fail "P printed no command line: $(cat "$scratch/keys.out")"
+    cp "$scratch/keys.png" "$scratch/keys_window.png"
+    line=$(grep '^facet render ' "$scratch/keys.out" | sed -n "$1p")
+    eval "\"\$facet\" ${line#facet }" >/dev/null || fail "the printed command failed: $line"
+    same "$scratch/keys.png" "$scratch/keys_window.png"
+}
+for key in g Tab Tab n n c x period v e Right; do xdotool key --window "$window" "$key"; done
+xdotool mousemove --window "$window" 100 100 mousedown 1
+xdotool mousemove --window "$window" 140 80
+xdotool mouseup 1
+xdotool key --window "$window" s
+wait_for 20 keyshots 2 || fail "S wrote no screenshot"
+print_matches 1
+# Walkthrough: S walks back (no screenshot), F2 writes it.
+for key in e space Up Up Left Prior s; do xdotool key --window "$window" "$key"; done
+xdotool key --window "$window" F2
+wait_for 20 keyshots 3 || fail "F2 wrote no screenshot in walkthrough"
+sleep 0.5
+[ "$(grep -c "wrote $scratch/keys.png" "$scratch/keys.out")" -eq 3 ] ||
+    fail "S wrote a screenshot in walkthrough"
+print_matches 2
+xdotool key --window "$window" q 2>/dev/null
+wait_for 10 sh -c "! kill -0 $view_pid" || fail "Q did not close the window"
+wait "$view_pid"
+view_pid=""
+echo "ok: the settings and walkthrough keys; P's command line renders the same picture"
 echo "PASSED"
