@@ -219,6 +219,22 @@ std::optional<ViewKey> viewKey(std::string_view name, bool shift, const ViewSett
     return std::nullopt;
 }
 
+bool viewKeyRepeats(ViewKey key) {
+    switch (key) {
+    case ViewKey::CutDeeper:
+    case ViewKey::CutBack:
+    case ViewKey::CutTiltUp:
+    case ViewKey::CutTiltDown:
+    case ViewKey::FogDenser:
+    case ViewKey::FogThinner:
+    case ViewKey::EyesWider:
+    case ViewKey::EyesNarrower:
+        return true;
+    default:
+        return walkMove(key).has_value();
+    }
+}
+
 bool viewKeyAllowed(const ViewSettings& shown, ViewKey key, bool sheet) {
     const std::optional<MenuAction> action = menuActionFor(shown, key);
     return !action || menuActionAllowed(shown, *action, sheet);

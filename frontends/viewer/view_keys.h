@@ -27,6 +27,9 @@
 //   these win over every other meaning of the key (S: the screenshot stays on F2). Outside it,
 //   with stereo on, Left / Right narrow / widen the eye separation (the thesis' keys). nullopt
 //   for any other key (then keyAction() may know it).
+// - viewKeyRepeats(): true for the keys that act again while held (SDL's key repeat): walk,
+//   turn and look, cut move and tilt, fog density, eye separation; the on / off and next keys
+//   act once per press.
 // - viewKeyAllowed(): false exactly where frontends/viewer/view_menus.h menuActionAllowed()
 //   refuses the same change (E turning stereo on with the orthographic projection or on a
 //   sheet); true for everything else.
@@ -143,6 +146,8 @@ inline constexpr float kFogDensityStep = 1.25f;
 inline constexpr float kEyeSeparationStep = 1.25f;
 
 std::optional<ViewKey> viewKey(std::string_view keyName, bool shift, const ViewSettings& shown);
+
+bool viewKeyRepeats(ViewKey key);
 
 bool viewKeyAllowed(const ViewSettings& shown, ViewKey key, bool sheet);
 

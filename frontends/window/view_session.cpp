@@ -305,9 +305,10 @@ void keySession(ViewSession& session, const KeyAction& action) {
     }
 }
 
-bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift) {
+bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift, bool repeat) {
     const std::optional<ViewKey> key = viewKey(keyName, shift, shownSettings(session));
     if (!key) return false;
+    if (repeat && !viewKeyRepeats(*key)) return true;
     if (!viewKeyAllowed(shownSettings(session), *key, session.tiled)) return true;
     for (auto& m : session.models) {
         const ViewKeyContext context{m->lastCamera ? &*m->lastCamera : nullptr,

@@ -38,7 +38,8 @@
 //   held) to every model, as menuSession() does (none that viewKeyAllowed() refuses; the walk
 //   moves to the moved or last frame's camera; T shows the request's --texture again) and to the
 //   request's start (files opened later: applyViewKeyToStart()); true when the key is one of
-//   them (refused or not), false for the others (keyAction()'s: keySession()).
+//   them (refused, or a repeat of a key that does not repeat: viewKeyRepeats(), or not), false
+//   for the others (keyAction()'s: keySession()).
 // - sessionRenderArguments(): the `facet render` command line of the picture shown
 //   (frontends/cli/render_arguments.h): the models, -o the screenshot file (--screenshot, else
 //   kDefaultScreenshot), --resolution the picture's size (side by side: one eye's), the first
@@ -128,7 +129,8 @@ void dragSession(ViewSession& session, CameraMotion motion, glm::vec2 deltaPixel
 void wheelSession(ViewSession& session, float notches, glm::ivec2 window);
 bool pickSession(ViewSession& session, glm::ivec2 window); // true: a pivot was set
 void keySession(ViewSession& session, const KeyAction& action);
-bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift);
+bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift,
+                    bool repeat = false);
 
 RenderArguments sessionRenderArguments(const ViewSession& session);
 void printRenderCommand(const ViewSession& session, std::ostream& out, std::ostream& err);

@@ -53,7 +53,8 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
     case SDL_KEYDOWN: {
         if (uiKeys) break;
         const char* name = SDL_GetKeyName(e.key.keysym.sym);
-        if (viewKeySession(session, name, (e.key.keysym.mod & KMOD_SHIFT) != 0)) {
+        if (viewKeySession(session, name, (e.key.keysym.mod & KMOD_SHIFT) != 0,
+                           e.key.repeat != 0)) {
             loop.dirty = true;
         } else if (std::optional<KeyAction> action = keyAction(name)) {
             if (action->kind == KeyAction::Kind::Quit) {

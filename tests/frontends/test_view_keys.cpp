@@ -99,6 +99,21 @@ TEST(ViewKeys, WalkKeysWinInWalkthroughAndArrowsChangeTheEyesInStereo) {
     EXPECT_FALSE(viewKey("S", false, stereo));
 }
 
+TEST(ViewKeys, OnlyStepsRepeatWhileHeld) {
+    for (ViewKey key :
+         {ViewKey::WalkForward, ViewKey::WalkBack, ViewKey::WalkTurnLeft, ViewKey::WalkTurnRight,
+          ViewKey::WalkLookUp, ViewKey::WalkLookDown, ViewKey::CutDeeper, ViewKey::CutBack,
+          ViewKey::CutTiltUp, ViewKey::CutTiltDown, ViewKey::FogDenser, ViewKey::FogThinner,
+          ViewKey::EyesWider, ViewKey::EyesNarrower})
+        EXPECT_TRUE(viewKeyRepeats(key)) << int(key);
+    for (ViewKey key :
+         {ViewKey::DisplayModeNext, ViewKey::DisplayModePrevious, ViewKey::MaterialNext,
+          ViewKey::MaterialPrevious, ViewKey::Texture, ViewKey::Cut, ViewKey::CutPlaneNext,
+          ViewKey::CutCap, ViewKey::Fog, ViewKey::Grid, ViewKey::Walk, ViewKey::Anaglyph,
+          ViewKey::PopIn, ViewKey::PopOut})
+        EXPECT_FALSE(viewKeyRepeats(key)) << int(key);
+}
+
 TEST(ViewKeys, DisplayModeCyclesBothWaysInModeOrder) {
     ViewController c = controllerWith();
     const DisplayStyle order[] = {DisplayStyle::Wireframe, DisplayStyle::Points,

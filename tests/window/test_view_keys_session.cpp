@@ -68,6 +68,9 @@ TEST(ViewKeysSession, KeysChangeEveryModelAndTheStartOfLaterFiles) {
     for (const auto& m : session.models)
         EXPECT_EQ(m->controller.settings.stereo.mode, StereoMode::Off);
     EXPECT_EQ(session.request.start.view.stereo.mode, StereoMode::Off);
+    // A held toggle acts once: its repeats are taken and do nothing.
+    EXPECT_TRUE(viewKeySession(session, "G", false, true));
+    for (const auto& m : session.models) EXPECT_TRUE(m->controller.settings.grid.enabled);
     // Not one of view_keys.h's: for keyAction().
     EXPECT_FALSE(viewKeySession(session, "S", false));
     EXPECT_FALSE(viewKeySession(session, "P", false));
