@@ -1,10 +1,13 @@
 #include "frontends/viewer/view_menus.h"
 
 #include "frontends/viewer/materials.h"
+#include "frontends/viewer/view_keys.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
+#include <cfloat>
 #include <filesystem>
 #include <imgui.h>
 #include <system_error>
@@ -21,21 +24,6 @@ constexpr std::array<const char*, 7> kViewKeys = {"1", "2", "5", "6", "3", "4", 
 constexpr std::array<DisplayStyle, 5> kStyles = {DisplayStyle::Solid, DisplayStyle::Wireframe,
                                                  DisplayStyle::Points, DisplayStyle::SolidEdges,
                                                  DisplayStyle::SolidWireframe};
-
-// The keys and mouse of the Help > Keys window.
-constexpr std::array<const char*, 12> kKeyLines = {
-    "1-7          front, back, left, right, top, bottom, iso",
-    "R, Home      reset the camera",
-    "S            screenshot: the model picture (as facet render)",
-    "F12          screenshot of the window as shown",
-    "F1, H        this list",
-    "Esc, Q       quit",
-    "",
-    "mouse (modern)  left drag rotates, right drag zooms,",
-    "                middle or Shift+left drag pans",
-    "mouse (thesis)  left drag pans, right drag zooms,",
-    "                left+right drag rotates",
-    "wheel zooms toward the cursor; double-click re-centres"};
 
 struct MenuBuilder {
     const ViewSettings& shown;
@@ -108,11 +96,6 @@ bool menusFit() {
     for (const char* label : kMenuLabels)
         width += ImGui::CalcTextSize(label).x + 2.0f * style.ItemSpacing.x;
     return width <= ImGui::GetIO().DisplaySize.x;
-}
-
-bool sameMaterial(const Material& a, const Material& b) {
-    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-           a.emission == b.emission && a.shininess == b.shininess;
 }
 
 std::optional<CutPlaneKind> singleNamedCut(const CutSettings& cut) {
@@ -273,10 +256,12 @@ void environmentMenu(MenuBuilder& b, const ViewSettings& shown) {
     b.item("exp2", nullptr, fog == FogMode::Exp2, {MenuCommand::Fog, 1 + int(FogMode::Exp2)});
     const FogDistances& d = b.context.fog;
     if (fog == FogMode::Linear) {
+        // start < end always, as --fog-end > --fog-start must be.
         const float top = 2.0f * std::max(d.end, 1e-6f);
-        b.slider("fog start", MenuCommand::FogStart, shown.fog.start.value_or(d.start), 0.0f, top,
+        const float start = shown.fog.start.value_or(d.start), end = shown.fog.end.value_or(d.end);
+        b.slider("fog start", MenuCommand::FogStart, start, 0.0f, std::nextafter(end, -1.0f),
                  "%.4g");
-        b.slider("fog end", MenuCommand::FogEnd, shown.fog.end.value_or(d.end), 0.0f, top, "%.4g");
+        b.slider("fog end", MenuCommand::FogEnd, end, std::nextafter(start, top), top, "%.4g");
     } else if (fog) {
         const float density = std::max(d.density, 1e-6f);
         b.slider("fog density", MenuCommand::FogDensity, shown.fog.density.value_or(d.density),
@@ -416,8 +401,16 @@ void helpWindows(MenuBarState& state) {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse;
     if (state.keysOpen) {
         ImGui::SetNextWindowPos(ImVec2(20, 40), ImGuiCond_Appearing);
-        if (ImGui::Begin("Keys", &state.keysOpen, flags))
-            for (const char* line : kKeyLines) ImGui::TextUnformatted(line);
+        // No taller than the window: the list scrolls in a small one.
+        const float height = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 60.0f);
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, height));
+        const float lines = float(kKeyHelp.size() + 3) * ImGui::GetTextLineHeightWithSpacing();
+        const ImGuiWindowFlags scroll =
+            lines > height ? ImGuiWindowFlags_AlwaysVerticalScrollbar : ImGuiWindowFlags_None;
+        if (ImGui::Begin("Keys", &state.keysOpen, flags | scroll)) {
+            for (const KeyHelp& key : kKeyHelp) ImGui::Text("%-16s %s", key.keys, key.action);
+            ImGui::TextUnformatted("wheel zooms toward the cursor; double-click re-centres");
+        }
         ImGui::End();
     }
     if (state.aboutOpen) {
@@ -544,21 +537,6 @@ void applyMenuAction(ViewSettings& settings, const MenuAction& action) {
         break;
     default: // the camera's and the window's
         break;
-    }
-}
-
-const char* displayStyleName(DisplayStyle style) {
-    switch (style) {
-    case DisplayStyle::Wireframe:
-        return "wireframe";
-    case DisplayStyle::Points:
-        return "points";
-    case DisplayStyle::SolidEdges:
-        return "solid+edges";
-    case DisplayStyle::SolidWireframe:
-        return "solid+wireframe";
-    default:
-        return "solid";
     }
 }
 
