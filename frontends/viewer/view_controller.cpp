@@ -237,6 +237,7 @@ std::optional<KeyAction> keyAction(std::string_view keyName) {
     if (keyName == "R" || keyName == "Home") return KeyAction{KeyAction::Kind::Reset};
     if (keyName == "S" || keyName == "F2") return KeyAction{KeyAction::Kind::Screenshot};
     if (keyName == "P") return KeyAction{KeyAction::Kind::PrintCommand};
+    if (keyName == "F5") return KeyAction{KeyAction::Kind::Reload};
     if (keyName == "F12") return KeyAction{KeyAction::Kind::WindowScreenshot};
     if (keyName == "F1" || keyName == "H") return KeyAction{KeyAction::Kind::Help};
     if (keyName == "Escape" || keyName == "Q") return KeyAction{KeyAction::Kind::Quit};

@@ -41,10 +41,10 @@
 //   views front, back, left, right, top, bottom, iso; "R" or "Home" reset; "S" or "F2"
 //   screenshot (the model picture as `facet render` writes it); "F12" window screenshot (the
 //   window as shown, menus included); "P" print the view as a `facet render` command line
-//   (frontends/cli/render_arguments.h); "F1" or "H" help (the list of keys); "Escape" or "Q"
-//   quit; "Keypad 1".."Keypad 7" as "1".."7"; nullopt for any other key. The keys that change
-//   the settings or walk are frontends/viewer/view_keys.h viewKey(), asked first (in
-//   walkthrough S walks back).
+//   (frontends/cli/render_arguments.h); "F5" reload the files; "F1" or "H" help (the list of
+//   keys); "Escape" or "Q" quit; "Keypad 1".."Keypad 7" as "1".."7"; nullopt for any other key. The
+//   keys that change the settings or walk are frontends/viewer/view_keys.h viewKey(), asked first
+//   (in walkthrough S walks back).
 // - Pure functions on plain data: thread-safe.
 #pragma once
 
@@ -124,7 +124,8 @@ struct KeyAction {
         WindowScreenshot,
         Help,
         Quit,
-        PrintCommand
+        PrintCommand,
+        Reload
     } kind = Kind::Reset;
     ViewName view = ViewName::Front; // for Kind::View
 };

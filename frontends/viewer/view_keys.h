@@ -110,7 +110,7 @@ struct KeyHelp {
     const char* keys;
     const char* action;
 };
-inline constexpr std::array<KeyHelp, 27> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 29> kKeyHelp{{
     {"1-7", "front, back, left, right, top, bottom, iso view"},
     {"R, Home", "reset the camera"},
     {"Tab, Shift+Tab", "display mode next / previous"},
@@ -134,8 +134,10 @@ inline constexpr std::array<KeyHelp, 27> kKeyHelp{{
     {"S, F2", "screenshot: the picture (walking: F2 only)"},
     {"F12", "screenshot of the window as shown"},
     {"P", "print the view as a facet render command"},
+    {"M", "measure mode on / off: click two points"},
+    {"F5", "read the files again (reload)"},
     {"F1, H", "this list"},
-    {"Esc, Q", "quit"},
+    {"Esc, Q", "quit (Esc measuring: leave the mode)"},
     {"mouse (modern)", "left rotate, right zoom, middle/Shift+left pan"},
     {"mouse (thesis)", "left pan, right zoom, left+right rotate"},
 }};

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <cfloat>
+#include <cmath>
 #include <filesystem>
 #include <imgui.h>
 #include <system_error>
@@ -85,10 +85,10 @@ struct MenuBuilder {
     }
 };
 
-constexpr std::array<const char*, 7> kMenuLabels = {"File",        "View",   "Display", "Section",
-                                                    "Environment", "Stereo", "Help"};
+constexpr std::array<const char*, 8> kMenuLabels = {"File",        "View", "Display", "Section",
+                                                    "Environment", "Walk", "Stereo",  "Help"};
 
-// Whether the menu bar holds the seven labels: each is its text plus ImGui's spacing on both
+// Whether the menu bar holds the eight labels: each is its text plus ImGui's spacing on both
 // sides (ImGui::BeginMenu in a menu bar), after the bar's own padding.
 bool menusFit() {
     const ImGuiStyle& style = ImGui::GetStyle();
@@ -127,7 +127,8 @@ void fileMenu(MenuBuilder& b) {
         ImGui::EndMenu();
     }
     b.menu = menu;
-    b.item("reload", nullptr, false, {MenuCommand::Reload});
+    b.item("reload", "F5", false, {MenuCommand::Reload});
+    b.item("print as facet render", "P", false, {MenuCommand::PrintCommand});
     ImGui::Separator();
     b.item("screenshot", "S", false, {MenuCommand::Screenshot});
     b.item("window screenshot", "F12", false, {MenuCommand::WindowScreenshot});
@@ -272,6 +273,17 @@ void environmentMenu(MenuBuilder& b, const ViewSettings& shown) {
     ImGui::Separator();
     const bool grid = shown.grid.enabled;
     b.item("grid", nullptr, grid, {MenuCommand::Grid, grid ? 0 : 1});
+    ImGui::EndMenu();
+}
+
+void walkMenu(MenuBuilder& b, const ViewSettings& shown) {
+    if (!b.begin("Walk")) return;
+    b.item("walkthrough", "Space", shown.camera.walk, {MenuCommand::Walk});
+    ImGui::Separator();
+    ImGui::TextDisabled("Up Down, W S    walk 1/20 of the floor");
+    ImGui::TextDisabled("Left Right, A D turn 5 degrees");
+    ImGui::TextDisabled("PageUp PageDown look up / down");
+    ImGui::TextDisabled("through walls: nothing collides");
     ImGui::EndMenu();
 }
 
@@ -438,6 +450,8 @@ bool changesSettings(MenuCommand command) {
     case MenuCommand::MouseMap:
     case MenuCommand::Open:
     case MenuCommand::Reload:
+    case MenuCommand::Walk:
+    case MenuCommand::PrintCommand:
         return false;
     default:
         return true;
@@ -558,7 +572,7 @@ void viewMenuBar(const ViewSettings& shown, const MenuContext& context, MenuBarS
     MenuBuilder b{shown, context, state, actions, std::move(state.items), {}};
     state.items.clear();
     if (ImGui::BeginMainMenuBar()) {
-        // A window too narrow for the seven menus gets them in one "Menu" (else the last ones
+        // A window too narrow for the eight menus gets them in one "Menu" (else the last ones
         // would be cut off the bar, out of reach).
         const bool compact = !menusFit();
         const bool open = !compact || b.begin("Menu");
@@ -568,6 +582,7 @@ void viewMenuBar(const ViewSettings& shown, const MenuContext& context, MenuBarS
             displayMenu(b, shown);
             sectionMenu(b, shown);
             environmentMenu(b, shown);
+            walkMenu(b, shown);
             stereoMenu(b, shown);
             helpMenu(b);
         }

@@ -4,8 +4,8 @@
 //
 // Contract
 // - viewMenuBar() builds, inside an ImGui frame (between NewFrame and Render), the main menu bar
-//   File, View, Display, Section, Environment, Stereo, Help, with a check mark on every item
-//   that `shown` (the settings on screen) already has (a window too narrow for the seven gets
+//   File, View, Display, Section, Environment, Walk, Stereo, Help, with a check mark on every item
+//   that `shown` (the settings on screen) already has (a window too narrow for the eight gets
 //   them as submenus of one "Menu"), plus the windows that are open
 //   (MenuBarState: Help > Keys, Help > About, the file browser). Each item clicked (or slider
 //   or colour changed) this frame appends one MenuAction; nothing else changes (Help items and
@@ -14,11 +14,11 @@
 //   defaults and the stereo F of the camera shown: ranges stay put while a slider moves), the
 //   mouse map, the browser's first directory, the recent files.
 // - MenuAction.choice and value, by command:
-//     View: the ViewName (as an int); Reset, Fit, Reload, Screenshot, WindowScreenshot, Quit:
-//     unused; Orthographic, CutCap, CutHatch, Grid: 0 off, 1 on; DisplayStyle: the
-//     DisplayStyle; Material: -1 "default" (GL's default material), else the index in
-//     materialPresets(); Shading: the ShadeModel; Lighting: 0 one-sided, 1 two-sided; Cut: 0 no
-//     cut, else the CutPlaneKind XY / XZ / YZ; Fog: -1 none (no fog, not even the file's), 0
+//     View: the ViewName (as an int); Reset, Fit, Reload, Walk, PrintCommand, Screenshot,
+//     WindowScreenshot, Quit: unused; Orthographic, CutCap, CutHatch, Grid: 0 off, 1 on;
+//     DisplayStyle: the DisplayStyle; Material: -1 "default" (GL's default material), else the
+//     index in materialPresets(); Shading: the ShadeModel; Lighting: 0 one-sided, 1 two-sided; Cut:
+//     0 no cut, else the CutPlaneKind XY / XZ / YZ; Fog: -1 none (no fog, not even the file's), 0
 //     unset (the file's fog if any), else 1 + the FogMode; Stereo: the StereoMode; Pop: the
 //     StereoPop; Glasses: the AnaglyphGlasses; TextureMapping: -1 automatic, else the
 //     TextureMapping; MouseMap: the MouseMap; Open: 1 add as a tile, 0 replace.
@@ -33,7 +33,8 @@
 //   KIND (its start / end / density kept) or none, --fog-start / -end / -density,
 //   --background-color, --grid, --stereo anaglyph / side-by-side (off: no --stereo), --pop
 //   in|out, --anaglyph KIND, --eye-separation, --focal-distance. View, Reset, Fit, MouseMap,
-//   Open, Reload, Screenshot, WindowScreenshot and Quit are the caller's (camera, window, files);
+//   Open, Reload, Walk (view_keys.h applyViewKey, as Space), PrintCommand, Screenshot,
+//   WindowScreenshot and Quit are the caller's (camera, window, files);
 //   applyMenuAction() leaves the settings alone for them.
 // - menuActionAllowed(): false for a choice `facet render` refuses with the settings shown:
 //   stereo (anaglyph, side by side) with the orthographic projection or on a sheet of several
@@ -98,6 +99,8 @@ enum class MenuCommand : std::uint8_t {
     FocalDistance,
     Open,
     Reload,
+    Walk,         // walkthrough on / off (the Space key: frontends/viewer/view_keys.h)
+    PrintCommand, // the view as a `facet render` command line (the P key)
 };
 
 struct MenuAction {

@@ -382,6 +382,11 @@ void menuSession(ViewSession& session, const MenuAction& action, std::ostream& e
     case MenuCommand::Reload:
         reloadModels(session, err);
         return;
+    case MenuCommand::Walk:
+        viewKeySession(session, ViewKey::Walk);
+        return;
+    case MenuCommand::PrintCommand: // needs the window's stdout: the loop's
+        return;
     case MenuCommand::TextureImage:
         if (!textureReadable(action, err)) return;
         break;
@@ -491,17 +496,20 @@ void keySession(ViewSession& session, const KeyAction& action) {
 bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift, bool repeat) {
     const std::optional<ViewKey> key = viewKey(keyName, shift, shownSettings(session));
     if (!key) return false;
-    if (repeat && !viewKeyRepeats(*key)) return true;
-    if (!viewKeyAllowed(shownSettings(session), *key, session.tiled)) return true;
+    if (!(repeat && !viewKeyRepeats(*key))) viewKeySession(session, *key);
+    return true;
+}
+
+void viewKeySession(ViewSession& session, ViewKey key) {
+    if (!viewKeyAllowed(shownSettings(session), key, session.tiled)) return;
     for (auto& m : session.models) {
         const ViewKeyContext context{m->lastCamera ? &*m->lastCamera : nullptr,
                                      &session.request.start.view.texture};
-        applyViewKey(m->controller, *key, context);
+        applyViewKey(m->controller, key, context);
     }
     if (!session.models.empty())
-        applyViewKeyToStart(session.request.start.view, *key,
+        applyViewKeyToStart(session.request.start.view, key,
                             session.models.front()->controller.settings);
-    return true;
 }
 
 RenderArguments sessionRenderArguments(const ViewSession& session) {

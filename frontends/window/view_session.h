@@ -202,6 +202,8 @@ bool pickSession(ViewSession& session, glm::ivec2 window); // true: a pivot was 
 void keySession(ViewSession& session, const KeyAction& action);
 bool viewKeySession(ViewSession& session, std::string_view keyName, bool shift,
                     bool repeat = false);
+// The same for a key already resolved (the menus' Walk: ViewKey::Walk).
+void viewKeySession(ViewSession& session, ViewKey key);
 
 RenderArguments sessionRenderArguments(const ViewSession& session);
 void printRenderCommand(const ViewSession& session, std::ostream& out, std::ostream& err);

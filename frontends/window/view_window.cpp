@@ -144,6 +144,8 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
                 if (ui) ui->menus.keysOpen = !ui->menus.keysOpen;
             } else if (action->kind == KeyAction::Kind::PrintCommand) {
                 printRenderCommand(session, out, err);
+            } else if (action->kind == KeyAction::Kind::Reload) {
+                for (const auto& m : session.models) loop.opens.push_back({m->path, false, true});
             } else {
                 keySession(session, *action);
                 loop.dirty = true;
@@ -230,8 +232,12 @@ std::string windowShotPath(const std::string& path) {
     return path + "-window.png";
 }
 
-void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop, std::ostream& err) {
+void applyMenu(const MenuAction& action, ViewSession& session, LoopState& loop, std::ostream& out,
+               std::ostream& err) {
     switch (action.command) {
+    case MenuCommand::PrintCommand:
+        printRenderCommand(session, out, err);
+        break;
     case MenuCommand::Open: // in the background, as a drop
         loop.opens.push_back({action.path, action.choice == 0});
         break;
@@ -353,7 +359,7 @@ bool showWindow(Loop& l, std::ostream& out, std::ostream& err) {
         loop.uiFrames = std::max(0, loop.uiFrames - 1);
         for (const MenuAction& action :
              buildUiFrame(*l.ui, shownSettings(session), menuContext(session), width, height))
-            applyMenu(action, session, loop, err);
+            applyMenu(action, session, loop, out, err);
     }
     composeWindow(session);
     drawMeasure(session, l.uiRenderer);

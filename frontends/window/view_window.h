@@ -57,8 +57,9 @@
 //   (a bad one: "--script: FILE:LINE: problem" on err, return 2). Its lines are pushed as SDL
 //   events (frontends/window/view_script_player.h) one line at a time where the loop would
 //   sleep, once the files are loaded and the exact frame of the current state (menus settled)
-//   is shown, so they reach handleEvent like the user's; wait is that pause alone: screenshot writes the model picture (as S), window-screenshot the window
-//   (as F12), each with "wrote FILE (WxH)" on out. After the last line the window stays open.
+//   is shown, so they reach handleEvent like the user's; wait is that pause alone: screenshot
+//   writes the model picture (as S), window-screenshot the window (as F12), each with "wrote FILE
+//   (WxH)" on out. After the last line the window stays open.
 // - Returns 0; 2 for a bad --script; 1 when the window cannot be opened (no display: SDL's message
 // on err), the
 //   screenshot cannot be written, or a file given on the command line could not be read.

@@ -66,7 +66,7 @@ TEST(ViewCommand, HelpListsEveryKey) {
             << key.keys;
         ++keys;
     }
-    EXPECT_EQ(keys, 25);
+    EXPECT_EQ(keys, 27);
 }
 
 TEST(ViewCommand, WithoutTheWindowItSaysSo) {

@@ -288,6 +288,7 @@ TEST(ViewController, KeyActions) {
     EXPECT_EQ(keyAction("S")->kind, KeyAction::Kind::Screenshot);
     EXPECT_EQ(keyAction("F2")->kind, KeyAction::Kind::Screenshot);
     EXPECT_EQ(keyAction("P")->kind, KeyAction::Kind::PrintCommand);
+    EXPECT_EQ(keyAction("F5")->kind, KeyAction::Kind::Reload);
     EXPECT_EQ(keyAction("F12")->kind, KeyAction::Kind::WindowScreenshot);
     EXPECT_EQ(keyAction("F1")->kind, KeyAction::Kind::Help);
     EXPECT_EQ(keyAction("H")->kind, KeyAction::Kind::Help);

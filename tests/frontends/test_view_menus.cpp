@@ -66,11 +66,11 @@ private:
     UiFontTexture font_;
 };
 
-TEST(ViewMenus, TheBarHasTheSevenMenusInOrderAtTheTop) {
+TEST(ViewMenus, TheBarHasTheEightMenusInOrderAtTheTop) {
     MenuFrames ui;
     float x = -1.0f;
     for (const char* menu :
-         {"File", "View", "Display", "Section", "Environment", "Stereo", "Help"}) {
+         {"File", "View", "Display", "Section", "Environment", "Walk", "Stereo", "Help"}) {
         const std::optional<MenuItemRect> item = findMenuItem(ui.state, menu);
         ASSERT_TRUE(item) << menu;
         EXPECT_GT(item->min.x, x) << menu;
@@ -99,20 +99,21 @@ TEST(ViewMenus, WhereTheWindowTestClicks) {
     EXPECT_EQ(wireframe->max, glm::vec2(309, 76)); // the menu is as wide as its colour editor
 }
 
-TEST(ViewMenus, ANarrowWindowGetsTheSevenMenusInOne) {
+TEST(ViewMenus, ANarrowWindowGetsTheEightMenusInOne) {
     MenuFrames wide;
     const std::optional<MenuItemRect> help = findMenuItem(wide.state, "Help");
     ASSERT_TRUE(help);
-    EXPECT_EQ(help->max.x, 417.0f) << "the bar's labels end here";
+    EXPECT_EQ(help->max.x, 461.0f) << "the bar's labels end here";
     EXPECT_FALSE(findMenuItem(wide.state, "Menu"));
-    for (float width : {417.0f, 416.0f, 320.0f}) {
+    for (float width : {461.0f, 460.0f, 320.0f}) {
         MenuFrames ui;
-        ImGui::GetIO().DisplaySize = ImVec2(width, 240);
+        ImGui::GetIO().DisplaySize = ImVec2(width, 480);
         ui.frame(ImVec2(-FLT_MAX, -FLT_MAX), false);
-        const bool compact = width < 417.0f;
+        const bool compact = width < 461.0f;
         EXPECT_EQ(findMenuItem(ui.state, "Menu").has_value(), compact) << width;
         EXPECT_EQ(findMenuItem(ui.state, "Help").has_value(), !compact) << width;
-        if (!compact) continue;
+        // (At 320 the Stereo submenu opens over the list, under the cursor: clicked at 460.)
+        if (!compact || width < 400.0f) continue;
         ui.click("Menu");
         ASSERT_TRUE(findMenuItem(ui.state, "Stereo"));
         ui.click("Stereo");
@@ -158,6 +159,8 @@ TEST(ViewMenus, EveryMenuOpensAndItsItemsGiveTheirActions) {
         {"Stereo", "Stereo/anaglyph", {MenuCommand::Stereo, int(StereoMode::Anaglyph)}},
         {"Stereo", "Stereo/pop out", {MenuCommand::Pop, int(StereoPop::Out)}},
         {"File", "File/reload", {MenuCommand::Reload}},
+        {"File", "File/print as facet render", {MenuCommand::PrintCommand}},
+        {"Walk", "Walk/walkthrough", {MenuCommand::Walk}},
         {"View", "View/fit", {MenuCommand::Fit}},
         {"View", "View/thesis", {MenuCommand::MouseMap, int(MouseMap::Thesis)}},
         {"Display", "Display/one-sided", {MenuCommand::Lighting, 0}},
@@ -533,7 +536,8 @@ TEST(ViewMenus, RecentFilesAreListedAndOpen) {
 TEST(ViewMenus, CameraAndWindowCommandsLeaveTheSettingsAlone) {
     for (MenuCommand command : {MenuCommand::View, MenuCommand::Reset, MenuCommand::Screenshot,
                                 MenuCommand::WindowScreenshot, MenuCommand::Quit, MenuCommand::Fit,
-                                MenuCommand::MouseMap, MenuCommand::Open, MenuCommand::Reload}) {
+                                MenuCommand::MouseMap, MenuCommand::Open, MenuCommand::Reload, MenuCommand::Walk,
+          MenuCommand::PrintCommand}) {
         EXPECT_FALSE(changesSettings(command));
         ViewSettings s;
         applyMenuAction(s, {command, 3});

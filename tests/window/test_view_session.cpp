@@ -140,6 +140,19 @@ TEST(ViewSessionMenus, FitFramesTheModelAgainFromTheDirectionShown) {
               session.models.front()->controller.bounds.center());
 }
 
+TEST(ViewSessionMenus, WalkIsTheSpaceKey) {
+    ViewSession menu = openSession({});
+    menuSession(menu, {MenuCommand::Walk}, std::cerr);
+    ViewSession key = openSession({});
+    EXPECT_TRUE(viewKeySession(key, "Space", false));
+    for (const ViewSession* s : {&menu, &key}) {
+        EXPECT_TRUE(s->models.front()->controller.settings.camera.walk);
+        EXPECT_TRUE(s->request.start.view.camera.walk);
+    }
+    menuSession(menu, {MenuCommand::Walk}, std::cerr);
+    EXPECT_FALSE(menu.models.front()->controller.settings.camera.walk);
+}
+
 TEST(ViewSessionMenus, MouseMapSwitchesTheDragMap) {
     ViewSession session = openSession({});
     EXPECT_EQ(menuContext(session).mouse, MouseMap::Modern);
