@@ -271,7 +271,6 @@ struct Loop {
     Renderer& uiRenderer; // the menus and the progress bar, on this thread
     LoopState state;
     ScriptPlayer* script; // --script; null: none
-    std::vector<std::uint8_t> pixels;
     std::string screenshotPath;
     int code = 0;
 };
@@ -367,11 +366,10 @@ bool showWindow(Loop& l, std::ostream& out, std::ostream& err) {
         drawLoadProgress(l.uiRenderer, session.window, l.loader.progress(),
                          millisecondsSince(loop.loadStart) / 1000.0);
     if (l.ui) drawUiFrame(*l.ui, l.uiRenderer, session.window);
-    l.pixels = topDownRgba(session.window);
     std::string error;
     // The surface goes away when the window is resized meanwhile: a frame of the new size is
     // on its way (submitFrame), so a failing surface cannot spin the loop.
-    presentFrame(l.window, l.pixels, width, height, error);
+    presentFrame(l.window, session.window, error);
     const bool current = showsCurrentState(l);
     if (loop.screenshot && current && !loop.shownCoarse) {
         loop.screenshot = false;
@@ -459,7 +457,7 @@ int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, ScriptP
     FrameWorker worker(request.start.threads, wake);
     ModelLoader loader(wake);
     Renderer uiRenderer(1);
-    Loop l{request, window, ui, session, worker, loader, uiRenderer, {}, script, {}, {}, 0};
+    Loop l{request, window, ui, session, worker, loader, uiRenderer, {}, script, {}, 0};
     LoopState& loop = l.state;
     loop.screenshot = !request.screenshot.empty();
     l.screenshotPath =
@@ -481,8 +479,7 @@ int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, ScriptP
         if (loop.present) {
             loop.present = false;
             std::string error;
-            if (loop.shown > 0)
-                presentFrame(window, l.pixels, session.layout.width, session.layout.height, error);
+            if (loop.shown > 0) presentFrame(window, session.window, error);
             continue;
         }
         const int timeout = sleepMilliseconds(l);

@@ -1,6 +1,9 @@
 #include "frontends/window/window_surface.h"
 
+#include "raster/framebuffer.h"
+
 #include <SDL2/SDL.h>
+#include <algorithm>
 
 namespace facet {
 
@@ -37,26 +40,32 @@ glm::ivec2 windowSize(const AppWindow& window) {
     return {w, h};
 }
 
-bool presentFrame(AppWindow& window, const std::vector<std::uint8_t>& rgba, int width, int height,
-                  std::string& error) {
+bool presentFrame(AppWindow& window, const Framebuffer& frame, std::string& error) {
     SDL_Surface* target = SDL_GetWindowSurface(window.window);
     if (!target) {
         error = SDL_GetError();
         return false;
     }
-    // SDL only reads this memory: the const_cast is its API's.
-    SDL_Surface* frame =
-        SDL_CreateRGBSurfaceWithFormatFrom(const_cast<std::uint8_t*>(rgba.data()), width, height,
-                                           32, width * 4, SDL_PIXELFORMAT_RGBA32);
-    if (!frame) {
+    // The framebuffer's own memory (packed R, G, B, A bytes; SDL only reads it: the const_cast
+    // is its API's).
+    SDL_Surface* source = SDL_CreateRGBSurfaceWithFormatFrom(
+        const_cast<std::uint32_t*>(frame.color.data()), frame.width, frame.height, 32,
+        frame.width * 4, SDL_PIXELFORMAT_RGBA32);
+    if (!source) {
         error = SDL_GetError();
         return false;
     }
-    SDL_SetSurfaceBlendMode(frame, SDL_BLENDMODE_NONE); // a copy, whatever the alpha
-    const bool ok = SDL_BlitSurface(frame, nullptr, target, nullptr) == 0 &&
-                    SDL_UpdateWindowSurface(window.window) == 0;
+    SDL_SetSurfaceBlendMode(source, SDL_BLENDMODE_NONE); // a copy, whatever the alpha
+    bool ok = true;
+    const int rows = std::min(frame.height, target->h);
+    for (int y = 0; y < rows && ok; ++y) {
+        SDL_Rect from{0, frame.height - 1 - y, frame.width, 1}; // GL row, bottom up
+        SDL_Rect to{0, y, frame.width, 1};
+        ok = SDL_BlitSurface(source, &from, target, &to) == 0;
+    }
+    ok = ok && SDL_UpdateWindowSurface(window.window) == 0;
     if (!ok) error = SDL_GetError();
-    SDL_FreeSurface(frame);
+    SDL_FreeSurface(source);
     return ok;
 }
 

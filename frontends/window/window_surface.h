@@ -6,10 +6,12 @@
 //   opened (titled `title`), with file drops enabled; nullopt and SDL's message in `error` when
 //   there is no display. closeWindow() destroys it and quits SDL.
 // - windowSize(): the size of the window's surface in pixels (what a frame must fill).
-// - presentFrame(): `rgba` (width x height pixels, top row first, R, G, B, A bytes, as
-//   frontends/window/view_session.h composeWindow() makes them) copied to the window surface
-//   without blending and shown (SDL_UpdateWindowSurface; no GPU, no SDL renderer). A size that
-//   is not the surface's is drawn at the top left, clipped. Returns false with SDL's message
+// - presentFrame(): the framebuffer's colour (GL rows, row 0 at the bottom, R, G, B, A bytes,
+//   as frontends/window/view_session.h composeWindow() makes it) copied to the window surface
+//   row by row, flipped to SDL's top-down rows and converted to its format by SDL's blitter,
+//   without blending, and shown (SDL_UpdateWindowSurface; no GPU, no SDL renderer). No copy of
+//   the frame is made and nothing is allocated but SDL's surface header. A size that is not
+//   the surface's is drawn at the top left, clipped. Returns false with SDL's message
 //   when the surface is gone (then the caller redraws at the new size).
 // - Not thread-safe: SDL video calls belong to the thread that opened the window.
 #pragma once
@@ -24,6 +26,8 @@ struct SDL_Window;
 
 namespace facet {
 
+struct Framebuffer;
+
 struct AppWindow {
     SDL_Window* window = nullptr;
 };
@@ -32,7 +36,6 @@ std::optional<AppWindow> openWindow(const std::string& title, int width, int hei
                                     std::string& error);
 void closeWindow(AppWindow& window);
 glm::ivec2 windowSize(const AppWindow& window);
-bool presentFrame(AppWindow& window, const std::vector<std::uint8_t>& rgba, int width, int height,
-                  std::string& error);
+bool presentFrame(AppWindow& window, const Framebuffer& frame, std::string& error);
 
 } // namespace facet
