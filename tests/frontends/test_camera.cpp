@@ -1,5 +1,6 @@
 // Tests of frontends/viewer/camera.h: view conventions, bounding-box fitting, GLU matrices.
 #include "frontends/viewer/camera.h"
+#include "tests/support/test_bounds.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -14,12 +15,7 @@ const UpAxis kAllUps[] = {UpAxis::PosX, UpAxis::NegX, UpAxis::PosY,
 const ViewName kAllViews[] = {ViewName::Front, ViewName::Back,  ViewName::Top, ViewName::Bottom,
                               ViewName::Left,  ViewName::Right, ViewName::Iso};
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 std::vector<glm::vec3> corners(const Bounds& b) {
     std::vector<glm::vec3> c;

@@ -3,6 +3,7 @@
 #include "frontends/viewer/camera.h"
 #include "frontends/viewer/turntable.h"
 #include "frontends/viewer/view_settings.h"
+#include "tests/support/test_bounds.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,12 +12,7 @@
 namespace facet {
 namespace {
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 Camera frontCamera(float distance) {
     Camera c;

@@ -3,6 +3,7 @@
 #include "frontends/viewer/floor_grid.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/walk.h"
+#include "tests/support/test_bounds.h"
 #include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
@@ -10,12 +11,7 @@
 namespace facet {
 namespace {
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 TEST(FloorGrid, SpacingIsTheSmallestRoundUnitAtLeastATenth) {
     EXPECT_EQ(floorGridSpacing(47), 5.0f);

@@ -12,6 +12,7 @@
 #include "frontends/viewer/scene_draw.h"
 #include "frontends/viewer/texture_mapping.h"
 #include "raster/varyings.h"
+#include "tests/support/test_bounds.h"
 #include "tests/support/test_files.h"
 
 #include <cmath>
@@ -26,12 +27,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::string kWood = std::string(FACET_SOURCE_DIR) + "/tests/data/images/wood.png";
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 TEST(TextureMappingNames, RoundTripInOptionOrder) {
     const std::vector<std::string> expected{"planar-xy", "planar-xz", "planar-yz",

@@ -7,6 +7,7 @@
 #include "frontends/viewer/view_menus.h"
 #include "frontends/viewer/walk.h"
 #include "frontends/viewer/walk_motion.h"
+#include "tests/support/test_bounds.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -15,12 +16,7 @@
 namespace facet {
 namespace {
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 const Bounds kBox = box({0, 0, 0}, {20, 10, 4}); // centre (10, 5, 2)
 

@@ -1,5 +1,6 @@
 // frontends/viewer/walk_motion.h: one walkthrough step at a time, exactly.
 #include "frontends/viewer/walk_motion.h"
+#include "tests/support/test_bounds.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -7,12 +8,7 @@
 namespace facet {
 namespace {
 
-Bounds box(glm::vec3 lo, glm::vec3 hi) {
-    Bounds b;
-    b.extend(lo);
-    b.extend(hi);
-    return b;
-}
+using test::box;
 
 Camera level() {
     Camera c;
