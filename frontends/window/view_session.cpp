@@ -127,6 +127,7 @@ std::unique_ptr<ViewModel> loadViewModel(const std::string& path, const RenderRe
         model->error = path + ": error: the --texture image cannot be read";
         return model;
     }
+    model->triangles = loaded->triangleCount();
     model->scene = std::make_shared<const Scene>(std::move(*loaded));
     return model;
 }
@@ -279,6 +280,7 @@ ViewSession frameSnapshot(const ViewSession& session, bool coarse) {
     snapshot.layout = session.layout;
     snapshot.frameMilliseconds = session.frameMilliseconds;
     snapshot.cursor = session.cursor;
+    snapshot.loading = session.loading;
     snapshot.models.reserve(session.models.size());
     for (const auto& m : session.models) {
         auto copy = std::make_unique<ViewModel>(*m);
@@ -414,7 +416,8 @@ void menuSession(ViewSession& session, const MenuAction& action, std::ostream& e
 }
 
 std::string statusText(const ViewSession& session) {
-    if (session.models.empty()) return "no model: drop a file on the window";
+    if (session.models.empty())
+        return session.loading ? "loading ..." : "no model: drop a file on the window";
     const ViewModel* shown = session.models.front().get();
     for (const auto& m : session.models) {
         const CellRect& p = m->picture;
@@ -430,9 +433,8 @@ std::string statusText(const ViewSession& session) {
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.1f ms", session.frameMilliseconds);
     return text + "   size " + formatNumber(size.x) + " x " + formatNumber(size.y) + " x " +
-           formatNumber(size.z) + "   " + std::to_string(shown->scene->triangleCount()) +
-           " triangles   " + displayStyleName(shown->controller.settings.display.style) + "   " +
-           ms;
+           formatNumber(size.z) + "   " + std::to_string(shown->triangles) + " triangles   " +
+           displayStyleName(shown->controller.settings.display.style) + "   " + ms;
 }
 
 ViewModel* modelAt(ViewSession& session, glm::ivec2 window, glm::vec2& cellCursor) {

@@ -17,9 +17,10 @@
 //   camera (drawCamera) instead.
 // - The status line: "NAME   size X x Y x Z   N triangles   MODE   T ms" (the model under the
 //   cursor, else the first: its bounding box in model units with 6 significant digits, its
-//   triangle count, its display mode as --mode spells it; T the last frame's drawing time), or
-//   "NAME   error" for a file that failed; drawn by the rasterizer in contrastingColor() on
-//   kStatusBackground.
+//   triangle count (the file's, also while a coarse mesh is drawn), its display mode as
+//   --mode spells it; T the last frame's drawing time), or "NAME   error" for a file that
+//   failed; "loading ..." while the first files are read; drawn by the rasterizer in
+//   contrastingColor() on kStatusBackground.
 // - composeWindow(): the window as shown, in `session.window` (GL rows: the picture at the
 //   top, the status line below it); the window's menus are drawn over it afterwards.
 // - Menus (frontends/viewer/view_menus.h): shownSettings() is the settings the menus show
@@ -115,6 +116,7 @@ struct ViewModel {
     FileStamp loaded;                   // the file as it was read
     FileStamp changed;                  // as the last look (--watch) saw it, when it differed
     std::shared_ptr<const Scene> scene; // null: it could not be read (error)
+    std::size_t triangles = 0;          // the scene's (the status line's, coarse frames too)
     std::string error;
     std::shared_ptr<FrameResources> resources = std::make_shared<FrameResources>();
     // The simplified mesh drawn while moving (frontends/viewer/coarse_mesh.h); null until built
@@ -142,6 +144,7 @@ struct ViewSession {
     std::vector<std::string> recent;
     std::string recentFile;
     bool measuring = false; // measure mode (frontends/window/view_measure.h)
+    bool loading = false;   // files are being read (the status line says so when none is open)
 };
 
 ViewSession makeViewSession(const ViewRequest& request);

@@ -297,6 +297,7 @@ void submitFrame(Loop& l, glm::ivec2 size) {
     in.exactRequired = loop.screenshot || loop.windowShot;
     in.lastExactMilliseconds = loop.lastExactMilliseconds;
     const bool coarse = chooseDetail(in) == FrameDetail::Coarse;
+    l.session.loading = l.loader.loading();
     l.worker.submit(
         FrameJob{frameSnapshot(l.session, coarse), size.x, size.y, ++loop.submitted, coarse});
     loop.submittedCoarse = coarse;

@@ -166,7 +166,17 @@ TEST(FrameWorker, ACoarseSnapshotDrawsTheCoarseMeshesWithTheModelsCameras) {
     ViewSession drawn = frameSnapshot(session, true);
     m.coarseResources->bounds = m.resources->bounds;
     drawSession(drawn, renderer, 160, 133);
+    // The status line counts the file's triangles, not the coarse mesh's.
+    EXPECT_NE(statusText(drawn).find("   25024 triangles   "), std::string::npos)
+        << statusText(drawn);
     EXPECT_TRUE(adoptFrame(session, drawn));
+}
+
+TEST(FrameWorker, TheStatusLineSaysLoadingBeforeTheFirstFiles) {
+    ViewSession session = makeViewSession(ViewRequest{});
+    EXPECT_EQ(statusText(session), "no model: drop a file on the window");
+    session.loading = true;
+    EXPECT_EQ(statusText(frameSnapshot(session, false)), "loading ...");
 }
 
 TEST(ModelLoader, LoadsABatchInTheBackgroundWithItsMessagesAndCoarseMeshes) {
