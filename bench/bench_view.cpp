@@ -3,7 +3,8 @@
 // tests/reference/test_scenes.h (1M and 2M triangles) in a 1280x720 window, through the code the
 // window runs: frontends/window/view_session.h dragSession(), a frame job on the render thread
 // (frontends/window/frame_worker.h, 2 renderer threads), adoptFrame() and composeWindow() into
-// the window's framebuffer with its RGBA copy (what presentFrame() blits; no SDL window).
+// the window's framebuffer, and a top-down RGBA copy of it standing in for presentFrame()'s
+// row blit (the same bytes moved; no SDL window).
 // Each event waits for the frame before it (the window folds events into the next frame
 // instead), then its job is handed over and the frame before it composed and copied meanwhile,
 // as the window's loop does: fps = 120 / the replay's wall time, worst_ms the longest time
@@ -123,7 +124,7 @@ void BM_Drag(benchmark::State& state, int triangles, bool coarse) {
     }
     state.counters["fps"] = double(kSteps) / total;
     state.counters["worst_ms"] = worst;
-    state.counters["first_ms"] = firstMs; // the detail's first frame, before the replay
+    state.counters["first_ms"] = firstMs;          // the detail's first frame, before the replay
     state.counters["draw_ms"] = renderMs / kSteps; // the render thread's drawSession()
     state.counters["triangles_drawn"] = double(coarse ? coarseSphere(triangles)->triangleCount()
                                                       : sphereScene(triangles)->triangleCount());
