@@ -63,7 +63,8 @@ find_package(SDL2 CONFIG QUIET)
 if(SDL2_FOUND)
   add_library(facet_window window/view_session.cpp window/view_window.cpp window/window_ui.cpp
     window/window_surface.cpp window/view_measure.cpp window/view_script.cpp
-    window/view_script_player.cpp window/frame_worker.cpp window/model_loader.cpp)
+    window/view_script_player.cpp window/frame_worker.cpp window/model_loader.cpp
+    window/frame_stats.cpp)
   target_link_libraries(facet_window PUBLIC facet_cli facet_ui SDL2::SDL2)
   add_executable(facet window/main.cpp)
   target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)

@@ -58,6 +58,10 @@ CLI::App* addViewCommand(CLI::App& app, ViewCommandLine& line) {
                   "No menu bar (File, View, Display, Section, Environment, Stereo, Help: Dear "
                   "ImGui, drawn by Facet's rasterizer): the window shows the picture and the "
                   "status line only");
+    cmd->add_flag("--frame-stats", line.frameStats,
+                  "When the window closes, print on stderr how many frames were shown and, while "
+                  "the view moved, their mean and worst interval (for a bug report, or to "
+                  "measure the window under Xvfb)");
     cmd->add_flag("--watch", line.watch,
                   "Read a file again when it changes on disk (checked four times a second; "
                   "once it has stopped changing), keeping the camera: edit, export, look");
@@ -85,6 +89,7 @@ ViewRequest makeViewRequest(const ViewCommandLine& line) {
     r.statusLine = !line.noStatus;
     r.ui = !line.noUi;
     r.watch = line.watch;
+    r.frameStats = line.frameStats;
     return r;
 }
 

@@ -11,7 +11,8 @@
 //   --no-ui (no menu bar: the window shows the picture and the status line only), --watch
 //   (frontends/window/view_session.h reloadChangedModels(), polled by the window), --script
 //   FILE (input events replayed, frontends/window/view_script.h: the window reads and checks
-//   the file before it opens, exit 2 with "--script: FILE:LINE: problem").
+//   the file before it opens, exit 2 with "--script: FILE:LINE: problem"), --frame-stats (how
+//   smoothly frames came, frontends/window/frame_stats.h, on stderr when the window closes).
 // - makeViewRequest() validates (CLI::ValidationError naming the option: render's own checks
 //   via applySharedViewOptions(), --exit-after-screenshot needs --screenshot and is not for
 //   --script, whose `quit` ends it).
@@ -39,6 +40,7 @@ struct ViewCommandLine {
     bool noUi = false;
     bool watch = false;
     std::string script;
+    bool frameStats = false;
 };
 
 struct ViewRequest {
@@ -47,9 +49,10 @@ struct ViewRequest {
     std::string screenshot; // empty: none
     bool exitAfterScreenshot = false;
     bool statusLine = true;
-    bool ui = true;     // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
-    bool watch = false; // --watch: files read again when they change on disk
-    std::string script; // --script FILE (frontends/window/view_script.h); empty: none
+    bool ui = true;          // the menu bar (Dear ImGui, drawn by Facet); --no-ui: none
+    bool watch = false;      // --watch: files read again when they change on disk
+    std::string script;      // --script FILE (frontends/window/view_script.h); empty: none
+    bool frameStats = false; // --frame-stats: frontends/window/frame_stats.h on err at exit
 };
 
 using ViewRunner = int (*)(const ViewRequest& request, std::ostream& out, std::ostream& err);

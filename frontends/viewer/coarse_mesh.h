@@ -28,7 +28,7 @@
 
 namespace facet {
 
-inline constexpr std::size_t kCoarseTriangleBudget = 300'000;
+inline constexpr std::size_t kCoarseTriangleBudget = 200'000;
 inline constexpr std::size_t kCoarseKeepTriangles = 1'000;
 
 Mesh simplifyMesh(const Mesh& mesh, std::size_t targetTriangles);

@@ -5,6 +5,7 @@
 #include "frontends/viewer/load_progress.h"
 #include "frontends/viewer/recent_files.h"
 #include "frontends/viewer/sheet.h"
+#include "frontends/window/frame_stats.h"
 #include "frontends/window/frame_worker.h"
 #include "frontends/window/model_loader.h"
 #include "frontends/window/view_measure.h"
@@ -57,6 +58,7 @@ struct LoopState {
     Clock::time_point loadStart{};      // of the batch the progress bar shows
     bool firstBatch = true;             // the command line's files are not in yet
     Clock::time_point lastWatch{};      // --watch: the files were last looked at
+    FrameStats stats;                   // --frame-stats
 };
 
 void noteMotion(LoopState& loop) {
@@ -111,9 +113,17 @@ bool measureEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, boo
 // `ui` null: --no-ui. Events go to ImGui first; what it wants does not reach the camera.
 void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, WindowUi* ui,
                  std::ostream& out, std::ostream& err) {
+    // The render and loader threads' wake-up: the loop takes their results; nothing to handle
+    // (and no UI frames to build for it).
+    if (e.type >= SDL_USEREVENT) return;
     if (ui) {
         uiEvent(*ui, e);
-        loop.uiFrames = kUiSettleFrames;
+        // A drag of the camera changes nothing in the menus: its frames build the UI when
+        // they are shown; any other event gets the UI frames that let ImGui settle.
+        const bool cameraDrag = e.type == SDL_MOUSEMOTION && !uiWantsMouse(*ui) &&
+                                dragMotion(session.request.mouse, buttonsOf(e.motion.state),
+                                           shiftHeld()) != CameraMotion::None;
+        if (!cameraDrag) loop.uiFrames = kUiSettleFrames;
     }
     const bool uiMouse = ui && uiWantsMouse(*ui);
     const bool uiKeys = ui && uiWantsKeyboard(*ui);
@@ -314,6 +324,8 @@ void takeFrame(Loop& l, std::ostream& err) {
         err << "facet view: error: " << frame->error << "\n";
     } else if (adoptFrame(l.session, frame->session)) {
         l.state.shown = frame->serial;
+        l.state.stats.shown(
+            std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count());
         l.state.shownCoarse = frame->coarse;
         l.state.compose = true;
         if (!frame->coarse) l.state.lastExactMilliseconds = frame->milliseconds;
@@ -467,6 +479,13 @@ int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, ScriptP
     loader.open(request.start.models, true, request.start);
     while (loop.running) {
         takeFrame(l, err);
+        // The input that came during the last frame first, so that the render thread has the
+        // next frame's job while this one is shown (showing takes the X server's copy, a few
+        // milliseconds under Xvfb: drawing and showing then overlap instead of taking turns).
+        SDL_Event pending;
+        while (loop.running && SDL_PollEvent(&pending))
+            handleEvent(pending, session, loop, ui, out, err);
+        if (!loop.running) break;
         watchFiles(l, err);
         takeLoads(l, err);
         const glm::ivec2 size = windowSize(window);
@@ -500,6 +519,7 @@ int runLoop(const ViewRequest& request, AppWindow& window, WindowUi* ui, ScriptP
         do handleEvent(event, session, loop, ui, out, err);
         while (loop.running && SDL_PollEvent(&event));
     }
+    if (request.frameStats) err << "facet view: " << loop.stats.summary() << std::endl;
     return l.code;
 }
 

@@ -60,6 +60,8 @@
 //   is shown, so they reach handleEvent like the user's; wait is that pause alone: screenshot
 //   writes the model picture (as S), window-screenshot the window (as F12), each with "wrote FILE
 //   (WxH)" on out. After the last line the window stays open.
+// - --frame-stats: each frame adopted from the render thread counted (frame_stats.h), the
+//   summary on err as "facet view: SUMMARY" when the loop ends.
 // - Returns 0; 2 for a bad --script; 1 when the window cannot be opened (no display: SDL's message
 // on err), the
 //   screenshot cannot be written, or a file given on the command line could not be read.

@@ -52,7 +52,8 @@ TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
     }
     EXPECT_GT(shared, 40); // the help was really read
     for (const char* own :
-         {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status", "--script"})
+         {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status", "--script",
+          "--watch", "--frame-stats"})
         EXPECT_TRUE(viewNames.count(own)) << own;
 }
 
@@ -85,7 +86,8 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     std::ostringstream out, err;
     ASSERT_EQ(runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
                                    "thesis", "--view", "top", "--screenshot", "s.png",
-                                   "--no-status", "--no-ui", "--watch", "--script", "events.txt"},
+                                   "--no-status", "--no-ui", "--watch", "--script", "events.txt",
+                                   "--frame-stats"},
                                   out, err, runner),
               0)
         << err.str();
@@ -101,11 +103,13 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
     EXPECT_FALSE(seen.ui);
     EXPECT_TRUE(seen.watch);
     EXPECT_EQ(seen.script, "events.txt");
+    EXPECT_TRUE(seen.frameStats);
     ASSERT_EQ(runFacetCommandLine({"view", kSample}, out, err, runner), 0) << err.str();
     EXPECT_TRUE(seen.statusLine);
     EXPECT_TRUE(seen.ui) << "the menu bar is on by default";
     EXPECT_FALSE(seen.watch);
     EXPECT_EQ(seen.script, "");
+    EXPECT_FALSE(seen.frameStats);
 }
 
 TEST(ViewCommand, BadOptionsExit2NamingThem) {

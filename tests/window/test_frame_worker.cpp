@@ -1,6 +1,7 @@
 // frontends/window/frame_worker.h and model_loader.h without a display: a frame job drawn on the
 // render thread is byte for byte drawSession()'s, jobs submitted during a frame are folded into
 // the latest, and files load (with their coarse meshes) on the loader thread.
+#include "frontends/window/frame_stats.h"
 #include "frontends/window/frame_worker.h"
 #include "frontends/window/model_loader.h"
 #include "tests/support/parse_args.h"
@@ -170,6 +171,24 @@ TEST(FrameWorker, ACoarseSnapshotDrawsTheCoarseMeshesWithTheModelsCameras) {
     EXPECT_NE(statusText(drawn).find("   25024 triangles   "), std::string::npos)
         << statusText(drawn);
     EXPECT_TRUE(adoptFrame(session, drawn));
+}
+
+TEST(FrameStats, BurstsCountIdleGapsDoNot) {
+    FrameStats stats;
+    EXPECT_EQ(stats.summary(), "0 frames shown");
+    stats.shown(1000.0);
+    EXPECT_EQ(stats.summary(), "1 frames shown");
+    stats.shown(1016.0);
+    stats.shown(1036.0); // a burst: 16 and 20 ms
+    stats.shown(5000.0); // idle before it: no interval
+    stats.shown(5012.0);
+    EXPECT_EQ(stats.frames, 5u);
+    EXPECT_EQ(stats.intervals, 3u);
+    EXPECT_EQ(stats.worstMilliseconds, 20.0);
+    EXPECT_EQ(stats.summary(),
+              "5 frames shown; while moving 3 intervals, mean 16.0 ms (62.5 fps), worst 20.0 ms");
+    stats.shown(5012.0 + kFrameStatsIdleMilliseconds); // exactly the idle gap: idle
+    EXPECT_EQ(stats.intervals, 3u);
 }
 
 TEST(FrameWorker, TheStatusLineSaysLoadingBeforeTheFirstFiles) {

@@ -100,7 +100,7 @@ same "$scratch/keys.png" "$scratch/wireframe.png"
 echo "ok: first frame, left drag, view keys, R, resize, Display > wireframe and S as facet render"
 
 # --mouse thesis: left + right drag rotates (the same 90 degrees); left drag translates.
-play thesis --mouse thesis <<SCRIPT
+play thesis --mouse thesis --frame-stats <<SCRIPT
 drag left+right 100 100 220 100
 screenshot $scratch/thesis_turned.png
 key R
@@ -111,7 +111,10 @@ SCRIPT
 same "$scratch/thesis_turned.png" "$scratch/turned.png"
 differ "$scratch/thesis_panned.png" "$scratch/start.png"
 differ "$scratch/thesis_panned.png" "$scratch/turned.png"
-echo "ok: --mouse thesis, left + right drag rotates, left drag pans"
+# --frame-stats: the frames shown (at least the start, the turn, R and the pan), on stderr.
+grep -q "^facet view: [4-9][0-9]* frames shown" "$scratch/thesis.err" ||
+    fail "no --frame-stats summary: $(cat "$scratch/thesis.err")"
+echo "ok: --mouse thesis, left + right drag rotates, left drag pans; --frame-stats"
 
 # Drops: a file replaces the model; with Shift it is added as a tile: facet render's sheet of
 # both. The wheel zooms (R returns); a double-click on the background changes nothing, one on
