@@ -1,11 +1,11 @@
 #include "frontends/viewer/view_menus.h"
 
+#include "formats/io/ascii_case.h"
 #include "frontends/viewer/materials.h"
 #include "frontends/viewer/view_keys.h"
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
@@ -329,14 +329,6 @@ void helpMenu(MenuBuilder& b) {
     ImGui::EndMenu();
 }
 
-bool endsWith(std::string_view text, std::string_view end) {
-    if (text.size() < end.size()) return false;
-    for (std::size_t i = 0; i < end.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(text[text.size() - end.size() + i])) != end[i])
-            return false;
-    return true;
-}
-
 // The browser's lists of `browser.directory`, read again only when it changed.
 void listDirectory(FileBrowserState& browser) {
     if (browser.listed == browser.directory) return;
@@ -555,15 +547,17 @@ void applyMenuAction(ViewSettings& settings, const MenuAction& action) {
 }
 
 bool browserListsFile(BrowserPurpose purpose, std::string_view name) {
+    const std::string folded = asciiLowercase(name);
+    std::string_view lower = folded;
     if (purpose == BrowserPurpose::Model) {
-        if (endsWith(name, ".gz")) name.remove_suffix(3);
+        if (lower.ends_with(".gz")) lower.remove_suffix(3);
         for (std::string_view end : {".stl", ".wrl", ".wrz", ".vrml"})
-            if (endsWith(name, end)) return true;
+            if (lower.ends_with(end)) return true;
         return false;
     }
     for (std::string_view end :
          {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".gif", ".pnm", ".ppm", ".pgm"})
-        if (endsWith(name, end)) return true;
+        if (lower.ends_with(end)) return true;
     return false;
 }
 
