@@ -1,11 +1,13 @@
 #include "frontends/viewer/recent_files.h"
 
+#include "formats/io/atomic_file.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <system_error>
-#include <unistd.h>
 
 namespace facet {
 
@@ -46,21 +48,12 @@ bool writeRecentFiles(const std::string& file, const std::vector<std::string>& r
         error = target.parent_path().string() + ": " + ec.message();
         return false;
     }
-    const std::string temporary = file + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::trunc);
-        for (const std::string& path : recent) out << path << '\n';
-        out.flush();
-        if (!out) {
-            error = temporary + ": cannot write";
-            std::filesystem::remove(temporary, ec);
-            return false;
-        }
-    }
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) {
-        error = file + ": " + ec.message();
-        std::filesystem::remove(temporary, ec);
+    std::string text;
+    for (const std::string& path : recent) text += path + '\n';
+    try {
+        writeFileAtomically(file, std::as_bytes(std::span(text.data(), text.size())));
+    } catch (const std::exception& e) {
+        error = e.what();
         return false;
     }
     return true;

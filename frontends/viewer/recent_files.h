@@ -10,8 +10,8 @@
 //   that are empty are skipped when read. A missing or unreadable file is an empty list.
 // - addRecentFile(): `path` made absolute and lexically normal, moved (or added) to the front,
 //   the list cut to kMaxRecentFiles.
-// - writeRecentFiles(): the directories made, the list written to a temporary name beside the
-//   file and renamed over it (never a half-written list); false with `error` set when that
+// - writeRecentFiles(): the directories made, the list written by formats/io/atomic_file.h
+//   writeFileAtomically() (never a half-written list); false with `error` set when that
 //   fails (the caller warns; the window works on without it).
 // - Plain functions; concurrent writers of the same file: the last rename wins.
 #pragma once
