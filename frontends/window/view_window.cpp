@@ -116,14 +116,16 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
     // The render and loader threads' wake-up: the loop takes their results; nothing to handle
     // (and no UI frames to build for it).
     if (e.type >= SDL_USEREVENT) return;
+    // The camera motion a mouse motion makes by the buttons held (the mouse map's).
+    const CameraMotion motion =
+        e.type == SDL_MOUSEMOTION
+            ? dragMotion(session.request.mouse, buttonsOf(e.motion.state), shiftHeld())
+            : CameraMotion::None;
     if (ui) {
         uiEvent(*ui, e);
         // A drag of the camera changes nothing in the menus: its frames build the UI when
         // they are shown; any other event gets the UI frames that let ImGui settle.
-        const bool cameraDrag = e.type == SDL_MOUSEMOTION && !uiWantsMouse(*ui) &&
-                                dragMotion(session.request.mouse, buttonsOf(e.motion.state),
-                                           shiftHeld()) != CameraMotion::None;
-        if (!cameraDrag) loop.uiFrames = kUiSettleFrames;
+        if (motion == CameraMotion::None || uiWantsMouse(*ui)) loop.uiFrames = kUiSettleFrames;
     }
     const bool uiMouse = ui && uiWantsMouse(*ui);
     const bool uiKeys = ui && uiWantsKeyboard(*ui);
@@ -171,8 +173,6 @@ void handleEvent(const SDL_Event& e, ViewSession& session, LoopState& loop, Wind
     case SDL_MOUSEMOTION: {
         const std::string before = session.tiled ? statusText(session) : std::string();
         session.cursor = {e.motion.x, e.motion.y};
-        const CameraMotion motion =
-            dragMotion(session.request.mouse, buttonsOf(e.motion.state), shiftHeld());
         if (motion != CameraMotion::None && !uiMouse) {
             dragSession(session, motion, glm::vec2(float(e.motion.xrel), float(e.motion.yrel)));
             noteMotion(loop);
