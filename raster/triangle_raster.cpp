@@ -148,6 +148,17 @@ struct Stamp4x4 {
     }
 };
 
+// The stamp of large triangles. 4x4 (16 lanes: one AVX-512 register) halves the per-stamp work
+// where the target has 512-bit registers; on 256-bit targets GCC 12 lowers a 16-lane `m ? a : b`
+// lane by lane through the stack (a 1080p fill frame 5x slower), so there the 4x2 stamp of small
+// triangles serves. The pixels are the same either way: a lane's fx, fy and edge values are worked
+// out from exact integers, whatever stamp it sits in (tests/golden, portable stage).
+#if defined(__AVX512F__)
+using LargeStamp = Stamp4x4;
+#else
+using LargeStamp = Stamp4x2;
+#endif
+
 template <typename F, typename I>
 inline I depthPassMask(CompareFunc f, F z, F stored) {
     return compareFunc(f, z, stored, I{}, I{} - 1);
@@ -594,7 +605,7 @@ void walkRows(const StampWalk& t, const PixelRect& clip, const SmallEdges& e) {
 // rest are tested stamp by stamp with 64-bit lanes.
 template <bool Masked, bool Ops>
 void walkLarge(const StampWalk& t, const Edge& e0, const Edge& e1, const Edge& e2) {
-    using S = Stamp4x4;
+    using S = LargeStamp;
     using I = S::I;
     constexpr int kBlock = 8;
     constexpr int kMaxBlocks = 64 / kBlock; // per tile row
