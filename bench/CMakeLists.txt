@@ -17,6 +17,12 @@ if(TARGET facet_osmesa_reference)
     benchmark::benchmark)
 endif()
 
+# bench_output: PNG encoding and framebuffer first touch, beside stb_image_write and std::vector.
+add_executable(bench_output bench_output.cpp)
+target_link_libraries(bench_output PRIVATE facet_formats facet_raster stb benchmark::benchmark
+  benchmark::benchmark_main)
+target_include_directories(bench_output PRIVATE ${STB_INCLUDE_DIR})
+
 # bench_measure: facet view's measure-mode snap over 1,000,000 vertices.
 add_executable(bench_measure bench_measure.cpp)
 target_link_libraries(bench_measure PRIVATE facet_viewer benchmark::benchmark)

@@ -9,6 +9,7 @@ add_library(facet_formats
   position_welder.cpp
   stl/stl.cpp
   io/image_io.cpp
+  io/png_writer.cpp
   io/gif_writer.cpp
   io/gzip.cpp
   vrml/vrml_tokenizer.cpp

@@ -13,6 +13,7 @@ add_library(facet_viewer
   viewer/caption.cpp
   viewer/coarse_mesh.cpp
   viewer/frame.cpp
+  viewer/framebuffer_image.cpp
   viewer/load_model.cpp
   viewer/load_progress.cpp
   viewer/luma_colors.cpp

@@ -2,8 +2,34 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace facet {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::align_val_t kCacheLine{64};
+} // namespace
+
+void* allocateFrameMemory(std::size_t bytes) {
+    if (bytes < kHugePage) return ::operator new(bytes, kCacheLine);
+    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void* p = ::operator new (rounded, std::align_val_t{kHugePage});
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, rounded, MADV_HUGEPAGE); // advice only: failing (THP "never") changes nothing
+#endif
+    return p;
+}
+
+void freeFrameMemory(void* p, std::size_t bytes) {
+    if (bytes < kHugePage)
+        ::operator delete(p, kCacheLine);
+    else
+        ::operator delete (p, std::align_val_t{kHugePage});
+}
 
 void Framebuffer::resize(int w, int h) {
     width = w;

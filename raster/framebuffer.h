@@ -17,36 +17,46 @@
 
 #include "raster/accumulation.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
-#include <new>
 #include <vector>
 
 namespace facet {
 
-// Buffers start on a cache line (64 bytes): with a width that is a multiple of 16 every tile row
-// then starts on a line, which lets the streaming clear write whole lines (unaligned, it is
-// several times slower on the machines measured).
+// The memory of FrameMemoryAllocator: `bytes` on a 64-byte boundary, or for 2 MiB and more on a
+// 2 MiB boundary advised as huge pages. freeFrameMemory() takes the same size. Throws
+// std::bad_alloc. Also used for the Renderer's per-draw vertex arrays (raster/renderer.cpp), the
+// other big arrays a one-frame `facet render` touches for the first time.
+void* allocateFrameMemory(std::size_t bytes);
+void freeFrameMemory(void* p, std::size_t bytes);
+
+// The allocator of the framebuffer planes. Buffers start on a cache line (64 bytes): with a width
+// that is a multiple of 16 every tile row then starts on a line, which lets the streaming clear
+// write whole lines (unaligned, it is several times slower on the machines measured). Buffers of 2
+// MiB and more start on a 2 MiB boundary and are advised as transparent huge pages (Linux madvise
+// MADV_HUGEPAGE, where THP is in "madvise" mode as Debian's default): the first touch of a 1080p
+// colour + depth pair then costs 8 page faults instead of 4000, which on a virtual machine is ~40
+// ms of a `facet render`.
 template <typename T>
-struct CacheLineAllocator {
+struct FrameMemoryAllocator {
     using value_type = T;
-    static constexpr std::align_val_t kAlignment{64};
-    CacheLineAllocator() = default;
+    FrameMemoryAllocator() = default;
     template <typename U>
-    CacheLineAllocator(const CacheLineAllocator<U>&) {}
-    T* allocate(std::size_t n) {
-        return static_cast<T*>(::operator new(n * sizeof(T), kAlignment));
-    }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+    FrameMemoryAllocator(const FrameMemoryAllocator<U>&) {}
+    T* allocate(std::size_t n) { return static_cast<T*>(allocateFrameMemory(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t n) { freeFrameMemory(p, n * sizeof(T)); }
     template <typename U>
-    bool operator==(const CacheLineAllocator<U>&) const {
+    bool operator==(const FrameMemoryAllocator<U>&) const {
         return true;
     }
 };
 
-using ColorBuffer = std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>>;
-using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
-using StencilBuffer = std::vector<std::uint8_t, CacheLineAllocator<std::uint8_t>>;
+template <typename T>
+using FrameArray = std::vector<T, FrameMemoryAllocator<T>>;
+using ColorBuffer = FrameArray<std::uint32_t>;
+using DepthBuffer = FrameArray<float>;
+using StencilBuffer = FrameArray<std::uint8_t>;
 
 struct Framebuffer {
     int width = 0;

@@ -118,17 +118,17 @@ struct Renderer::Impl {
     int rangeCount;
     Framebuffer* target = nullptr;
     int tilesX = 0, tilesY = 0;
-    std::vector<std::vector<BinEntry>> bins;              // [range * tileCount + tile]
-    std::vector<std::vector<ShadedVertex>> extra;         // [range]: vertices made by clipping
-    std::vector<RenderStats> rangeStats;                  // [range]
-    std::vector<std::vector<ShadedVertex>> vertexBuffers; // one per draw of the frame, reused
-    std::vector<std::uint16_t> outcodes;                  // of the current draw
-    std::vector<glm::ivec2> windowXY;                     // of the current draw: what binning reads
+    std::vector<std::vector<BinEntry>> bins;             // [range * tileCount + tile]
+    std::vector<std::vector<ShadedVertex>> extra;        // [range]: vertices made by clipping
+    std::vector<RenderStats> rangeStats;                 // [range]
+    std::vector<FrameArray<ShadedVertex>> vertexBuffers; // one per draw of the frame, reused
+    FrameArray<std::uint16_t> outcodes;                  // of the current draw
+    FrameArray<glm::ivec2> windowXY;                     // of the current draw: what binning reads
     std::vector<DrawRecord> draws;
 
     // Texture coordinates and fog coordinates, parallel to vertexBuffers / extra, filled only by
     // draws whose FragmentPipeline is active (raster/varyings.h).
-    std::vector<std::vector<VertexVaryings>> varyingBuffers;
+    std::vector<FrameArray<VertexVaryings>> varyingBuffers;
     std::vector<std::vector<VertexVaryings>> extraVaryings; // [range]
     RenderStats last;
     RenderStats pending; // of the draws not yet flushed: timings, and the counts of skipped ones
@@ -307,7 +307,7 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
 
     const std::uint32_t drawIndex = static_cast<std::uint32_t>(im.draws.size());
     if (im.vertexBuffers.size() <= drawIndex) im.vertexBuffers.resize(drawIndex + 1);
-    std::vector<ShadedVertex>& shaded = im.vertexBuffers[drawIndex];
+    FrameArray<ShadedVertex>& shaded = im.vertexBuffers[drawIndex];
     if (shaded.size() < vertexCount) shaded.resize(vertexCount);
     if (im.outcodes.size() < vertexCount) im.outcodes.resize(vertexCount);
     if (im.windowXY.size() < vertexCount) im.windowXY.resize(vertexCount);
@@ -315,7 +315,7 @@ void Renderer::Impl::draw(Framebuffer& fb, const PipelineState& state, const Ver
     VertexVaryings* varyings = nullptr;
     if (pipeline.active()) {
         if (im.varyingBuffers.size() <= drawIndex) im.varyingBuffers.resize(drawIndex + 1);
-        std::vector<VertexVaryings>& buffer = im.varyingBuffers[drawIndex];
+        FrameArray<VertexVaryings>& buffer = im.varyingBuffers[drawIndex];
         if (buffer.size() < vertexCount) buffer.resize(vertexCount);
         varyings = buffer.data();
     }

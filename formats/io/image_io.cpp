@@ -1,38 +1,19 @@
 #include "formats/io/image_io.h"
 
-#include "formats/io/atomic_file.h"
-
 #include <algorithm>
 #include <limits>
 #include <span>
 #include <stb_image.h>
-#include <stb_image_write.h>
 #include <stdexcept>
 
 namespace facet {
-
-namespace {
-
-void appendToVector(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-    const auto* bytes = static_cast<const std::uint8_t*>(data);
-    out->insert(out->end(), bytes, bytes + size);
-}
-
-} // namespace
 
 void writePng(const std::string& path, const Image& image) {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
         throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
-
-    // Encode in memory first: a failure then never touches the file system.
-    std::vector<std::uint8_t> png;
-    if (!stbi_write_png_to_func(appendToVector, &png, image.width, image.height, 4,
-                                image.rgba.data(), image.width * 4))
-        throw std::runtime_error(path + ": PNG encoding failed");
-
-    writeFileAtomically(path, std::as_bytes(std::span(png)));
+    writePng(path, ImageRows{image.width, image.height, image.rgba.data(),
+                             std::ptrdiff_t(image.width) * 4});
 }
 
 Image readImage(const std::string& path) {

@@ -1,9 +1,11 @@
-// formats/io/image_io.h: reading and writing RGBA8 images (PNG, JPEG through stb_image).
+// formats/io/image_io.h: reading RGBA8 images (PNG, JPEG, ... through stb_image) and writing an
+// Image as PNG.
 //
 // Contract
 // - Images are top-down rows of 4 bytes per pixel (R, G, B, A), as PNG stores them.
-// - writePng() writes to a temporary file beside the target and renames it over the target,
-//   so a failed or interrupted run never leaves a half-written PNG over a good one.
+// - writePng(path, Image) is formats/io/png_writer.h's writePng of the image's rows (temporary
+//   file + rename, so a failed or interrupted run never leaves a half-written PNG over a good
+//   one); an image whose rgba is not width * height * 4 bytes is an error.
 // - decodeImage() decodes a file's bytes already in memory (PNG, JPEG, GIF's first frame, BMP,
 //   TGA, ... whatever stb_image reads) and says how many components the file holds: 1 grey,
 //   2 grey + alpha, 3 RGB, 4 RGBA (palette PNGs count as RGB, or RGBA with a tRNS chunk; a
@@ -13,6 +15,8 @@
 // - Errors throw std::runtime_error naming the file.
 // - Thread-safety: stb_image keeps its failure reason per thread; no other shared state.
 #pragma once
+
+#include "formats/io/png_writer.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,12 +1,12 @@
 #include "frontends/cli/render_command.h"
 
-#include "formats/io/image_io.h"
 #include "formats/load_error.h"
 #include "frontends/cli/cli.h"
 #include "frontends/cli/option_checks.h"
 #include "frontends/cli/progress.h"
 #include "frontends/cli/render_sheet.h"
 #include "frontends/viewer/frame.h"
+#include "frontends/viewer/framebuffer_image.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/materials.h"
 #include "raster/framebuffer.h"
@@ -374,11 +374,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
 
     if (request.output.empty()) return 0;
     try {
-        Image image;
-        image.width = fb.width;
-        image.height = fb.height;
-        image.rgba = topDownRgba(fb);
-        writePng(request.output, image);
+        writePng(request.output, framebufferRows(fb));
     } catch (const std::exception& e) {
         err << e.what() << "\n";
         return 1;

@@ -1,10 +1,10 @@
 #include "frontends/cli/render_sheet.h"
 
-#include "formats/io/image_io.h"
 #include "frontends/cli/cli.h"
 #include "frontends/cli/progress.h"
 #include "frontends/cli/render_command.h"
 #include "frontends/viewer/frame.h"
+#include "frontends/viewer/framebuffer_image.h"
 #include "frontends/viewer/sheet.h"
 #include "frontends/viewer/tiling.h"
 #include "raster/framebuffer.h"
@@ -60,11 +60,7 @@ int runSheet(const RenderRequest& request, std::ostream& out, std::ostream& err)
     }
 
     try {
-        Image image;
-        image.width = fb.width;
-        image.height = fb.height;
-        image.rgba = topDownRgba(fb);
-        writePng(request.output, image);
+        writePng(request.output, framebufferRows(fb));
     } catch (const std::exception& e) {
         err << e.what() << "\n";
         return 1;

@@ -2,9 +2,9 @@
 
 #include "formats/io/ascii_case.h"
 #include "formats/io/gif_writer.h"
-#include "formats/io/image_io.h"
 #include "frontends/cli/option_checks.h"
 #include "frontends/cli/progress.h"
+#include "frontends/viewer/framebuffer_image.h"
 #include "frontends/viewer/turntable.h"
 
 #include <CLI/CLI.hpp>
@@ -21,14 +21,6 @@ namespace {
 
 bool endsWithGif(const std::string& path) {
     return path.size() >= 4 && asciiLowercase(path.substr(path.size() - 4)) == ".gif";
-}
-
-Image imageOf(const Framebuffer& fb) {
-    Image image;
-    image.width = fb.width;
-    image.height = fb.height;
-    image.rgba = topDownRgba(fb);
-    return image;
 }
 
 } // namespace
@@ -118,10 +110,10 @@ int writeTurntable(const TurntableRequest& request, Renderer& renderer, const Sc
             renderFrame(renderer, scene, turntableFrame(settings, k, request.frames), width, height,
                         resources, fb);
             if (gif) {
-                gif->addFrame(imageOf(fb));
+                gif->addFrame(framebufferImage(fb));
             } else {
                 current = framePath(request.output, k);
-                writePng(current, imageOf(fb));
+                writePng(current, framebufferRows(fb));
             }
         }
         if (gif) gif->finish();

@@ -1,7 +1,7 @@
 #include "frontends/window/view_window.h"
 
-#include "formats/io/image_io.h"
 #include "frontends/viewer/frame_detail.h"
+#include "frontends/viewer/framebuffer_image.h"
 #include "frontends/viewer/load_progress.h"
 #include "frontends/viewer/recent_files.h"
 #include "frontends/viewer/sheet.h"
@@ -221,11 +221,7 @@ std::string windowTitle(const ViewRequest& request) {
 bool writeScreenshot(const Framebuffer& fb, const std::string& path, std::ostream& out,
                      std::ostream& err) {
     try {
-        Image image;
-        image.width = fb.width;
-        image.height = fb.height;
-        image.rgba = topDownRgba(fb);
-        writePng(path, image);
+        writePng(path, framebufferRows(fb));
     } catch (const std::exception& e) {
         err << e.what() << "\n";
         return false;

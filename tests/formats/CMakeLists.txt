@@ -1,8 +1,8 @@
 # tests/formats: the readers (STL now, VRML later), the scene model, welding and normals, PNG I/O.
 facet_add_gtest(test_formats unit
   SOURCES test_stl.cpp test_mesh_build.cpp test_position_welder.cpp test_load_error.cpp test_ascii_case.cpp
-          test_scene.cpp test_image_io.cpp
-  LIBS facet_formats)
+          test_scene.cpp test_image_io.cpp test_png_writer.cpp
+  LIBS facet_formats ZLIB::ZLIB)
 facet_add_gtest(test_writers unit
   SOURCES test_writers.cpp test_model_usage.cpp test_vrml_texture_transform.cpp
   LIBS facet_formats ZLIB::ZLIB stb)

@@ -1,7 +1,7 @@
 # tests/frontends: camera, materials, scene drawing and `facet render`, in-process, plus
 # ctest runs of the real `facet` binary for its exit codes.
 facet_add_gtest(test_frontends unit
-  SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp
+  SOURCES test_camera.cpp test_materials.cpp test_scene_draw.cpp test_render_command.cpp test_framebuffer_image.cpp
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
     test_feature_edges.cpp test_render_display.cpp test_render_stereo.cpp test_render_cuts.cpp

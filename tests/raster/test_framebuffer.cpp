@@ -1,5 +1,7 @@
 #include "raster/framebuffer.h"
 
+#include <cstdint>
+#include <cstring>
 #include <gtest/gtest.h>
 
 namespace facet {
@@ -34,6 +36,28 @@ TEST(Framebuffer, TopDownFlipsRows) {
     EXPECT_EQ(rgba[0], 20); // top-left of the image = (0, 2) in GL
     EXPECT_EQ(rgba[4], 21);
     EXPECT_EQ(rgba[16], 0); // bottom row
+}
+
+TEST(Framebuffer, FrameMemoryIsAlignedForTheClearAndForHugePages) {
+    // Small buffers start on a cache line, 2 MiB and more on a 2 MiB boundary (madvise'd as huge
+    // pages): what the streaming clear and the first-touch cost rely on.
+    for (std::size_t bytes : {std::size_t(1), std::size_t(4096), (std::size_t(2) << 20) - 1}) {
+        void* p = allocateFrameMemory(bytes);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 64, 0u) << bytes;
+        std::memset(p, 1, bytes);
+        freeFrameMemory(p, bytes);
+    }
+    for (std::size_t bytes : {std::size_t(2) << 20, (std::size_t(5) << 20) + 3}) {
+        void* p = allocateFrameMemory(bytes);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % (std::size_t(2) << 20), 0u) << bytes;
+        std::memset(p, 1, bytes);
+        freeFrameMemory(p, bytes);
+    }
+    Framebuffer fb;
+    fb.resize(1920, 1080);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(fb.color.data()) % (std::size_t(2) << 20), 0u);
+    EXPECT_EQ(fb.color[1920 * 1080 - 1], 0u) << "resize() still zero-fills";
+    EXPECT_EQ(fb.depth[0], 0.0f);
 }
 
 } // namespace facet
