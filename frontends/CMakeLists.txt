@@ -59,20 +59,24 @@ target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUD
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 
 # facet_window: `facet view`, the interactive window (frontends/window/, the only SDL user),
-# built when SDL2 (libsdl2-dev) is found; the `facet` executable then runs `view` through it.
+# built when SDL2 (libsdl2-dev) is found, in its own executable facet-view, which `facet view`
+# starts (frontends/cli/main.cpp: `facet` itself links no SDL, so a render does not load it).
 find_package(SDL2 CONFIG QUIET)
+add_executable(facet cli/main.cpp)
+target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
 if(SDL2_FOUND)
   add_library(facet_window window/view_session.cpp window/view_window.cpp window/window_ui.cpp
     window/window_surface.cpp window/view_measure.cpp window/view_script.cpp
     window/view_script_player.cpp window/frame_worker.cpp window/model_loader.cpp
     window/frame_stats.cpp)
   target_link_libraries(facet_window PUBLIC facet_cli facet_ui SDL2::SDL2)
-  add_executable(facet window/main.cpp)
-  target_link_libraries(facet PRIVATE facet_window facet_cli facet_raster facet_formats)
+  add_executable(facet-view window/main.cpp)
+  target_link_libraries(facet-view PRIVATE facet_window facet_cli facet_raster facet_formats)
+  target_compile_definitions(facet PRIVATE FACET_HAVE_WINDOW)
+  # Building facet builds the window it starts (tests and scripts name only facet).
+  add_dependencies(facet facet-view)
 else()
   message(STATUS "SDL2 not found: facet view is not built")
-  add_executable(facet cli/main.cpp)
-  target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
 endif()
 
 # The project's sample model, generated (tools/make_sample.cpp) and checked in:

@@ -1,6 +1,7 @@
-// frontends/window/main.cpp: the `facet` executable of a build with SDL2: frontends/cli/cli.h's
+// frontends/window/main.cpp: the `facet-view` executable of a build with SDL2, which `facet view`
+// starts (frontends/cli/main.cpp, with the same arguments): frontends/cli/cli.h's
 // runFacetCommandLine() on the process's arguments, with `facet view` run by the window
-// (frontends/window/view_window.h). Without SDL2 the executable is frontends/cli/main.cpp's.
+// (frontends/window/view_window.h). It takes the other subcommands too, as `facet` does.
 #include "frontends/cli/cli.h"
 #include "frontends/window/view_window.h"
 

@@ -66,6 +66,19 @@ function(facet_exit_test name code regex)
 endfunction()
 
 set(sample "${PROJECT_SOURCE_DIR}/samples/bracket.stl")
+
+# `facet` links no window library (its start-up stays small: frontends/cli/main.cpp), and
+# `facet view` without facet-view beside it says which file it could not start.
+if(TARGET facet-view)
+  add_test(NAME facet_cli_links_no_sdl
+    COMMAND sh -c "readelf -d \"$<TARGET_FILE:facet>\" | grep NEEDED; if readelf -d \"$<TARGET_FILE:facet>\" | grep -q 'NEEDED.*SDL'; then echo LINKS-SDL; fi")
+  set_tests_properties(facet_cli_links_no_sdl PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "libc[.]so" FAIL_REGULAR_EXPRESSION "LINKS-SDL")
+  add_test(NAME facet_cli_view_without_window
+    COMMAND sh -c "mkdir -p '${FACET_CLI_SCRATCH}/alone' && cp \"$<TARGET_FILE:facet>\" '${FACET_CLI_SCRATCH}/alone/facet' && '${FACET_CLI_SCRATCH}/alone/facet' view '${PROJECT_SOURCE_DIR}/samples/bracket.stl' 2>&1; echo exit=$?")
+  set_tests_properties(facet_cli_view_without_window PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "facet view: cannot start [^\n]*alone/facet-view: No such file or directory\nexit=1")
+endif()
 facet_exit_test(help 0 "--resolution" render --help)
 facet_exit_test(no_subcommand 2 "subcommand")
 facet_exit_test(no_model 2 "model" render)
