@@ -7,8 +7,9 @@
 // (tests/reference/test_scenes.h: makeStandardState, i.e. camera fitted, headlight, brass
 // material, depth test GL_LESS, smooth shading, no culling) and a fill-bound stack of 8
 // screen-covering quads drawn back to front with the depth test on; each at 1920x1080 and
-// 800x600. Counters: items_per_second = triangles/s; pixels/s = frame pixels/s; fragments/s =
-// pixels/s times the depth complexity (the quads).
+// 800x600; the 1M sphere also as a red/cyan anaglyph (two eyes through colour masks) and cut by
+// three clip planes under linear fog. Counters: items_per_second = triangles/s; pixels/s = frame
+// pixels/s; fragments/s = pixels/s times the depth complexity (the quads).
 //
 // The process re-executes itself once with GLIBC_TUNABLES set (glibc reads it at start-up
 // only): without it glibc hands llvmpipe's per-frame memory back to the kernel and Mesa runs
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
 #include <string>
@@ -48,6 +50,12 @@ struct SceneSpec {
     int quadLayers;
     bool wireframe = false; // the sphere in glPolygonMode(GL_LINE), back faces culled
     bool textured = false;  // the sphere with a mipmapped texture (LINEAR_MIPMAP_LINEAR, MODULATE)
+    // Red/cyan anaglyph: the sphere twice, from eyes 0.06 radii apart, through glColorMask
+    // (red, then green + blue) with a depth clear between them, as facet render --stereo does.
+    bool anaglyph = false;
+    // A cut section with fog: three user clip planes (2.12) cutting a corner off the sphere
+    // and linear fog (3.10) from its front to its back.
+    bool cutFog = false;
 };
 
 // Meshes are big (5M triangles: 120 MB): build each once, keep it for the whole run.
@@ -93,7 +101,33 @@ ReferenceScene sceneOf(const SceneSpec& spec) {
             state.texture.sampler.minFilter = facet::TextureFilter::LinearMipmapLinear;
             state.texture.envMode = facet::TextureEnvMode::Modulate;
         }
-        scene.draws.push_back(facet::test::drawOf(sphereMesh(spec.sphereTriangles), state));
+        if (spec.cutFog) {
+            // Eye-space planes through points half a radius from the centre: n . (x - c) >= -0.5.
+            const glm::vec3 centre = glm::vec3(state.modelview * glm::vec4(0, 0, 0, 1));
+            const glm::vec3 normals[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+            for (int k = 0; k < 3; ++k)
+                state.clipPlanes[k] = {true,
+                                       glm::vec4(normals[k], 0.5f - glm::dot(normals[k], centre))};
+            state.fog.enabled = true;
+            state.fog.mode = facet::FogMode::Linear;
+            state.fog.color = scene.clearColor;
+            state.fog.start = -centre.z - 1.0f;
+            state.fog.end = -centre.z + 1.0f;
+        }
+        if (spec.anaglyph) {
+            const glm::mat4 modelview = state.modelview;
+            for (int eye = 0; eye < 2; ++eye) {
+                const float shift = eye == 0 ? 0.03f : -0.03f;
+                state.modelview =
+                    glm::translate(glm::mat4(1.0f), glm::vec3(shift, 0, 0)) * modelview;
+                state.colorMask = eye == 0 ? facet::ColorMask{true, false, false, true}
+                                           : facet::ColorMask{false, true, true, true};
+                scene.draws.push_back(facet::test::drawOf(sphereMesh(spec.sphereTriangles), state));
+                if (eye == 1) scene.draws.back().clearBefore = facet::kClearDepth;
+            }
+        } else {
+            scene.draws.push_back(facet::test::drawOf(sphereMesh(spec.sphereTriangles), state));
+        }
     } else {
         PipelineState state; // identity matrices, lighting off, per-vertex colours
         state.viewport = {0, 0, spec.width, spec.height, 0.0f, 1.0f};
@@ -278,6 +312,8 @@ int main(int argc, char** argv) {
         specs.push_back({"sphere_5M" + size, w, h, 5'000'000, 0});
         specs.push_back({"quads_8deep" + size, w, h, 0, 8});
         specs.push_back({"wire_1M" + size, w, h, 1'000'000, 0, true});
+        specs.push_back({"anaglyph_1M" + size, w, h, 1'000'000, 0, false, false, true});
+        specs.push_back({"cut_fog_1M" + size, w, h, 1'000'000, 0, false, false, false, true});
     }
     const std::string mesaName = "/mesa_" + mesaDriver() + "_" + mesaThreads() + "t";
     for (const SceneSpec& spec : specs) {

@@ -431,6 +431,10 @@ void rasterizeLineEntry(const TileTarget& tt, const PixelRect& clip, const DrawR
 
 } // namespace
 
+// How many bin entries ahead rasterizeTile() prefetches vertices (a few triangles' work covers a
+// memory latency).
+constexpr std::size_t kPrefetchAhead = 8;
+
 void Renderer::Impl::rasterizeTile(int tile) {
     const int tx = tile % tilesX, ty = tile / tilesX;
     const PixelRect tileRect{tx * kTileSize, ty * kTileSize,
@@ -522,6 +526,14 @@ void Renderer::Impl::rasterizeTile(int tile) {
                                                     : nullptr,
                                        withVaryings ? extraVaryings[best].data() : nullptr);
                     continue;
+                }
+                // The vertices of a triangle a few entries ahead: a 1M-triangle frame misses the
+                // cache on most vertex reads otherwise (the vertex stage wrote them long before).
+                if (i + kPrefetchAhead < bin.size()) {
+                    const BinEntry& ahead = bin[i + kPrefetchAhead];
+                    for (int k = 0; k < 3; ++k)
+                        if (!(ahead.v[k] & kExtraVertexBit))
+                            __builtin_prefetch(&drawVertices[ahead.v[k]]);
                 }
                 const ShadedVertex* v[3];
                 for (int k = 0; k < 3; ++k)
