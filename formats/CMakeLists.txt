@@ -27,6 +27,13 @@ add_library(facet_formats
   io/atomic_file.cpp
   stl/stl_writer.cpp
   vrml/vrml_writer.cpp
+  check/stored_facets.cpp
+  check/edge_map.cpp
+  check/vertex_on_edge.cpp
+  check/self_intersections.cpp
+  check/check_report.cpp
+  check/mesh_check.cpp
+  check/mesh_repair.cpp
 )
 target_include_directories(facet_formats PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR}
   PRIVATE ${FASTFLOAT_INCLUDE_DIR} ${STB_INCLUDE_DIR})

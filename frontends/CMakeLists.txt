@@ -51,7 +51,7 @@ target_include_directories(facet_ui SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR})
 target_link_libraries(facet_ui PUBLIC facet_viewer facet_raster facet_options ${IMGUI_LIBRARY})
 
 # facet_cli: the subcommands, as a library so that tests run them in-process.
-add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/cli.cpp cli/view_command.cpp
+add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/check_command.cpp cli/json_text.cpp cli/cli.cpp cli/view_command.cpp
   cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
   cli/grid_options.cpp cli/render_arguments.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})

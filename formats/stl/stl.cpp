@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fast_float/fast_float.h>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -153,14 +154,16 @@ struct AsciiParser {
     }
 };
 
-Scene readAscii(std::string_view text, const std::string& name, std::size_t start,
-                const StlOptions& options) {
+// The facets as stored (welded positions, corner indices, the file's normals, warnings).
+StlFacets parseAscii(std::string_view text, const std::string& name, std::size_t start) {
     AsciiParser parser{text, name, start};
     // Typical files spend 200-260 bytes a facet; the welder grows if this is short.
     std::size_t estimatedFacets = text.size() / 256 + 1;
     PositionWelder welder(estimatedFacets);
-    std::vector<std::uint32_t> indices;
-    std::vector<glm::vec3> hints;
+    StlFacets facets;
+    facets.format = "stl-ascii";
+    std::vector<std::uint32_t>& indices = facets.indices;
+    std::vector<glm::vec3>& hints = facets.normals;
     reserveHuge(indices, 3 * estimatedFacets);
     reserveHuge(hints, estimatedFacets);
     std::size_t badNormals = 0;
@@ -220,17 +223,25 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
         parser.pos -= 5; // let the loop head consume it
     }
 
-    Scene scene;
-    scene.format = "stl-ascii";
     if (badNormals > 0)
-        scene.warnings.push_back(formatSourceMessage(
+        facets.warnings.push_back(formatSourceMessage(
             name, textPlace(text, firstBadNormal), "warning",
             std::to_string(badNormals) +
                 " facet normal(s) NaN or infinite: recomputed from the vertices"));
+    facets.positions = std::move(welder.positions);
+    return facets;
+}
+
+Scene readAscii(std::string_view text, const std::string& name, std::size_t start,
+                const StlOptions& options) {
+    StlFacets facets = parseAscii(text, name, start);
+    Scene scene;
+    scene.format = facets.format;
+    scene.warnings = std::move(facets.warnings);
     MeshBuildInput input;
-    input.positions = welder.positions;
-    input.indices = indices;
-    input.faceNormals = hints;
+    input.positions = facets.positions;
+    input.indices = facets.indices;
+    input.faceNormals = facets.normals;
     input.creaseAngleDegrees = options.creaseAngleDegrees;
     scene.meshes.push_back(buildDisplayMesh(input));
     scene.shapes.push_back(Shape{});
@@ -254,8 +265,8 @@ std::size_t findInHeader(const unsigned char* header, std::string_view key, std:
     return at;
 }
 
-Scene readBinary(const unsigned char* data, std::size_t size, const std::string& name,
-                 const StlOptions& options) {
+// The facet count of the header, checked against the file's size and the 32-bit index limit.
+std::size_t binaryFacetCount(const unsigned char* data, std::size_t size, const std::string& name) {
     const std::uint64_t count = readU32(data + kHeaderBytes);
     const std::uint64_t needed = kBinaryPrefix + kFacetBytes * count;
     if (needed > size)
@@ -267,15 +278,106 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
         throw LoadError(name, bytePlace(kHeaderBytes),
                         "too many facets (" + std::to_string(count) + ", at most " +
                             std::to_string(kMaxFacets) + ")");
+    return static_cast<std::size_t>(count);
+}
 
-    // `count` fits the file size, so these allocations are bounded by it.
-    const std::size_t facets = static_cast<std::size_t>(count);
+glm::vec3 facetVertex(const unsigned char* facetData, std::size_t f, int k) {
+    glm::vec3 p;
+    std::memcpy(&p, facetData + kFacetBytes * f + 12 + 12 * k, 12);
+    return PositionWelder::canonical(p);
+}
+
+// Facet f's stored normal; false (and 0) when a component is NaN or infinite.
+bool facetFileNormal(const unsigned char* facetData, std::size_t f, glm::vec3& normal) {
+    std::memcpy(&normal, facetData + kFacetBytes * f, 12);
+    if (std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z)) return true;
+    normal = glm::vec3(0.0f);
+    return false;
+}
+
+// Every facet's corners welded into `welder` (3 indices per facet into `indices`, sized by the
+// caller) and its attribute word read; a NaN or infinite coordinate throws LoadError.
+void weldBinary(const unsigned char* facetData, std::size_t facets, const std::string& name,
+                PositionWelder& welder, std::vector<std::uint32_t>& indices,
+                std::vector<std::uint16_t>& attributes, bool& anyBit15) {
+    // Welding in blocks: validate and hash a block's vertices (prefetching their table slots),
+    // then add them, so the table's cache misses overlap (PositionWelder::prefetch).
+    constexpr std::size_t kBlockFacets = 16;
+    glm::vec3 blockPoints[3 * kBlockFacets];
+    std::uint64_t blockHashes[3 * kBlockFacets];
+    for (std::size_t blockBegin = 0; blockBegin < facets; blockBegin += kBlockFacets) {
+        const std::size_t blockEnd = std::min(facets, blockBegin + kBlockFacets);
+        for (std::size_t f = blockBegin; f < blockEnd; ++f) {
+            const unsigned char* facet = facetData + kFacetBytes * f;
+            std::array<std::uint32_t, 9> bits;
+            std::memcpy(bits.data(), facet + 12, 36);
+            std::uint32_t infOrNan = 0;
+            for (int i = 0; i < 9; ++i) infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
+            if (infOrNan) {
+                int i = std::countr_zero(infOrNan) + 3;
+                throw LoadError(name, bytePlace(kBinaryPrefix + kFacetBytes * f + 4 * i),
+                                "facet " + std::to_string(f) +
+                                    ": vertex coordinate is NaN or infinite");
+            }
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t j = 3 * (f - blockBegin) + k;
+                blockPoints[j] = facetVertex(facetData, f, k);
+                blockHashes[j] = PositionWelder::hash(blockPoints[j]);
+                welder.prefetch(blockHashes[j]);
+            }
+            std::uint16_t attribute = readU16(facet + 48);
+            attributes[f] = attribute;
+            anyBit15 |= (attribute & 0x8000u) != 0;
+        }
+        for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
+            indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
+    }
+}
+
+// The warnings every binary read gives: bytes after the last facet, non-finite normals.
+void binaryWarnings(std::size_t size, std::size_t facets, std::size_t badNormals,
+                    std::size_t firstBadNormal, const std::string& name,
+                    std::vector<std::string>& warnings) {
+    const std::size_t needed = kBinaryPrefix + kFacetBytes * facets;
+    if (size > needed)
+        warnings.push_back(formatSourceMessage(name, bytePlace(needed), "warning",
+                                               std::to_string(size - needed) +
+                                                   " byte(s) after the last facet ignored"));
+    if (badNormals > 0)
+        warnings.push_back(formatSourceMessage(
+            name, bytePlace(firstBadNormal), "warning",
+            std::to_string(badNormals) +
+                " facet normal(s) NaN or infinite: recomputed from the vertices"));
+}
+
+StlFacets readBinaryFacets(const unsigned char* data, std::size_t size, const std::string& name) {
+    const std::size_t facets = binaryFacetCount(data, size, name);
     const unsigned char* const facetData = data + kBinaryPrefix;
-    auto facetVertex = [&](std::size_t f, int k) {
-        glm::vec3 p;
-        std::memcpy(&p, facetData + kFacetBytes * f + 12 + 12 * k, 12);
-        return PositionWelder::canonical(p);
-    };
+    StlFacets result;
+    result.format = "stl-binary";
+    PositionWelder welder(facets);
+    reserveHuge(result.indices, 3 * facets);
+    result.indices.resize(3 * facets);
+    std::vector<std::uint16_t> attributes(facets);
+    bool anyBit15 = false;
+    weldBinary(facetData, facets, name, welder, result.indices, attributes, anyBit15);
+    reserveHuge(result.normals, facets);
+    result.normals.resize(facets);
+    std::size_t badNormals = 0;
+    std::size_t firstBadNormal = 0;
+    for (std::size_t f = 0; f < facets; ++f)
+        if (!facetFileNormal(facetData, f, result.normals[f]) && badNormals++ == 0)
+            firstBadNormal = kBinaryPrefix + kFacetBytes * f;
+    binaryWarnings(size, facets, badNormals, firstBadNormal, name, result.warnings);
+    result.positions = std::move(welder.positions);
+    return result;
+}
+
+Scene readBinary(const unsigned char* data, std::size_t size, const std::string& name,
+                 const StlOptions& options) {
+    // The count fits the file size, so these allocations are bounded by it.
+    const std::size_t facets = binaryFacetCount(data, size, name);
+    const unsigned char* const facetData = data + kBinaryPrefix;
 
     // Face normals need only the facet's own bytes, not the welded indices, so they are
     // computed on a second thread while this one welds (the two take about as long). Every
@@ -299,12 +401,10 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     auto faceNormals = [&] {
         for (std::size_t f = 0; f < facets; ++f) {
             glm::vec3 hint;
-            std::memcpy(&hint, facetData + kFacetBytes * f, 12);
-            if (!std::isfinite(hint.x) || !std::isfinite(hint.y) || !std::isfinite(hint.z)) {
-                if (badNormals++ == 0) firstBadNormal = kBinaryPrefix + kFacetBytes * f;
-                hint = glm::vec3(0.0f);
-            }
-            const glm::vec3 a = facetVertex(f, 0), b = facetVertex(f, 1), c = facetVertex(f, 2);
+            if (!facetFileNormal(facetData, f, hint) && badNormals++ == 0)
+                firstBadNormal = kBinaryPrefix + kFacetBytes * f;
+            const glm::vec3 a = facetVertex(facetData, f, 0), b = facetVertex(facetData, f, 1),
+                            c = facetVertex(facetData, f, 2);
             FaceNormal n = computeFaceNormal(a, b, c, hint);
             geometric[f] = n.geometric;
             shading[f] = n.shading;
@@ -334,38 +434,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     attributes.resize(facets);
     bool anyBit15 = false;
 
-    // Welding in blocks: validate and hash a block's vertices (prefetching their table slots),
-    // then add them, so the table's cache misses overlap (PositionWelder::prefetch).
-    constexpr std::size_t kBlockFacets = 16;
-    glm::vec3 blockPoints[3 * kBlockFacets];
-    std::uint64_t blockHashes[3 * kBlockFacets];
-    for (std::size_t blockBegin = 0; blockBegin < facets; blockBegin += kBlockFacets) {
-        const std::size_t blockEnd = std::min(facets, blockBegin + kBlockFacets);
-        for (std::size_t f = blockBegin; f < blockEnd; ++f) {
-            const unsigned char* facet = facetData + kFacetBytes * f;
-            std::array<std::uint32_t, 9> bits;
-            std::memcpy(bits.data(), facet + 12, 36);
-            std::uint32_t infOrNan = 0;
-            for (int i = 0; i < 9; ++i) infOrNan |= ((bits[i] & 0x7F800000u) == 0x7F800000u) << i;
-            if (infOrNan) {
-                int i = std::countr_zero(infOrNan) + 3;
-                throw LoadError(name, bytePlace(kBinaryPrefix + kFacetBytes * f + 4 * i),
-                                "facet " + std::to_string(f) +
-                                    ": vertex coordinate is NaN or infinite");
-            }
-            for (int k = 0; k < 3; ++k) {
-                const std::size_t j = 3 * (f - blockBegin) + k;
-                blockPoints[j] = facetVertex(f, k);
-                blockHashes[j] = PositionWelder::hash(blockPoints[j]);
-                welder.prefetch(blockHashes[j]);
-            }
-            std::uint16_t attribute = readU16(facet + 48);
-            attributes[f] = attribute;
-            anyBit15 |= (attribute & 0x8000u) != 0;
-        }
-        for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
-            indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
-    }
+    weldBinary(facetData, facets, name, welder, indices, attributes, anyBit15);
     if (normalsThread.joinable())
         normalsThread.join();
     else
@@ -373,15 +442,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
 
     Scene scene;
     scene.format = "stl-binary";
-    if (size > needed)
-        scene.warnings.push_back(formatSourceMessage(name, bytePlace(needed), "warning",
-                                                     std::to_string(size - needed) +
-                                                         " byte(s) after the last facet ignored"));
-    if (badNormals > 0)
-        scene.warnings.push_back(formatSourceMessage(
-            name, bytePlace(firstBadNormal), "warning",
-            std::to_string(badNormals) +
-                " facet normal(s) NaN or infinite: recomputed from the vertices"));
+    binaryWarnings(size, facets, badNormals, firstBadNormal, name, scene.warnings);
 
     // Colour convention.
     const std::size_t colorAt = findInHeader(data, "COLOR=", 4);
@@ -474,15 +535,15 @@ bool secondLineIsAscii(std::string_view text, std::size_t solidAt) {
     return keywordAt(text, pos, "facet") || keywordAt(text, pos, "endsolid");
 }
 
-} // namespace
-
 // The rule: a file is read as ASCII when, after an optional UTF-8 BOM and whitespace, it
 // starts with the word "solid", its first 84 bytes hold no NUL byte (binary files with fewer
 // than 2^24 facets always have one in the count at bytes 80-83), and either the token after
 // the "solid" line is "facet" or "endsolid", or the size is not that of a binary file
 // (84 + 50 * count) and the first 4096 bytes hold no NUL. Everything else is binary, where the
 // count must fit the size; extra bytes after the last facet are ignored with a warning.
-Scene readStl(std::span<const std::byte> data, const std::string& name, const StlOptions& options) {
+// Returns the offset where ASCII text starts, or nullopt for binary; throws for a file that
+// is neither.
+std::optional<std::size_t> asciiStart(std::span<const std::byte> data, const std::string& name) {
     const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
     const std::size_t size = data.size();
     std::string_view text(reinterpret_cast<const char*>(bytes), size);
@@ -499,13 +560,31 @@ Scene readStl(std::span<const std::byte> data, const std::string& name, const St
     auto earlyNul = [&] { return std::memchr(bytes, 0, std::min<std::size_t>(size, 4096)); };
     if (startsSolid && !headHasNul &&
         (secondLineIsAscii(text, start) || (!binarySizeExact && !earlyNul())))
-        return readAscii(text, name, start, options);
+        return start;
     if (size < kBinaryPrefix)
         throw LoadError(name, bytePlace(0),
                         "not an STL file: not ASCII STL (no 'solid' followed by text at the "
                         "start) and too short for binary STL (" +
                             std::to_string(size) + " bytes, the header alone is 84)");
-    return readBinary(bytes, size, name, options);
+    return std::nullopt;
+}
+
+} // namespace
+
+Scene readStl(std::span<const std::byte> data, const std::string& name, const StlOptions& options) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+    if (std::optional<std::size_t> start = asciiStart(data, name))
+        return readAscii(std::string_view(reinterpret_cast<const char*>(bytes), data.size()), name,
+                         *start, options);
+    return readBinary(bytes, data.size(), name, options);
+}
+
+StlFacets readStlFacets(std::span<const std::byte> data, const std::string& name) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+    if (std::optional<std::size_t> start = asciiStart(data, name))
+        return parseAscii(std::string_view(reinterpret_cast<const char*>(bytes), data.size()), name,
+                          *start);
+    return readBinaryFacets(bytes, data.size(), name);
 }
 
 Scene readStlFile(const std::string& path, const StlOptions& options) {

@@ -18,6 +18,10 @@
 //   their own colour get the part colour (Magics COLOR=/MATERIAL=) or, when there is none,
 //   (204, 204, 204, 255), GL's default diffuse. Mesh::colors is empty when no facet has colour.
 //   A Magics MATERIAL= also becomes Scene::materials[0], used by the shape.
+// - readStlFacets(): the facets as the file stores them, for checking the file (formats/check/)
+//   rather than drawing it: corners welded exactly (formats/position_welder.h), in file order,
+//   and each facet's own normal; no display mesh, no smoothing, colours not decoded. Same
+//   detection, errors and warnings as readStl().
 // - NaN/infinite vertex coordinates are errors; a NaN/infinite facet normal is only a warning
 //   (the normal is recomputed). Warnings go to Scene::warnings, formatted like LoadError.
 // - Errors throw LoadError naming the file and the line (ASCII) or byte offset (binary).
@@ -27,8 +31,11 @@
 #include "formats/scene.h"
 
 #include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace facet {
 
@@ -49,5 +56,14 @@ struct StlOptions {
 Scene readStl(std::span<const std::byte> data, const std::string& name,
               const StlOptions& options = {});
 Scene readStlFile(const std::string& path, const StlOptions& options = {});
+
+struct StlFacets {
+    std::string format;                 // "stl-ascii" or "stl-binary", as Scene::format
+    std::vector<glm::vec3> positions;   // distinct, in order of first appearance
+    std::vector<std::uint32_t> indices; // 3 per facet: file order, corners in the file's order
+    std::vector<glm::vec3> normals;     // 1 per facet, as stored; (0, 0, 0) where NaN/infinite
+    std::vector<std::string> warnings;  // as Scene::warnings
+};
+StlFacets readStlFacets(std::span<const std::byte> data, const std::string& name);
 
 } // namespace facet

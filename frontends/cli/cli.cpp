@@ -1,5 +1,6 @@
 #include "frontends/cli/cli.h"
 
+#include "frontends/cli/check_command.h"
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
@@ -27,14 +28,18 @@ int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
     CLI::App* info = addInfoCommand(app, infoLine);
     ConvertCommandLine convertLine;
     CLI::App* convert = addConvertCommand(app, convertLine);
+    CheckCommandLine checkLine;
+    CLI::App* check = addCheckCommand(app, checkLine);
 
     RenderRequest renderRequest;
     ViewRequest viewRequest;
     ConvertRequest convertRequest;
+    CheckRequest checkRequest;
     std::optional<int> parseError = parseFacetCommandLine(app, args, out, err, [&] {
         if (render->parsed()) renderRequest = makeRenderRequest(renderLine);
         if (view->parsed()) viewRequest = makeViewRequest(viewLine);
         if (convert->parsed()) convertRequest = makeConvertRequest(convertLine);
+        if (check->parsed()) checkRequest = makeCheckRequest(checkLine);
     });
     if (parseError) return *parseError;
     if (render->parsed()) return runRender(renderRequest, out, err);
@@ -45,6 +50,7 @@ int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
     }
     if (info->parsed()) return runInfo(infoLine, out, err);
     if (convert->parsed()) return runConvert(convertRequest, out, err);
+    if (check->parsed()) return runCheck(checkRequest, out, err);
     return 2;
 }
 

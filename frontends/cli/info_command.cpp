@@ -2,6 +2,7 @@
 
 #include "formats/io/file_io.h"
 #include "frontends/cli/cli.h"
+#include "frontends/cli/json_text.h"
 #include "frontends/viewer/warning_summary.h"
 
 #include <CLI/CLI.hpp>
@@ -22,38 +23,6 @@ std::string number(double v, const char* format = "%.9g") {
     char buf[40];
     std::snprintf(buf, sizeof buf, format, v);
     return buf;
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        switch (c) {
-        case '"':
-            out += "\\\"";
-            break;
-        case '\\':
-            out += "\\\\";
-            break;
-        case '\n':
-            out += "\\n";
-            break;
-        case '\r':
-            out += "\\r";
-            break;
-        case '\t':
-            out += "\\t";
-            break;
-        default:
-            if (c < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                out += buf;
-            } else {
-                out += char(c);
-            }
-        }
-    }
-    return out + "\"";
 }
 
 std::string vec3(glm::vec3 v, const char* separator, const char* format = "%.9g") {
