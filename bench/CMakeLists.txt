@@ -27,3 +27,7 @@ if(TARGET facet_window AND TARGET facet_test_scenes)
   add_executable(bench_view bench_view.cpp)
   target_link_libraries(bench_view PRIVATE facet_window facet_test_scenes benchmark::benchmark)
 endif()
+# bench_check: `facet check` on the 1M-facet torus (bench/bench_torus.h); bench/check_vs_admesh.sh
+# compares it with admesh --exact on the same file in the same run.
+add_executable(bench_check bench_check.cpp)
+target_link_libraries(bench_check PRIVATE facet_formats benchmark::benchmark)

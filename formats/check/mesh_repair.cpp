@@ -103,7 +103,14 @@ PartRepair repairFacetPart(const FacetPart& part, double normalAngleDegrees) {
     const double cosLimit = std::cos(normalAngleDegrees * std::numbers::pi / 180.0);
     FacetPart& out = result.repaired;
     out.label = part.label;
-    out.positions = part.positions;
+    std::vector<std::uint32_t> newIndex(positions.size(), kNoFacet);
+    for (std::uint32_t i : indices) newIndex[i] = 0;
+    for (std::size_t v = 0; v < positions.size(); ++v)
+        if (newIndex[v] == 0) {
+            newIndex[v] = std::uint32_t(out.positions.size());
+            out.positions.push_back(positions[v]);
+        }
+    for (std::uint32_t& i : indices) i = newIndex[i];
     out.indices = std::move(indices);
     out.fileNormals.resize(kept);
     for (std::size_t f = 0; f < kept; ++f) {
@@ -111,8 +118,9 @@ PartRepair repairFacetPart(const FacetPart& part, double normalAngleDegrees) {
             std::swap(out.indices[3 * f + 1], out.indices[3 * f + 2]);
             ++result.facetsTurned;
         }
-        const glm::vec3 a = corner(out.indices, f, 0), b = corner(out.indices, f, 1),
-                        c = corner(out.indices, f, 2);
+        const glm::vec3 a = out.positions[out.indices[3 * f]],
+                        b = out.positions[out.indices[3 * f + 1]],
+                        c = out.positions[out.indices[3 * f + 2]];
         // As formats/stl/stl_writer.h computes the normal it writes.
         const glm::vec3 n = glm::cross(b - a, c - a);
         const float length = glm::length(n);

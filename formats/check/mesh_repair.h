@@ -15,7 +15,8 @@
 // - Normals: every facet's normal is the unit right-hand-rule normal of its (final) vertex
 //   order, in float; normalsChanged counts the stored normals that differed from it by more
 //   than normalAngleDegrees (a zero normal included), 0 when the part has none stored.
-// - Positions are the input's, unchanged (unused ones stay: no index moves).
+// - Positions are the input's, bit for bit, in their order; those no kept facet uses (a
+//   removed facet's own) are dropped, so a vertex left over cannot lie on another's edge.
 // - Thread-safety: pure function of its arguments.
 #pragma once
 

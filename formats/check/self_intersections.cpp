@@ -145,6 +145,8 @@ FacetPairs findSelfIntersections(std::span<const glm::vec3> positions,
         nodes[n].left = left;
         nodes[n].right = left + 1;
         nodes[n].end = nodes[n].begin; // inner
+        pending.push_back(left);
+        pending.push_back(left + 1);
     }
 
     auto corners = [&](std::uint32_t f, DVec3 out[3]) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <system_error>
+#include <thread>
 
 namespace facet {
 
@@ -12,19 +14,31 @@ namespace {
 
 constexpr int kAxisBits = 21; // cells per axis < 2^21, so a cell packs into 63 bits
 constexpr double kMaxCellsPerAxis = double(1 << 20);
+// Cell size in mean edge lengths: a piece of an edge then spans 1 or 2 cells per axis, each
+// holding a few vertices (measured on bench/bench_check.cpp's torus: 1 and 3 are slower).
+constexpr double kCellEdges = 2.0;
+// Edges per thread below which one thread is cheaper.
+constexpr std::size_t kEdgesPerThread = 100000;
 
 using DVec3 = glm::dvec3;
 
 struct VertexGrid {
     DVec3 origin{0};
     double cell = 1;
+    double inverseCell = 1;
     std::uint64_t mask = 0;
-    std::vector<std::uint64_t> cellOfVertex; // packed cell coordinates
-    std::vector<std::uint32_t> bucketStart;  // mask + 2 entries
-    std::vector<std::uint32_t> vertices;     // grouped by bucket, ascending within one
+    // The vertices grouped by bucket (ascending within one), with what the test reads, so
+    // that a bucket is one run of memory.
+    struct Entry {
+        glm::vec3 position;
+        std::uint32_t vertex;
+        std::uint64_t cell; // packed cell coordinates (buckets are shared by several cells)
+    };
+    std::vector<std::uint32_t> bucketStart; // mask + 2 entries
+    std::vector<Entry> entries;
 
     glm::i64vec3 cellOf(DVec3 p) const {
-        DVec3 c = glm::floor((p - origin) / cell);
+        DVec3 c = glm::floor((p - origin) * inverseCell);
         c = glm::clamp(c, DVec3(0), DVec3(kMaxCellsPerAxis + 1));
         return glm::i64vec3(c);
     }
@@ -46,21 +60,23 @@ VertexGrid buildGrid(std::span<const glm::vec3> positions, DVec3 origin, double 
     VertexGrid grid;
     grid.origin = origin;
     grid.cell = cell;
+    grid.inverseCell = 1.0 / cell;
     const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(2 * positions.size(), 16));
     grid.mask = buckets - 1;
-    grid.cellOfVertex.resize(positions.size());
     grid.bucketStart.assign(buckets + 1, 0);
+    std::vector<std::uint64_t> cellOfVertex(positions.size());
     std::vector<std::uint32_t> bucketOfVertex(positions.size());
     for (std::size_t v = 0; v < positions.size(); ++v) {
-        grid.cellOfVertex[v] = VertexGrid::pack(grid.cellOf(DVec3(positions[v])));
-        bucketOfVertex[v] = std::uint32_t(grid.bucketOf(grid.cellOfVertex[v]));
+        cellOfVertex[v] = VertexGrid::pack(grid.cellOf(DVec3(positions[v])));
+        bucketOfVertex[v] = std::uint32_t(grid.bucketOf(cellOfVertex[v]));
         ++grid.bucketStart[bucketOfVertex[v] + 1];
     }
     for (std::size_t b = 0; b < buckets; ++b) grid.bucketStart[b + 1] += grid.bucketStart[b];
-    grid.vertices.resize(positions.size());
+    reserveHuge(grid.entries, positions.size());
+    grid.entries.resize(positions.size());
     std::vector<std::uint32_t> fill(grid.bucketStart.begin(), grid.bucketStart.end() - 1);
     for (std::size_t v = 0; v < positions.size(); ++v)
-        grid.vertices[fill[bucketOfVertex[v]]++] = std::uint32_t(v);
+        grid.entries[fill[bucketOfVertex[v]]++] = {positions[v], std::uint32_t(v), cellOfVertex[v]};
     return grid;
 }
 
@@ -73,6 +89,60 @@ bool cornerOfEdgeFacets(std::span<const std::uint32_t> indices, const EdgeMap& e
             return true;
     }
     return false;
+}
+
+// The pairs of edges [begin, end).
+VerticesOnEdges walkEdges(std::span<const glm::vec3> positions,
+                          std::span<const std::uint32_t> indices, const EdgeMap& edges,
+                          const VertexGrid& grid, double distance, std::size_t maxFirst,
+                          std::size_t begin, std::size_t end) {
+    VerticesOnEdges result;
+    const double cell = grid.cell;
+    const double distance2 = distance * distance;
+    for (std::size_t e = begin; e < end; ++e) {
+        const std::uint32_t low = edges.low[e], high = edges.high[e];
+        const DVec3 a(positions[low]), b(positions[high]);
+        const DVec3 d = b - a;
+        const double length2 = glm::dot(d, d);
+        const double length = std::sqrt(length2);
+        const double inverseLength2 = 1.0 / length2;
+        if (!(length > 2 * distance)) continue; // no interior beyond `distance` from both ends
+        // Pieces of at most one cell; a vertex is tested in the piece its projection falls in.
+        const auto pieces = std::int64_t(std::clamp(std::ceil(length / cell), 1.0, 65536.0));
+        for (std::int64_t piece = 0; piece < pieces; ++piece) {
+            const DVec3 p0 = a + d * (double(piece) / double(pieces));
+            const DVec3 p1 = a + d * (double(piece + 1) / double(pieces));
+            const glm::i64vec3 c0 = grid.cellOf(glm::min(p0, p1) - DVec3(distance));
+            const glm::i64vec3 c1 = grid.cellOf(glm::max(p0, p1) + DVec3(distance));
+            for (std::int64_t z = c0.z; z <= c1.z; ++z)
+                for (std::int64_t y = c0.y; y <= c1.y; ++y)
+                    for (std::int64_t x = c0.x; x <= c1.x; ++x) {
+                        const std::uint64_t key = VertexGrid::pack({x, y, z});
+                        const std::uint64_t bucket = grid.bucketOf(key);
+                        for (std::uint32_t i = grid.bucketStart[bucket];
+                             i < grid.bucketStart[bucket + 1]; ++i) {
+                            const VertexGrid::Entry& entry = grid.entries[i];
+                            const std::uint32_t v = entry.vertex;
+                            if (entry.cell != key || v == low || v == high) continue;
+                            const DVec3 w = DVec3(entry.position) - a;
+                            const double t = glm::dot(w, d) * inverseLength2;
+                            if (!(t >= 0 && t <= 1)) continue;
+                            const auto vertexPiece =
+                                std::min(pieces - 1, std::int64_t(t * double(pieces)));
+                            if (vertexPiece != piece) continue;
+                            const double along = t * length;
+                            if (along <= distance || length - along <= distance) continue;
+                            const DVec3 off = w - d * t;
+                            if (glm::dot(off, off) > distance2) continue;
+                            if (cornerOfEdgeFacets(indices, edges, e, v)) continue;
+                            if (result.first.size() < maxFirst)
+                                result.first.push_back({v, std::uint32_t(e)});
+                            ++result.count;
+                        }
+                    }
+        }
+    }
+    return result;
 }
 
 } // namespace
@@ -97,49 +167,29 @@ VerticesOnEdges findVerticesOnEdges(std::span<const glm::vec3> positions,
         {lengthSum / double(edges.edgeCount()), extent / kMaxCellsPerAxis, 2 * distance, 1e-30});
     const DVec3 origin = lo - DVec3(cell);
     const VertexGrid grid = buildGrid(positions, origin, cell);
-    const double distance2 = distance * distance;
 
-    for (std::size_t e = 0; e < edges.edgeCount(); ++e) {
-        const std::uint32_t low = edges.low[e], high = edges.high[e];
-        const DVec3 a(positions[low]), b(positions[high]);
-        const DVec3 d = b - a;
-        const double length2 = glm::dot(d, d);
-        const double length = std::sqrt(length2);
-        if (!(length > 2 * distance)) continue; // no interior beyond `distance` from both ends
-        // Pieces of at most one cell; a vertex is tested in the piece its projection falls in.
-        const auto pieces = std::int64_t(std::clamp(std::ceil(length / cell), 1.0, 65536.0));
-        for (std::int64_t piece = 0; piece < pieces; ++piece) {
-            const DVec3 p0 = a + d * (double(piece) / double(pieces));
-            const DVec3 p1 = a + d * (double(piece + 1) / double(pieces));
-            const glm::i64vec3 c0 = grid.cellOf(glm::min(p0, p1) - DVec3(distance));
-            const glm::i64vec3 c1 = grid.cellOf(glm::max(p0, p1) + DVec3(distance));
-            for (std::int64_t z = c0.z; z <= c1.z; ++z)
-                for (std::int64_t y = c0.y; y <= c1.y; ++y)
-                    for (std::int64_t x = c0.x; x <= c1.x; ++x) {
-                        const std::uint64_t key = VertexGrid::pack({x, y, z});
-                        const std::uint64_t bucket = grid.bucketOf(key);
-                        for (std::uint32_t i = grid.bucketStart[bucket];
-                             i < grid.bucketStart[bucket + 1]; ++i) {
-                            const std::uint32_t v = grid.vertices[i];
-                            if (grid.cellOfVertex[v] != key || v == low || v == high) continue;
-                            const DVec3 w = DVec3(positions[v]) - a;
-                            const double t = glm::dot(w, d) / length2;
-                            if (!(t >= 0 && t <= 1)) continue;
-                            const auto vertexPiece =
-                                std::min(pieces - 1, std::int64_t(t * double(pieces)));
-                            if (vertexPiece != piece) continue;
-                            const double along = t * length;
-                            if (along <= distance || length - along <= distance) continue;
-                            const DVec3 off = w - d * t;
-                            if (glm::dot(off, off) > distance2) continue;
-                            if (cornerOfEdgeFacets(indices, edges, e, v)) continue;
-                            if (result.first.size() < maxFirst)
-                                result.first.push_back({v, std::uint32_t(e)});
-                            ++result.count;
-                        }
-                    }
+    // Two halves of the edges on two threads, merged in edge order: the same result as one.
+    const std::size_t edgeCount = edges.edgeCount();
+    const std::size_t middle = edgeCount >= 2 * kEdgesPerThread ? edgeCount / 2 : edgeCount;
+    VerticesOnEdges second;
+    {
+        std::jthread helper;
+        if (middle < edgeCount) {
+            try {
+                helper = std::jthread([&] {
+                    second = walkEdges(positions, indices, edges, grid, distance, maxFirst, middle,
+                                       edgeCount);
+                });
+            } catch (const std::system_error&) {
+                second = walkEdges(positions, indices, edges, grid, distance, maxFirst, middle,
+                                   edgeCount);
+            }
         }
+        result = walkEdges(positions, indices, edges, grid, distance, maxFirst, 0, middle);
     }
+    result.count += second.count;
+    for (const VertexOnEdge& hit : second.first)
+        if (result.first.size() < maxFirst) result.first.push_back(hit);
     return result;
 }
 

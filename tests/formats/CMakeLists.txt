@@ -18,3 +18,8 @@ target_include_directories(test_vrml PRIVATE ${STB_INCLUDE_DIR})
 facet_add_corpus_gtest(test_vrml_corpus
   SOURCES test_vrml_corpus.cpp
   LIBS facet_formats)
+# formats/check: the STL rules of `facet check` on hand-made meshes, the facets as stored, the
+# repairs (tests/formats/check_meshes.h), and the corpus against admesh.
+facet_add_gtest(test_check unit
+  SOURCES test_mesh_check.cpp test_edge_map.cpp test_stored_facets.cpp test_mesh_repair.cpp
+  LIBS facet_formats ZLIB::ZLIB)
