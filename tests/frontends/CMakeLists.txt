@@ -142,3 +142,15 @@ facet_add_gtest(test_measure unit
 facet_add_gtest(test_view_smooth unit
   SOURCES test_view_smooth.cpp
   LIBS facet_viewer)
+# `facet check` (frontends/cli/check_command.h): reports, exit codes, --fix.
+facet_add_gtest(test_check_command unit
+  SOURCES test_check_command.cpp
+  LIBS facet_test_cli)
+facet_exit_test(check_help 0 "--normal-angle" check --help)
+facet_exit_test(check_sample 0 "result: every rule holds" check ${sample})
+facet_exit_test(check_sample_strict 3 "positive-octant     BROKEN" check ${sample} --strict)
+facet_exit_test(check_missing 1 "${FACET_CLI_SCRATCH}/missing.stl" check ${FACET_CLI_SCRATCH}/missing.stl)
+facet_exit_test(check_bad_normal_angle 2 "--normal-angle" check ${sample} --normal-angle 200)
+facet_exit_test(check_bad_tolerance 2 "--tolerance" check ${sample} --tolerance -1)
+facet_exit_test(check_fix_two_models 2 "--fix" check ${sample} ${sample} --fix ${FACET_CLI_SCRATCH}/fixed.stl)
+facet_exit_test(check_fix_sample 0 "wrote ${FACET_CLI_SCRATCH}/fixed.stl \\(25024 facets\\)" check ${sample} --fix ${FACET_CLI_SCRATCH}/fixed.stl)

@@ -31,4 +31,12 @@ ConvertRequest parseConvertArgs(const std::vector<std::string>& args) {
     return makeConvertRequest(line);
 }
 
+CheckRequest parseCheckArgs(const std::vector<std::string>& args) {
+    CLI::App app{"facet"};
+    CheckCommandLine line;
+    addCheckCommand(app, line);
+    app.parse(reversedWithCommand(args, "check"));
+    return makeCheckRequest(line);
+}
+
 } // namespace facet::test
