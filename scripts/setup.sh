@@ -19,6 +19,8 @@ packages=(
                                            # and mouse and keys sent to facet view on it
     libimgui-dev                           # the window's menus (Dear ImGui), drawn by Facet
     libmeshoptimizer-dev                   # facet view's simplified mesh while the camera moves
+    admesh                                 # the reference the corpus test of facet check and
+                                           # bench/check_vs_admesh.sh compare with
 )
 
 missing=()

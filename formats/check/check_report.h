@@ -30,8 +30,8 @@ enum class Rule {
     NormalDirection,  // facets whose stored normal is over normalAngle from the vertex order's
                       // (right-hand rule), a zero normal included; degenerate facets not checked
     Orientation,      // edges whose two facets run it the same way (inconsistent neighbours)
-    VertexToVertex,   // (vertex, edge) pairs: a vertex within tolerance of an edge's interior,
-                      // the vertex not a corner of the edge's facets (T-junctions)
+    VertexToVertex,   // (vertex, edge) pairs: a vertex within tolerance of the interior of an
+                      // open or non-manifold edge, not a corner of its facets (T-junctions)
     OpenEdges,        // edges with one facet (boundary)
     NonManifoldEdges, // edges with more than two facets
     DegenerateFacets, // facets of zero area: a repeated vertex, or three collinear vertices
@@ -66,10 +66,11 @@ struct PartReport {
     std::string label; // FacetPart::label
     std::uint64_t facets = 0, vertices = 0, edges = 0;
     std::array<ProblemCount, kRuleCount> problems;
-    std::uint64_t zeroNormals = 0; // of NormalDirection: stored normal (0, 0, 0)
-    std::uint64_t holes = 0;       // boundary loops: connected sets of open edges
-    std::uint64_t components = 0;  // connected parts (facets joined by shared edges)
-    bool hasFileNormals = false;   // false: NormalDirection was not checked (VRML)
+    std::uint64_t zeroNormals = 0;          // of NormalDirection: stored normal (0, 0, 0)
+    std::uint64_t repeatedVertexFacets = 0; // of DegenerateFacets: two corners one vertex
+    std::uint64_t holes = 0;                // boundary loops: connected sets of open edges
+    std::uint64_t components = 0;           // connected parts (facets joined by shared edges)
+    bool hasFileNormals = false;            // false: NormalDirection was not checked (VRML)
     bool selfIntersectionsChecked = false;
     bool closed = false;          // facets, no open and no non-manifold edge
     std::optional<double> volume; // closed and consistently oriented: signed, > 0 outward

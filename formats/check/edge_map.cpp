@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <stdexcept>
 
 namespace facet {
@@ -30,9 +31,10 @@ EdgeMap buildEdgeMap(std::span<const std::uint32_t> indices, std::size_t vertexC
         if (used(s)) ++bucketStart[std::min(indices[s], sideEnd(indices, std::uint32_t(s))) + 1];
     for (std::size_t v = 0; v < vertexCount; ++v) bucketStart[v + 1] += bucketStart[v];
     const std::size_t usedSides = bucketStart[vertexCount];
-    std::vector<std::uint64_t> keys;
-    reserveHuge(keys, usedSides);
-    keys.resize(usedSides);
+    // Not value-initialised: every entry is written before it is read, and zeroing 8 bytes per
+    // side would cost a pass over memory that the page faults pay for anyway.
+    const std::unique_ptr<std::uint64_t[]> keys(new std::uint64_t[usedSides]);
+    adviseHugePages(keys.get(), usedSides * sizeof(std::uint64_t));
     {
         std::vector<std::uint32_t> fill(bucketStart.begin(), bucketStart.end() - 1);
         for (std::size_t s = 0; s < sideTotal; ++s) {
@@ -56,7 +58,7 @@ EdgeMap buildEdgeMap(std::span<const std::uint32_t> indices, std::size_t vertexC
         const std::size_t begin = bucketStart[v], end = bucketStart[v + 1];
         // Buckets hold about 3 sides: insertion sort, std::sort for the rare big fan.
         if (end - begin > 32) {
-            std::sort(keys.begin() + std::ptrdiff_t(begin), keys.begin() + std::ptrdiff_t(end));
+            std::sort(keys.get() + begin, keys.get() + end);
         } else {
             for (std::size_t i = begin + 1; i < end; ++i) {
                 const std::uint64_t k = keys[i];

@@ -89,6 +89,7 @@ PartReport checkFacetPart(const FacetPart& part, const MeshCheckOptions& options
         zeroArea[f] = cross == DVec3(0);
         volumeTerm[f] = facetVolume(corners[0], corners[1], corners[2], centre);
         if (zeroArea[f]) {
+            report.repeatedVertexFacets += repeated[f];
             addPlace(report[Rule::DegenerateFacets], {.facet = f + 1, .point = corners[0]},
                      maxPlaces);
         } else if (report.hasFileNormals) {

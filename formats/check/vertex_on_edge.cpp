@@ -91,15 +91,17 @@ bool cornerOfEdgeFacets(std::span<const std::uint32_t> indices, const EdgeMap& e
     return false;
 }
 
-// The pairs of edges [begin, end).
+// The pairs of the edges candidates[begin, end).
 VerticesOnEdges walkEdges(std::span<const glm::vec3> positions,
                           std::span<const std::uint32_t> indices, const EdgeMap& edges,
-                          const VertexGrid& grid, double distance, std::size_t maxFirst,
-                          std::size_t begin, std::size_t end) {
+                          std::span<const std::uint32_t> candidates, const VertexGrid& grid,
+                          double distance, std::size_t maxFirst, std::size_t begin,
+                          std::size_t end) {
     VerticesOnEdges result;
     const double cell = grid.cell;
     const double distance2 = distance * distance;
-    for (std::size_t e = begin; e < end; ++e) {
+    for (std::size_t c = begin; c < end; ++c) {
+        const std::uint32_t e = candidates[c];
         const std::uint32_t low = edges.low[e], high = edges.high[e];
         const DVec3 a(positions[low]), b(positions[high]);
         const DVec3 d = b - a;
@@ -135,8 +137,7 @@ VerticesOnEdges walkEdges(std::span<const glm::vec3> positions,
                             const DVec3 off = w - d * t;
                             if (glm::dot(off, off) > distance2) continue;
                             if (cornerOfEdgeFacets(indices, edges, e, v)) continue;
-                            if (result.first.size() < maxFirst)
-                                result.first.push_back({v, std::uint32_t(e)});
+                            if (result.first.size() < maxFirst) result.first.push_back({v, e});
                             ++result.count;
                         }
                     }
@@ -151,7 +152,10 @@ VerticesOnEdges findVerticesOnEdges(std::span<const glm::vec3> positions,
                                     std::span<const std::uint32_t> indices, const EdgeMap& edges,
                                     double distance, std::size_t maxFirst) {
     VerticesOnEdges result;
-    if (positions.empty() || edges.edgeCount() == 0) return result;
+    std::vector<std::uint32_t> candidates; // edges without exactly two facets
+    for (std::size_t e = 0; e < edges.edgeCount(); ++e)
+        if (edges.sideCount(e) != 2) candidates.push_back(std::uint32_t(e));
+    if (positions.empty() || candidates.empty()) return result;
     DVec3 lo(positions[0]), hi(positions[0]);
     for (glm::vec3 p : positions) {
         lo = glm::min(lo, DVec3(p));
@@ -163,13 +167,13 @@ VerticesOnEdges findVerticesOnEdges(std::span<const glm::vec3> positions,
     // Cells about an edge long hold a few vertices on any surface mesh; never so small that
     // the cell numbers overflow, nor smaller than the distance (a piece then spans <= 3 cells).
     const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    const double cell = std::max(
-        {lengthSum / double(edges.edgeCount()), extent / kMaxCellsPerAxis, 2 * distance, 1e-30});
+    const double cell = std::max({kCellEdges * lengthSum / double(edges.edgeCount()),
+                                  extent / kMaxCellsPerAxis, 2 * distance, 1e-30});
     const DVec3 origin = lo - DVec3(cell);
     const VertexGrid grid = buildGrid(positions, origin, cell);
 
     // Two halves of the edges on two threads, merged in edge order: the same result as one.
-    const std::size_t edgeCount = edges.edgeCount();
+    const std::size_t edgeCount = candidates.size();
     const std::size_t middle = edgeCount >= 2 * kEdgesPerThread ? edgeCount / 2 : edgeCount;
     VerticesOnEdges second;
     {
@@ -177,15 +181,16 @@ VerticesOnEdges findVerticesOnEdges(std::span<const glm::vec3> positions,
         if (middle < edgeCount) {
             try {
                 helper = std::jthread([&] {
-                    second = walkEdges(positions, indices, edges, grid, distance, maxFirst, middle,
-                                       edgeCount);
+                    second = walkEdges(positions, indices, edges, candidates, grid, distance,
+                                       maxFirst, middle, edgeCount);
                 });
             } catch (const std::system_error&) {
-                second = walkEdges(positions, indices, edges, grid, distance, maxFirst, middle,
-                                   edgeCount);
+                second = walkEdges(positions, indices, edges, candidates, grid, distance, maxFirst,
+                                   middle, edgeCount);
             }
         }
-        result = walkEdges(positions, indices, edges, grid, distance, maxFirst, 0, middle);
+        result =
+            walkEdges(positions, indices, edges, candidates, grid, distance, maxFirst, 0, middle);
     }
     result.count += second.count;
     for (const VertexOnEdge& hit : second.first)

@@ -8,9 +8,14 @@
 //   end is a near-duplicate vertex, not a T-junction), and v is not a corner of any facet on e
 //   (a zero-area facet's middle vertex lies on its own edge: formats/check reports it as
 //   degenerate). Distances in double from the float positions.
-// - Every vertex is tested against every edge through a hashed uniform grid of the vertices
-//   (cells about an edge long), each edge walked in pieces no longer than a cell, each pair
-//   tested at most once: O(edges + vertices) for meshes of even density, never O(n^2) memory.
+// - The edges tested are those without exactly two facets (open or non-manifold): a T-junction
+//   always leaves its long edge so (one facet on it, two shorter edges across from it). A vertex
+//   touching an edge that has its two facets is a contact of two surfaces, not a T-junction,
+//   and is not looked for. So a closed manifold mesh costs nothing here.
+// - Every vertex is tested against those edges through a hashed uniform grid of the vertices
+//   (cells about two mean edges long), each edge walked in pieces no longer than a cell, each
+//   pair tested at most once: O(edges + vertices) for meshes of even density, never O(n^2).
+//   Many edges (a triangle soup) are split between two threads, merged in edge order.
 // - `count` is exact; `first` holds the first maxFirst pairs in edge order (formats/check/
 //   edge_map.h), then along the edge: the same result on every run.
 // - Thread-safety: pure function of its arguments.

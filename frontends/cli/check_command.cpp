@@ -107,6 +107,9 @@ std::string partText(const PartReport& part, bool strict) {
         s += std::to_string(problem.count) + " " + std::string(ruleUnit(rule));
         if (rule == Rule::OpenEdges)
             s += ", " + std::to_string(part.holes) + (part.holes == 1 ? " hole" : " holes");
+        if (rule == Rule::DegenerateFacets && part.repeatedVertexFacets > 0)
+            s += ", " + std::to_string(part.repeatedVertexFacets) +
+                 " of them with a repeated vertex";
         if (rule == Rule::NormalDirection && part.zeroNormals > 0)
             s += ", " + std::to_string(part.zeroNormals) + " of them (0 0 0)";
         if (rule == Rule::PositiveOctant && !strict) s += " (a broken rule with --strict)";
@@ -145,6 +148,7 @@ std::string partJson(const PartReport& part, bool strict) {
                                  : "{\"min\": " + jsonPoint(part.bounds.min) +
                                        ", \"max\": " + jsonPoint(part.bounds.max) + "}");
     s += ", \"zeroNormals\": " + std::to_string(part.zeroNormals);
+    s += ", \"repeatedVertexFacets\": " + std::to_string(part.repeatedVertexFacets);
     s += ", \"rulesHold\": " + std::string(rulesHold(part, strict) ? "true" : "false");
     s += ", \"rules\": {";
     for (std::size_t r = 0; r < kRuleCount; ++r) {
@@ -212,8 +216,7 @@ int runFix(const StoredFacets& stored, const CheckRequest& request, std::ostream
 
 CLI::App* addCheckCommand(CLI::App& app, CheckCommandLine& line) {
     CLI::App* cmd = app.add_subcommand(
-        "check", "Check the STL rules on model files: normals, orientation, vertex-to-vertex, "
-                 "open and non-manifold edges, degenerate and duplicate facets, octant");
+        "check", "Check models against the STL rules (normals, edges, facets); --fix repairs");
     cmd->add_option("models", line.models, "Model files (STL, VRML 1.0, VRML97, gzip)")->required();
     cmd->add_flag("--json", line.json,
                   "One JSON object per file (an array for several files) instead of text");

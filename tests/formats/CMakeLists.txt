@@ -23,3 +23,6 @@ facet_add_corpus_gtest(test_vrml_corpus
 facet_add_gtest(test_check unit
   SOURCES test_mesh_check.cpp test_edge_map.cpp test_stored_facets.cpp test_mesh_repair.cpp
   LIBS facet_formats ZLIB::ZLIB)
+facet_add_corpus_gtest(test_check_corpus
+  SOURCES test_check_corpus.cpp
+  LIBS facet_formats)

@@ -177,6 +177,7 @@ TEST(MeshCheck, DegenerateFacets) {
     ASSERT_EQ(r[Rule::DegenerateFacets].count, 2u);
     EXPECT_EQ(r[Rule::DegenerateFacets].places[0].facet, 13u);
     EXPECT_EQ(r[Rule::DegenerateFacets].places[1].facet, 14u);
+    EXPECT_EQ(r.repeatedVertexFacets, 1u);
     // The repeated-vertex facet has no edges; the collinear one's three are open.
     EXPECT_EQ(r[Rule::OpenEdges].count, 3u);
     EXPECT_EQ(r.components, 2u);
