@@ -238,5 +238,22 @@ TEST(CheckCommand, VrmlPerShape) {
         << r.out;
 }
 
+TEST(CheckCommand, ReaderWarningsGroupedOrEvery) {
+    const std::string path = std::string(FACET_TEST_DATA_DIR) + "/vrml/warnings_repeated_v1.wrl";
+    const RunResult grouped = facet({"check", path});
+    EXPECT_TRUE(contains(grouped.err, path + ": warning: unknown field 'reflSpecular' of Material "
+                                             "ignored (3 times, first at line 5)\n"))
+        << grouped.err;
+    const RunResult every = facet({"check", "--verbose", path});
+    EXPECT_TRUE(contains(every.err, path + ":8:33: warning: unknown field 'reflSpecular'"))
+        << every.err;
+    const RunResult json = facet({"check", "--json", path});
+    EXPECT_TRUE(contains(json.out, "\"warnings\": [\"" + path +
+                                       ":5:33: warning: unknown field "
+                                       "'reflSpecular' of Material "
+                                       "ignored\", "))
+        << json.out;
+}
+
 } // namespace
 } // namespace facet::test
