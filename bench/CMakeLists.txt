@@ -9,6 +9,9 @@ target_link_libraries(bench_stl PRIVATE facet_formats benchmark::benchmark bench
 # bench_vrml: VRML97 parse and whole-load throughput, peak heap against the mesh produced.
 add_executable(bench_vrml bench_vrml.cpp)
 target_link_libraries(bench_vrml PRIVATE facet_formats benchmark::benchmark benchmark::benchmark_main)
+# write_bench_models: the same generated models as files, for process_bench.sh (whole process).
+add_executable(write_bench_models write_bench_models.cpp)
+target_link_libraries(write_bench_models PRIVATE facet_formats)
 
 # bench_raster (tests/conformance work): facet vs Mesa llvmpipe frame times, same run.
 if(TARGET facet_osmesa_reference)

@@ -1,92 +1,22 @@
 // bench/bench_stl.cpp: STL parse throughput (ASCII and binary, MB/s of file bytes) and the cost
-// of welding and smoothing alone, on a generated torus of about 1M triangles (1000 x 500 quads,
-// two triangles each), built in memory once per process.
+// of welding and smoothing alone, on the generated torus of bench/bench_models.h (about 1M
+// triangles), built in memory once per process.
+#include "bench/bench_models.h"
 #include "formats/mesh_build.h"
 #include "formats/position_welder.h"
 #include "formats/stl/stl.h"
 
 #include <benchmark/benchmark.h>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <numbers>
 #include <string>
 #include <vector>
 
 namespace {
 
-constexpr int kRing = 1000; // segments around the main ring
-constexpr int kTube = 500;  // segments around the tube
-
-struct Torus {
-    std::vector<glm::vec3> corners; // 3 per triangle, a triangle soup as STL stores it
-    std::vector<glm::vec3> normals; // 1 per triangle
-};
-
-const Torus& torus() {
-    static const Torus t = [] {
-        Torus r;
-        auto at = [](int i, int j) {
-            double u = 2 * std::numbers::pi * (i % kRing) / kRing;
-            double v = 2 * std::numbers::pi * (j % kTube) / kTube;
-            double R = 10, a = 3;
-            return glm::vec3(float((R + a * std::cos(v)) * std::cos(u)),
-                             float((R + a * std::cos(v)) * std::sin(u)), float(a * std::sin(v)));
-        };
-        r.corners.reserve(size_t(kRing) * kTube * 6);
-        for (int i = 0; i < kRing; ++i)
-            for (int j = 0; j < kTube; ++j) {
-                glm::vec3 p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1),
-                          p01 = at(i, j + 1);
-                for (glm::vec3 q : {p00, p10, p11, p00, p11, p01}) r.corners.push_back(q);
-            }
-        for (size_t c = 0; c < r.corners.size(); c += 3)
-            r.normals.push_back(glm::normalize(
-                glm::cross(r.corners[c + 1] - r.corners[c], r.corners[c + 2] - r.corners[c])));
-        return r;
-    }();
-    return t;
-}
-
-const std::vector<std::byte>& binaryStl() {
-    static const std::vector<std::byte> bytes = [] {
-        const Torus& t = torus();
-        std::uint32_t count = std::uint32_t(t.normals.size());
-        std::vector<std::byte> b(84 + 50 * size_t(count));
-        std::memcpy(b.data(), "facet bench torus", 17);
-        std::memcpy(b.data() + 80, &count, 4);
-        for (size_t f = 0; f < count; ++f) {
-            std::byte* p = b.data() + 84 + 50 * f;
-            std::memcpy(p, &t.normals[f], 12);
-            std::memcpy(p + 12, &t.corners[3 * f], 36);
-        }
-        return b;
-    }();
-    return bytes;
-}
-
-const std::string& asciiStl() {
-    static const std::string text = [] {
-        const Torus& t = torus();
-        std::string s = "solid torus\n";
-        char line[256];
-        for (size_t f = 0; f < t.normals.size(); ++f) {
-            const glm::vec3& n = t.normals[f];
-            std::snprintf(line, sizeof line, "  facet normal %e %e %e\n    outer loop\n", n.x, n.y,
-                          n.z);
-            s += line;
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3& p = t.corners[3 * f + k];
-                std::snprintf(line, sizeof line, "      vertex %e %e %e\n", p.x, p.y, p.z);
-                s += line;
-            }
-            s += "    endloop\n  endfacet\n";
-        }
-        s += "endsolid torus\n";
-        return s;
-    }();
-    return text;
-}
+using bench::asciiStl;
+using bench::binaryStl;
+using bench::torus;
+using bench::Torus;
 
 void BM_ReadBinaryStl(benchmark::State& state) {
     const auto& bytes = binaryStl();
