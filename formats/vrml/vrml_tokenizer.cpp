@@ -1,5 +1,8 @@
 #include "formats/vrml/vrml_tokenizer.h"
 
+#include "formats/io/file_io.h"
+
+#include <algorithm>
 #include <cstring>
 #include <fast_float/fast_float.h>
 
@@ -84,6 +87,25 @@ const char* parseExactDecimal(const char* p, const char* end, double& value) {
     return p;
 }
 
+// A run this long is a big array (MFVec3f points, coordIndex): from here on its vector grows by
+// estimate, not by doubling (appendNumbers).
+constexpr std::size_t kBigRun = 4096;
+
+// Room for the rest of a big run before `out` is full again: the bytes up to the next ']' (the
+// list's end, or a bracket in a comment: then the estimate is short and the next full vector
+// estimates again) at the bytes per number seen so far, plus an eighth. Never less than
+// doubling, so growth stays geometric. Why: doubling a 40 MB array copies it and touches each
+// of its pages afresh; reserveHuge() also makes the first touch one fault per 2 MiB instead of
+// one per 4 KiB (about 15 us each on the virtual machines measured, docs/ARCHITECTURE.md).
+void reserveRestOfRun(std::vector<double>& out, std::size_t runBytes, std::size_t runNumbers,
+                      std::string_view rest) {
+    const void* close = std::memchr(rest.data(), ']', rest.size());
+    const std::size_t restBytes =
+        close ? std::size_t(static_cast<const char*>(close) - rest.data()) : rest.size();
+    const std::size_t estimate = restBytes / std::max<std::size_t>(1, runBytes / runNumbers);
+    reserveHuge(out, out.size() + std::max(out.size(), estimate + estimate / 8 + 16));
+}
+
 } // namespace
 
 std::string describe(const Token& token) {
@@ -146,6 +168,8 @@ std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
     const char* const data = data_.data();
     const char* const dataEnd = data + data_.size();
     std::size_t lastEnd = 0;
+    const std::size_t runStart = pos_;
+    const std::size_t sizeBefore = out.size();
     for (;;) {
         skipSpace();
         const char* first = data + pos_;
@@ -171,6 +195,8 @@ std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
             last = result.ptr;
         }
         if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) break;
+        if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun)
+            reserveRestOfRun(out, pos_ - runStart, out.size() - sizeBefore, data_.substr(pos_));
         out.push_back(negative ? -v : v);
         pos_ = std::size_t(last - data);
         lastEnd = pos_;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 #include <zlib.h>
 
 namespace facet {
@@ -74,6 +75,38 @@ TEST(VrmlTokenizer, NumbersInEveryFormCadToolsWrite) {
         EXPECT_EQ(k.number, e) << k.text;
     }
     EXPECT_EQ(t.next().kind, vrml::TokenKind::End);
+}
+
+// Long runs reserve the rest of their vector from an estimate (bytes to the next ']' at the
+// bytes per number so far): a short estimate (a ']' in a comment, short numbers first, longer
+// ones after) must still give every number, and the places after the run stay right.
+TEST(VrmlTokenizer, LongNumberRunsWhateverTheSizeEstimate) {
+    std::string text;
+    std::vector<double> expected;
+    for (int i = 0; i < 20000; ++i) {
+        if (i == 4100) text += "# ] is no end\n";
+        if (i < 6000) {
+            text += std::to_string(i % 10) + ",";
+            expected.push_back(i % 10);
+        } else {
+            text += std::to_string(i) + ".125 -0.5e-3\n";
+            expected.push_back(i + 0.125);
+            expected.push_back(-0.5e-3);
+        }
+    }
+    text += " ] word";
+    for (int start : {0, 4096}) { // from the first number, and from a vector already full
+        vrml::Tokenizer t(text, vrml::Version::V2);
+        std::vector<double> out(expected.begin(), expected.begin() + start);
+        for (int i = 0; i < start; ++i) t.next();
+        EXPECT_GT(t.appendNumbers(out), 0u);
+        EXPECT_EQ(out, expected);
+        vrml::Token bracket = t.next();
+        EXPECT_EQ(bracket.kind, vrml::TokenKind::RBracket);
+        EXPECT_EQ(bracket.line, 14002u);
+        EXPECT_EQ(bracket.column, 2u);
+        EXPECT_EQ(t.next().text, "word");
+    }
 }
 
 TEST(VrmlTokenizer, MalformedNumberIsFlagged) {
