@@ -176,14 +176,18 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     const std::size_t corners = in.indices.size();
 
     // Corners around each position (CSR): offsets[p] .. offsets[p + 1] in fan, ascending.
-    std::vector<std::uint32_t> offsets(positionCount + 1, 0);
+    std::vector<std::uint32_t> offsets;
+    reserveHuge(offsets, positionCount + 1);
+    offsets.assign(positionCount + 1, 0);
     for (std::uint32_t index : in.indices) ++offsets[index + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     std::vector<std::uint32_t> fan;
     reserveHuge(fan, corners);
     fan.resize(corners);
     {
-        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+        std::vector<std::uint32_t> fill;
+        reserveHuge(fill, positionCount);
+        fill.assign(offsets.begin(), offsets.end() - 1);
         for (std::size_t c = 0; c < corners; ++c)
             fan[fill[in.indices[c]]++] = static_cast<std::uint32_t>(c);
     }

@@ -240,6 +240,7 @@ void measureVrml(std::string_view text, const std::string& name, const ModelOpti
     std::vector<std::string> warnings;
     vrml::ParseLimits limits;
     limits.maxDepth = options.vrml.maxNestingDepth;
+    limits.maxNumbersPerValue = 1; // the walk reads only whichChoice / whichChild
     vrml::Parsed parsed = vrml::parse(text, name, warnings, limits);
     UsageWalk walk;
     walk.v1 = parsed.version == vrml::Version::V1;
@@ -268,6 +269,7 @@ std::uint64_t asciiStlNumberBytes(std::string_view text) {
             --numbersToCount;
             continue;
         }
+        if (word.size() != 6) continue; // numbers, mostly: no lower-case copy
         const std::string lower = asciiLowercase(word);
         if (lower == "vertex" || lower == "normal") numbersToCount = 3;
     }

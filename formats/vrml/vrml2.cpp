@@ -1,5 +1,6 @@
 // VRML97 (ISO/IEC 14772-1:1997) node tree -> Scene. Node semantics from chapter 6 of the
 // standard; section numbers beside each node.
+#include "formats/io/file_io.h"
 #include "formats/position_welder.h"
 #include "formats/vrml/vrml_build.h"
 #include "formats/vrml/vrml_extrusion.h"
@@ -310,7 +311,9 @@ struct Reader2 {
         // counted in `bad`.
         auto perCorner = [&](const auto& values, bool perVertex, std::span<const double> index,
                              auto missing, std::size_t& bad) {
-            std::vector<decltype(missing)> result(tri.corners.size(), missing);
+            std::vector<decltype(missing)> result;
+            reserveHuge(result, tri.corners.size());
+            result.assign(tri.corners.size(), missing);
             for (std::size_t k = 0; k < tri.corners.size(); ++k) {
                 long long i = valueIndex(perVertex, index, k);
                 if (i >= 0 && std::size_t(i) < values.size())

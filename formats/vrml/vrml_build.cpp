@@ -1,5 +1,6 @@
 #include "formats/vrml/vrml_build.h"
 
+#include "formats/io/file_io.h"
 #include "formats/load_error.h"
 #include "formats/position_welder.h"
 
@@ -211,6 +212,7 @@ std::vector<glm::vec<N, float>> getVectorList(Builder& b, const Node& node, cons
                std::string(field) + " of " + node.type + " has " +
                    std::to_string(v->numbers.size()) + " numbers, not a multiple of " +
                    std::to_string(N) + ": the last incomplete one ignored");
+    reserveHuge(out, v->numbers.size() / N);
     out.resize(v->numbers.size() / N);
     for (std::size_t i = 0; i < out.size(); ++i)
         for (int k = 0; k < N; ++k) out[i][k] = float(v->numbers[N * i + std::size_t(k)]);
@@ -325,6 +327,20 @@ Triangulation triangulateFaces(std::span<const glm::vec3> points,
                                std::span<const double> coordIndex, bool ccw, bool convexHint) {
     Triangulation tri;
     (void)convexHint; // convexity is tested, not trusted: CAD exporters leave convex TRUE
+    // Sized once (a face of n corners gives at most n - 2 triangles), in huge pages: growing
+    // big vectors by doubling copies them and faults their pages in 4 KiB at a time.
+    std::size_t maxTriangles = 0, corners = 0;
+    for (double d : coordIndex) {
+        if (d == -1.0) {
+            maxTriangles += corners > 2 ? corners - 2 : 0;
+            corners = 0;
+        } else {
+            ++corners;
+        }
+    }
+    maxTriangles += corners > 2 ? corners - 2 : 0;
+    reserveHuge(tri.corners, 3 * maxTriangles);
+    reserveHuge(tri.faces, maxTriangles);
     std::vector<std::uint32_t> face; // corner numbers of the current face
     std::vector<glm::dvec2> projected;
     std::vector<std::uint32_t> local;
@@ -464,8 +480,11 @@ Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coor
                  std::span<const glm::vec2> cornerTexCoords) {
     PositionWelder welder(points.size());
     constexpr std::uint32_t kNotWelded = 0xFFFFFFFFu;
-    std::vector<std::uint32_t> remap(points.size(), kNotWelded);
-    std::vector<std::uint32_t> indices(tri.corners.size());
+    std::vector<std::uint32_t> remap, indices;
+    reserveHuge(remap, points.size());
+    remap.assign(points.size(), kNotWelded);
+    reserveHuge(indices, tri.corners.size());
+    indices.resize(tri.corners.size());
     for (std::size_t k = 0; k < tri.corners.size(); ++k) {
         auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
         if (remap[p] == kNotWelded) remap[p] = welder.add(points[p]);

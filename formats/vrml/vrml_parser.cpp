@@ -199,9 +199,10 @@ private:
     // the plain numbers after it straight from the text (Tokenizer::appendNumbers), then
     // continues with the tokens after the run, as if advance() had been called for each.
     void numberRun(std::vector<double>& out) {
-        out.push_back(next_.number);
+        if (out.size() < limits_.maxNumbersPerValue) out.push_back(next_.number);
         consumedEnd_ = next_.end;
-        if (std::size_t end = tokenizer_.appendNumbers(out)) consumedEnd_ = end;
+        if (std::size_t end = tokenizer_.appendNumbers(out, limits_.maxNumbersPerValue))
+            consumedEnd_ = end;
         cur_ = tokenizer_.next();
         holdString();
         next_ = tokenizer_.next();
@@ -460,7 +461,7 @@ private:
         switch (cur_.kind) {
         case TokenKind::Number:
             if (!cur_.valid) fail(cur_, "expected a number, got " + describe(cur_));
-            v.numbers.push_back(cur_.number);
+            if (v.numbers.size() < limits_.maxNumbersPerValue) v.numbers.push_back(cur_.number);
             if (next_.kind == TokenKind::Number && next_.valid)
                 numberRun(v.numbers);
             else

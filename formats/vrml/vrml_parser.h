@@ -23,6 +23,7 @@
 #include "formats/vrml/vrml_tokenizer.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -67,6 +68,10 @@ struct Node {
 struct ParseLimits {
     int maxDepth = 200;
     std::size_t maxExpandedNodes = 2'000'000;
+    // Numbers past this many in one value are read and checked as always but not stored in
+    // Value::numbers (a caller that needs only the values' places and first numbers, such as
+    // formats/model_usage.cpp, then does not hold the file's arrays in memory).
+    std::size_t maxNumbersPerValue = std::numeric_limits<std::size_t>::max();
 };
 
 struct Parsed {

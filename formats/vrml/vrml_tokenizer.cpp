@@ -164,7 +164,7 @@ void Tokenizer::skipSpace() {
     pos_ = pos;
 }
 
-std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
+std::size_t Tokenizer::appendNumbers(std::vector<double>& out, std::size_t maxSize) {
     const char* const data = data_.data();
     const char* const dataEnd = data + data_.size();
     std::size_t lastEnd = 0;
@@ -195,9 +195,11 @@ std::size_t Tokenizer::appendNumbers(std::vector<double>& out) {
             last = result.ptr;
         }
         if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) break;
-        if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun)
-            reserveRestOfRun(out, pos_ - runStart, out.size() - sizeBefore, data_.substr(pos_));
-        out.push_back(negative ? -v : v);
+        if (out.size() < maxSize) {
+            if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun)
+                reserveRestOfRun(out, pos_ - runStart, out.size() - sizeBefore, data_.substr(pos_));
+            out.push_back(negative ? -v : v);
+        }
         pos_ = std::size_t(last - data);
         lastEnd = pos_;
     }

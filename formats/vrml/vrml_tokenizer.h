@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -76,7 +77,10 @@ public:
     // follow to `out` for as long as next() would return valid decimal Number tokens (hex ones
     // and anything else stop the run, unconsumed), without making tokens. Returns the end
     // offset of the last number appended, 0 when none was. Lines and columns stay counted.
-    std::size_t appendNumbers(std::vector<double>& out);
+    // Once `out` holds maxSize numbers the run is still read (and ends) the same way, but
+    // nothing more is stored.
+    std::size_t appendNumbers(std::vector<double>& out,
+                              std::size_t maxSize = std::numeric_limits<std::size_t>::max());
     std::uint32_t line() const { return line_; }
     std::uint32_t column() const { return std::uint32_t(pos_ - lineStart_ + 1); }
 

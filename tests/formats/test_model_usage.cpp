@@ -1,5 +1,6 @@
 // Tests of formats/model_usage.h (bytes the display needs) and the parser's value byte ranges
 // (formats/vrml/vrml_parser.h Value::begin/end) it is built on.
+#include "formats/load_error.h"
 #include "formats/model_file.h"
 #include "formats/model_usage.h"
 #include "formats/stl/stl_writer.h"
@@ -35,6 +36,30 @@ TEST(ParserByteRanges, ValuesKnowWhereTheirTextIs) {
     vrml::Parsed q = vrml::parse(quoted, "q.wrl", warnings);
     const vrml::Value* title = q.roots[0]->find("title");
     EXPECT_EQ(quoted.substr(title->begin, title->end - title->begin), "\"a \\\"b\\\"\"");
+}
+
+// ParseLimits::maxNumbersPerValue (what measureModelUsage parses with): values keep their
+// first numbers and their byte ranges; the numbers after the cap are still checked.
+TEST(ParserByteRanges, NumbersPastTheCapAreReadButNotStored) {
+    std::string text = "#VRML V2.0 utf8\nCoordinate { point [ 1 2 3, 4 5 6, 7 8 9 ] }\n"
+                       "Switch { whichChoice 2 }";
+    std::vector<std::string> warnings;
+    vrml::ParseLimits limits;
+    limits.maxNumbersPerValue = 2;
+    vrml::Parsed p = vrml::parse(text, "c.wrl", warnings, limits);
+    ASSERT_EQ(p.roots.size(), 2u);
+    const vrml::Value* point = p.roots[0]->find("point");
+    ASSERT_TRUE(point);
+    EXPECT_EQ(point->numbers, (std::vector<double>{1, 2}));
+    EXPECT_EQ(text.substr(point->begin, point->end - point->begin), "[ 1 2 3, 4 5 6, 7 8 9 ]");
+    EXPECT_EQ(p.roots[1]->find("whichChoice")->numbers, (std::vector<double>{2}));
+    std::string bad = "#VRML V2.0 utf8\nCoordinate { point [ 1 2 3, 4 5 6,\n 7 8e 9 ] }";
+    try {
+        vrml::parse(bad, "c.wrl", warnings, limits);
+        ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+        EXPECT_STREQ(e.what(), "c.wrl:3:4: error: expected a number, got '8e'");
+    }
 }
 
 TEST(ModelUsage, VrmlCountsUsedFieldValuesOnly) {
