@@ -205,6 +205,18 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
         return a.x * b.x + a.y * b.y + a.z * b.z > cosCrease;
     };
 
+    // Explicit corner normals come without precomputed face normals (buildDisplayMesh): a
+    // face's shading normal is computed here for the corners that need it, as
+    // computeFaceNormals() would.
+    auto faceShading = [&](std::uint32_t t) {
+        if (!faces.shading.empty()) return faces.shading[t];
+        return computeFaceNormal(in.positions[in.indices[3 * t]],
+                                 in.positions[in.indices[3 * t + 1]],
+                                 in.positions[in.indices[3 * t + 2]],
+                                 in.faceNormals.empty() ? glm::vec3(0.0f) : in.faceNormals[t])
+            .shading;
+    };
+
     std::vector<std::uint32_t> outIndices;
     reserveHuge(outIndices, corners);
     outIndices.resize(corners);
@@ -244,7 +256,7 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
                     glm::vec3 n = usable(in.cornerNormals[c])
                                       ? unitOrZero(glm::dvec3(in.cornerNormals[c]))
                                       : glm::vec3(0.0f);
-                    s.normals[i] = n == glm::vec3(0.0f) ? faces.shading[c / 3] : n;
+                    s.normals[i] = n == glm::vec3(0.0f) ? faceShading(c / 3) : n;
                 }
             } else {
                 // Smoothing groups: unite corners whose triangles share an edge at p and agree.
@@ -484,8 +496,11 @@ Mesh buildDisplayMesh(const MeshBuildInput& in) {
     for (std::uint32_t index : in.indices)
         if (index >= in.positions.size()) fail("index out of range");
 
+    // With explicit corner normals a face's normal is needed only where a corner's is unusable
+    // (buildSmooth computes it there): CAD files give every corner one, and the two arrays of
+    // 12 bytes a triangle are not worth writing (first touch of fresh memory is slow on VMs).
     FaceNormals faces;
-    computeFaceNormals(in, faces);
+    if (in.cornerNormals.empty() || !in.geometricFaceNormals.empty()) computeFaceNormals(in, faces);
     const bool colors = !in.faceColors.empty() || !in.cornerColors.empty();
     const bool texcoords = !in.cornerTexCoords.empty();
     if (in.cornerNormals.empty() && !(in.creaseAngleDegrees > 0.0f))

@@ -90,6 +90,35 @@ TEST(BuildDisplayMesh, CornerNormalsAndColours) {
     EXPECT_EQ(m.colors[m.indices[0]], glm::u8vec4(1, 2, 3, 4));
 }
 
+// Explicit corner normals: the face normal (the file's hint where it agrees) is computed only
+// for the corners whose normal is unusable; the same as when the face normals are given.
+TEST(BuildDisplayMesh, UnusableCornerNormalFallsBackToTheFaceNormalWithItsHint) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 1, 3, 2};
+    std::vector<glm::vec3> normals = {{0, 0, 1}, {0, 0, 1},   {0, 0, 0},
+                                      {0, 0, 1}, {NAN, 0, 1}, {0, 0, 1}};
+    std::vector<glm::vec3> hints = {{0, 3, 4}, {0, -3, 4}};
+    MeshBuildInput in = quad(p, idx);
+    in.cornerNormals = normals;
+    in.faceNormals = hints;
+    Mesh m = buildDisplayMesh(in);
+    checkMesh(m);
+    const FaceNormal f0 = computeFaceNormal(p[0], p[1], p[2], hints[0]);
+    const FaceNormal f1 = computeFaceNormal(p[1], p[3], p[2], hints[1]);
+    EXPECT_EQ(f0.shading, glm::vec3(0, 0.6f, 0.8f));
+    EXPECT_EQ(m.normals[m.indices[2]], f0.shading);
+    EXPECT_EQ(m.normals[m.indices[4]], f1.shading);
+    EXPECT_EQ(m.normals[m.indices[0]], glm::vec3(0, 0, 1));
+    std::vector<glm::vec3> geometric = {f0.geometric, f1.geometric};
+    std::vector<glm::vec3> shading = {f0.shading, f1.shading};
+    in.geometricFaceNormals = geometric;
+    in.shadingFaceNormals = shading;
+    Mesh given = buildDisplayMesh(in);
+    EXPECT_EQ(given.positions, m.positions);
+    EXPECT_EQ(given.normals, m.normals);
+    EXPECT_EQ(given.indices, m.indices);
+}
+
 TEST(BuildDisplayMesh, TexCoordSeamsSplitVerticesButNotNormals) {
     // A folded strip smoothed across its fold: positions 1 and 2 are shared by both
     // triangles. The second triangle gives position 2 another texture coordinate (a seam):
