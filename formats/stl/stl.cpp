@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <fast_float/fast_float.h>
 #include <string_view>
 #include <system_error>
@@ -153,6 +154,139 @@ struct AsciiParser {
     }
 };
 
+// One facet's numbers as the grammar reads them: the file normal (0 when not finite) and the
+// three corners in file order.
+struct AsciiFacet {
+    glm::vec3 normal;
+    bool normalFinite;
+    std::size_t normalStart; // offset of the first non-finite normal number
+    glm::vec3 corners[3];
+};
+
+// The ASCII grammar from parser.pos to the end of the text: inSolid false before a "solid"
+// line, true at the top of a solid's facet loop (the place a facet or "endsolid" may start).
+// onFacet(const AsciiFacet&) takes each facet in file order; facetCount counts them (the
+// kMaxFacets check). stopAt(pos) is asked at the top of every facet loop turn with pos at the
+// next token; true ends the parse there, returning false. Returns true at the end of the text.
+template <class OnFacet, class StopAt>
+bool parseAsciiFacets(AsciiParser& parser, bool inSolid, std::size_t& facetCount, OnFacet&& onFacet,
+                      StopAt&& stopAt) {
+    for (;;) {
+        if (!inSolid) {
+            parser.expect("solid");
+            parser.skipLine(); // the name: anything up to the end of the line
+        }
+        inSolid = false;
+        for (;;) {
+            parser.skipSpace();
+            if (stopAt(parser.pos)) return false;
+            if (parser.accept("endsolid")) {
+                parser.skipLine();
+                break;
+            }
+            if (!parser.accept("facet"))
+                parser.fail(parser.pos, "expected 'facet' or 'endsolid', found " + parser.found());
+            if (facetCount >= kMaxFacets)
+                parser.fail(parser.pos,
+                            "too many facets (more than " + std::to_string(kMaxFacets) + ")");
+            parser.expect("normal");
+            AsciiFacet facet;
+            facet.normalFinite = true;
+            facet.normalStart = 0;
+            for (int i = 0; i < 3; ++i) {
+                bool finite = true;
+                std::size_t at = 0;
+                facet.normal[i] = parser.number(finite, at);
+                if (!finite && facet.normalFinite) {
+                    facet.normalFinite = false;
+                    facet.normalStart = at;
+                }
+            }
+            if (!facet.normalFinite) facet.normal = glm::vec3(0.0f);
+            parser.expect("outer");
+            parser.expect("loop");
+            for (glm::vec3& p : facet.corners) {
+                parser.expect("vertex");
+                for (int i = 0; i < 3; ++i) {
+                    bool finite = true;
+                    std::size_t at = 0;
+                    p[i] = parser.number(finite, at);
+                    if (!finite) parser.fail(at, "vertex coordinate is NaN or infinite");
+                }
+            }
+            parser.expect("endloop");
+            parser.expect("endfacet");
+            ++facetCount;
+            onFacet(facet);
+        }
+        parser.skipSpace();
+        if (parser.atEnd()) return true;
+        if (!parser.accept("solid"))
+            parser.fail(parser.pos, "expected 'solid' or end of file, found " + parser.found());
+        parser.pos -= 5; // let the loop head consume it
+    }
+}
+
+// Files from this size are parsed on two threads (below that a thread costs more than it
+// saves).
+constexpr std::size_t kParallelAsciiBytes = 1u << 20;
+
+// Offset of the first "facet" token (any case, whitespace on both sides) at or after `from`,
+// or npos.
+std::size_t nextFacetToken(std::string_view text, std::size_t from) {
+    for (std::size_t i = std::max<std::size_t>(from, 1); i + 6 <= text.size(); ++i) {
+        if (lower(static_cast<unsigned char>(text[i])) != 'f' ||
+            !isSpace(static_cast<unsigned char>(text[i - 1])))
+            continue;
+        bool match = true;
+        for (std::size_t k = 1; k < 5 && match; ++k)
+            match = lower(static_cast<unsigned char>(text[i + k])) == "facet"[k];
+        if (match && isSpace(static_cast<unsigned char>(text[i + 5]))) return i;
+    }
+    return std::string_view::npos;
+}
+
+// The second part of a big file, parsed on its own thread from a "facet" token onwards as if
+// the sequential parse had just arrived there. Used only if the sequential parse does arrive
+// there at the top of a facet loop (readAscii checks), and only if it reached the end of the
+// text without an error: otherwise readAscii parses that part itself, so every error and its
+// place are the sequential parse's.
+struct AsciiTail {
+    std::size_t start = 0;
+    bool ok = false;
+    std::size_t facets = 0;
+    std::vector<glm::vec3> corners; // 3 per facet
+    std::vector<glm::vec3> hints;
+    std::size_t badNormals = 0;
+    std::size_t firstBadNormal = 0;
+};
+
+void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& tail) {
+    try {
+        AsciiParser parser{text, name, tail.start};
+        const std::size_t estimate = (text.size() - tail.start) / 256 + 1;
+        reserveHuge(tail.corners, 3 * estimate);
+        reserveHuge(tail.hints, estimate);
+        parseAsciiFacets(
+            parser, true, tail.facets,
+            [&](const AsciiFacet& f) {
+                if (!f.normalFinite && tail.badNormals++ == 0) tail.firstBadNormal = f.normalStart;
+                tail.corners.insert(tail.corners.end(), f.corners, f.corners + 3);
+                tail.hints.push_back(f.normal);
+            },
+            [](std::size_t) { return false; });
+        tail.ok = true;
+    } catch (const std::exception&) {
+        tail.ok = false; // the sequential parse meets the same input and reports it
+    }
+}
+
+// Big files: the text from a "facet" token a little before the middle is parsed on a second
+// thread while this one parses (and welds) the part before it, then welds the second part's
+// corners in order. Same positions, indices, normals and warnings as one thread, bit for bit:
+// the second part is used only when the sequential parse reaches its start at the top of a
+// facet loop (a "facet" word inside a solid's name line is not such a place) and it parsed to
+// the end without an error; else this thread parses on from there as it always did.
 Scene readAscii(std::string_view text, const std::string& name, std::size_t start,
                 const StlOptions& options) {
     AsciiParser parser{text, name, start};
@@ -165,60 +299,46 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
     reserveHuge(hints, estimatedFacets);
     std::size_t badNormals = 0;
     std::size_t firstBadNormal = 0;
+    auto onFacet = [&](const AsciiFacet& f) {
+        if (!f.normalFinite && badNormals++ == 0) firstBadNormal = f.normalStart;
+        for (const glm::vec3& p : f.corners) indices.push_back(welder.add(p));
+        hints.push_back(f.normal);
+    };
+    std::size_t facetCount = 0;
 
-    for (;;) {
-        parser.expect("solid");
-        parser.skipLine(); // the name: anything up to the end of the line
-        for (;;) {
-            if (parser.accept("endsolid")) {
-                parser.skipLine();
-                break;
+    AsciiTail tail;
+    std::jthread tailThread;
+    if (text.size() >= kParallelAsciiBytes && std::thread::hardware_concurrency() >= 2) {
+        // A little before the middle: this thread welds as it parses.
+        tail.start = nextFacetToken(text, start + (text.size() - start) * 9 / 20);
+        if (tail.start != std::string_view::npos) {
+            try {
+                tailThread = std::jthread([&] { parseAsciiTail(text, name, tail); });
+            } catch (const std::system_error&) {
             }
-            if (!parser.accept("facet"))
-                parser.fail(parser.pos, "expected 'facet' or 'endsolid', found " + parser.found());
-            if (hints.size() >= kMaxFacets)
-                parser.fail(parser.pos,
-                            "too many facets (more than " + std::to_string(kMaxFacets) + ")");
-            parser.expect("normal");
-            glm::vec3 normal;
-            bool normalFinite = true;
-            std::size_t normalStart = 0;
-            for (int i = 0; i < 3; ++i) {
-                bool finite = true;
-                std::size_t at = 0;
-                normal[i] = parser.number(finite, at);
-                if (!finite && normalFinite) {
-                    normalFinite = false;
-                    normalStart = at;
-                }
-            }
-            if (!normalFinite) {
-                if (badNormals++ == 0) firstBadNormal = normalStart;
-                normal = glm::vec3(0.0f);
-            }
-            parser.expect("outer");
-            parser.expect("loop");
-            for (int v = 0; v < 3; ++v) {
-                parser.expect("vertex");
-                glm::vec3 p;
-                for (int i = 0; i < 3; ++i) {
-                    bool finite = true;
-                    std::size_t at = 0;
-                    p[i] = parser.number(finite, at);
-                    if (!finite) parser.fail(at, "vertex coordinate is NaN or infinite");
-                }
-                indices.push_back(welder.add(p));
-            }
-            parser.expect("endloop");
-            parser.expect("endfacet");
-            hints.push_back(normal);
         }
-        parser.skipSpace();
-        if (parser.atEnd()) break;
-        if (!parser.accept("solid"))
-            parser.fail(parser.pos, "expected 'solid' or end of file, found " + parser.found());
-        parser.pos -= 5; // let the loop head consume it
     }
+    // The tail thread writes only `tail`, declared before it: it is joined before `tail` goes,
+    // also when this parse throws.
+    bool done = false;
+    bool inSolid = false;
+    if (tailThread.joinable()) {
+        done = parseAsciiFacets(parser, false, facetCount, onFacet,
+                                [&](std::size_t pos) { return pos == tail.start; });
+        tailThread.join();
+        if (!done) {
+            inSolid = true; // stopped at the top of a facet loop, at tail.start
+            if (tail.ok && facetCount + tail.facets <= kMaxFacets) {
+                if (tail.badNormals > 0 && badNormals == 0) firstBadNormal = tail.firstBadNormal;
+                badNormals += tail.badNormals;
+                for (const glm::vec3& p : tail.corners) indices.push_back(welder.add(p));
+                hints.insert(hints.end(), tail.hints.begin(), tail.hints.end());
+                done = true;
+            }
+        }
+    }
+    if (!done)
+        parseAsciiFacets(parser, inSolid, facetCount, onFacet, [](std::size_t) { return false; });
 
     Scene scene;
     scene.format = "stl-ascii";

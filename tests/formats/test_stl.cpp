@@ -3,6 +3,7 @@
 #include "formats/load_error.h"
 #include "formats/stl/stl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace facet {
@@ -207,6 +209,147 @@ TEST(StlAscii, SameResultTwice) {
     EXPECT_EQ(a.positions, b.positions);
     EXPECT_EQ(a.normals, b.normals);
     EXPECT_EQ(a.indices, b.indices);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ASCII files of 1 MiB and more: parsed on two threads, the second from a "facet" token a little
+// before the middle (stl.cpp readAscii); results, warnings and errors as one thread gives them.
+
+// A wavy sheet of 2 x 60 x 60 facets with shared corners (about 1.5 MB of text).
+std::vector<Facet> sheetFacets() {
+    auto at = [](int i, int j) {
+        return glm::vec3(float(i) * 0.1f, float(j) * 0.1f,
+                         float(std::sin(i * 0.3) * std::cos(j * 0.2)));
+    };
+    std::vector<Facet> f;
+    for (int j = 0; j < 60; ++j)
+        for (int i = 0; i < 60; ++i) {
+            glm::vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            for (auto [p, q, r] : {std::tuple{a, b, c}, std::tuple{a, c, d}})
+                f.push_back({glm::normalize(glm::cross(q - p, r - p)), {p, q, r}});
+        }
+    return f;
+}
+
+// Solids of `perSolid` facets each, one after another.
+std::string asciiSolids(const std::vector<Facet>& facets, std::size_t perSolid) {
+    std::string text;
+    for (std::size_t i = 0; i < facets.size(); i += perSolid) {
+        std::vector<Facet> part(facets.begin() + std::ptrdiff_t(i),
+                                facets.begin() +
+                                    std::ptrdiff_t(std::min(facets.size(), i + perSolid)));
+        text += asciiStl(part, std::to_string(i));
+    }
+    return text;
+}
+
+void expectSameMesh(const Mesh& a, const Mesh& b) {
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.normals, b.normals);
+    EXPECT_EQ(a.indices, b.indices);
+}
+
+// 1-based line and column of a byte offset (lines end at '\n' here).
+std::string placeOf(const std::string& text, std::size_t offset) {
+    std::size_t lineStart = text.rfind('\n', offset - 1);
+    lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+    const auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(offset), '\n');
+    return std::to_string(line) + ":" + std::to_string(offset - lineStart + 1);
+}
+
+TEST(StlAsciiBig, SameMeshAsTheBinaryFileWhereverTheSolidsEnd) {
+    const std::vector<Facet> facets = sheetFacets();
+    const Scene binary = readStl(binaryStl("sheet", facets), "test.stl");
+    for (std::size_t perSolid : {facets.size(), std::size_t(37), std::size_t(1)}) {
+        const std::string text = asciiSolids(facets, perSolid);
+        ASSERT_GT(text.size(), std::size_t(1) << 20);
+        const Scene ascii = readText(text);
+        EXPECT_TRUE(ascii.warnings.empty());
+        expectSameMesh(onlyMesh(ascii), onlyMesh(binary));
+    }
+}
+
+TEST(StlAsciiBig, FacetWordInANameLineWhereTheSecondThreadStarts) {
+    // The solid name line "solid facet normal 0 0 1 outer loop ..." begins just after the split
+    // point: the second thread's parse from the "facet" inside it is not the file's, and the
+    // result is still the sequential one.
+    const std::vector<Facet> facets = sheetFacets();
+    const std::string nameLine =
+        "solid facet normal 0 0 1 outer loop vertex 9 9 9 vertex 8 8 8 vertex 7 7 7 endloop "
+        "endfacet\n";
+    std::vector<Facet> first(facets.begin(), facets.begin() + 2600);
+    std::string text = asciiStl(first);
+    const std::size_t nameAt = text.size();
+    text += nameLine;
+    // Facets, then newlines, up to the size that puts the split 10 bytes before the name line.
+    const std::size_t size = ((nameAt - 10) * 20 + 8) / 9;
+    std::vector<Facet> second;
+    for (std::size_t n = 2600; n < facets.size(); ++n) {
+        std::string one = asciiStl({facets[n]});
+        one = one.substr(one.find('\n') + 1);
+        one.resize(one.rfind("endsolid"));
+        if (text.size() + one.size() + 16 > size) break;
+        text += one;
+        second.push_back(facets[n]);
+    }
+    text += "endsolid\n";
+    text.resize(size, '\n');
+    ASSERT_GE(text.size(), std::size_t(1) << 20);
+    const std::size_t split = text.size() * 9 / 20;
+    ASSERT_LE(split, nameAt + 6);
+    ASSERT_GT(text.find(" facet", split), nameAt); // the first "facet" after it: the name's
+    ASSERT_LT(text.find(" facet", split), nameAt + nameLine.size());
+    std::vector<Facet> all = first;
+    all.insert(all.end(), second.begin(), second.end());
+    expectSameMesh(onlyMesh(readText(text)),
+                   onlyMesh(readStl(binaryStl("sheet", all), "test.stl")));
+}
+
+TEST(StlAsciiBig, ErrorsInTheSecondHalfHaveTheirLineAndColumn) {
+    const std::string text = asciiStl(sheetFacets());
+    std::string misspelt = text;
+    const std::size_t at = misspelt.rfind("endloop");
+    misspelt[at + 5] = 'p'; // "endlop "
+    misspelt[at + 6] = ' ';
+    expectError(misspelt, "test.stl:" + placeOf(misspelt, at) +
+                              ": error: expected 'endloop', found 'endlop'");
+    std::string badNumber = text;
+    const std::size_t vertexAt = badNumber.rfind("vertex ") + 7;
+    badNumber[vertexAt] = 'x';
+    expectError(badNumber,
+                "test.stl:" + placeOf(badNumber, vertexAt) + ": error: expected a number, found '" +
+                    badNumber.substr(vertexAt, badNumber.find(' ', vertexAt) - vertexAt) + "'");
+    // An error in each half: the first one is reported.
+    std::string both = misspelt;
+    const std::size_t early = both.find("endloop");
+    both[early + 5] = 'p';
+    both[early + 6] = ' ';
+    expectError(both,
+                "test.stl:" + placeOf(both, early) + ": error: expected 'endloop', found 'endlop'");
+}
+
+TEST(StlAsciiBig, BadNormalsCountedInBothHalvesFirstPlaceKept) {
+    std::vector<Facet> facets = sheetFacets();
+    const std::string clean = asciiStl(facets);
+    const Mesh expected = onlyMesh(readText(clean));
+    // Only in the second half: that place; in both: the first half's place, all counted.
+    std::string late = clean;
+    const std::size_t lateAt = late.rfind("facet normal ") + 13;
+    late = late.substr(0, lateAt) + "nan" + late.substr(late.find(' ', lateAt));
+    Scene lateScene = readText(late);
+    ASSERT_EQ(lateScene.warnings.size(), 1u);
+    EXPECT_EQ(lateScene.warnings[0],
+              "test.stl:" + placeOf(late, lateAt) +
+                  ": warning: 1 facet normal(s) NaN or infinite: recomputed from the vertices");
+    std::string both = late;
+    const std::size_t earlyAt = both.find("facet normal ", 100) + 13;
+    both = both.substr(0, earlyAt) + "inf" + both.substr(both.find(' ', earlyAt));
+    Scene bothScene = readText(both);
+    ASSERT_EQ(bothScene.warnings.size(), 1u);
+    EXPECT_EQ(bothScene.warnings[0],
+              "test.stl:" + placeOf(both, earlyAt) +
+                  ": warning: 2 facet normal(s) NaN or infinite: recomputed from the vertices");
+    EXPECT_EQ(onlyMesh(lateScene).indices, expected.indices);
 }
 
 // ---------------------------------------------------------------------------------------------
