@@ -264,7 +264,7 @@ struct AsciiTail {
 void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& tail) {
     try {
         AsciiParser parser{text, name, tail.start};
-        const std::size_t estimate = (text.size() - tail.start) / 256 + 1;
+        const std::size_t estimate = (text.size() - tail.start) / 128 + 1; // as readAscii
         reserveHuge(tail.corners, 3 * estimate);
         reserveHuge(tail.hints, estimate);
         parseAsciiFacets(
@@ -290,13 +290,15 @@ void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& t
 Scene readAscii(std::string_view text, const std::string& name, std::size_t start,
                 const StlOptions& options) {
     AsciiParser parser{text, name, start};
-    // Typical files spend 200-260 bytes a facet; the welder grows if this is short.
+    // Typical files spend 200-260 bytes a facet; the welder grows if this is short. The arrays
+    // are reserved for twice that (address space only: pages are touched as they fill), so
+    // they are not copied when a file is denser.
     std::size_t estimatedFacets = text.size() / 256 + 1;
     PositionWelder welder(estimatedFacets);
     std::vector<std::uint32_t> indices;
     std::vector<glm::vec3> hints;
-    reserveHuge(indices, 3 * estimatedFacets);
-    reserveHuge(hints, estimatedFacets);
+    reserveHuge(indices, 6 * estimatedFacets);
+    reserveHuge(hints, 2 * estimatedFacets);
     std::size_t badNormals = 0;
     std::size_t firstBadNormal = 0;
     auto onFacet = [&](const AsciiFacet& f) {
