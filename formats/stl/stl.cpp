@@ -255,7 +255,10 @@ struct AsciiTail {
     std::size_t start = 0;
     bool ok = false;
     std::size_t facets = 0;
-    std::vector<glm::vec3> corners; // 3 per facet
+    // Welded on its own: positions in the order they first appear in this part, indices into
+    // them (readAscii renumbers them into the whole file's welder).
+    PositionWelder welder;
+    std::vector<std::uint32_t> indices;
     std::vector<glm::vec3> hints;
     std::size_t badNormals = 0;
     std::size_t firstBadNormal = 0;
@@ -264,14 +267,15 @@ struct AsciiTail {
 void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& tail) {
     try {
         AsciiParser parser{text, name, tail.start};
-        const std::size_t estimate = (text.size() - tail.start) / 128 + 1; // as readAscii
-        reserveHuge(tail.corners, 3 * estimate);
-        reserveHuge(tail.hints, estimate);
+        const std::size_t estimate = (text.size() - tail.start) / 256 + 1; // as readAscii
+        tail.welder = PositionWelder(estimate);
+        reserveHuge(tail.indices, 6 * estimate);
+        reserveHuge(tail.hints, 2 * estimate);
         parseAsciiFacets(
             parser, true, tail.facets,
             [&](const AsciiFacet& f) {
                 if (!f.normalFinite && tail.badNormals++ == 0) tail.firstBadNormal = f.normalStart;
-                tail.corners.insert(tail.corners.end(), f.corners, f.corners + 3);
+                for (const glm::vec3& p : f.corners) tail.indices.push_back(tail.welder.add(p));
                 tail.hints.push_back(f.normal);
             },
             [](std::size_t) { return false; });
@@ -281,12 +285,14 @@ void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& t
     }
 }
 
-// Big files: the text from a "facet" token a little before the middle is parsed on a second
-// thread while this one parses (and welds) the part before it, then welds the second part's
-// corners in order. Same positions, indices, normals and warnings as one thread, bit for bit:
-// the second part is used only when the sequential parse reaches its start at the top of a
-// facet loop (a "facet" word inside a solid's name line is not such a place) and it parsed to
-// the end without an error; else this thread parses on from there as it always did.
+// Big files: the text from a "facet" token near the middle is parsed and welded on a second
+// thread while this one parses and welds the part before it; then the second part's positions,
+// in their order of first appearance there, are added to this welder, which numbers the new
+// ones exactly as welding corner by corner would, and its indices are renumbered. Same
+// positions, indices, normals and warnings as one thread, bit for bit: the second part is
+// used only when the sequential parse reaches its start at the top of a facet loop (a "facet"
+// word inside a solid's name line is not such a place) and it parsed to the end without an
+// error; else this thread parses on from there as it always did.
 Scene readAscii(std::string_view text, const std::string& name, std::size_t start,
                 const StlOptions& options) {
     AsciiParser parser{text, name, start};
@@ -311,8 +317,7 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
     AsciiTail tail;
     std::jthread tailThread;
     if (text.size() >= kParallelAsciiBytes && std::thread::hardware_concurrency() >= 2) {
-        // A little before the middle: this thread welds as it parses.
-        tail.start = nextFacetToken(text, start + (text.size() - start) * 9 / 20);
+        tail.start = nextFacetToken(text, start + (text.size() - start) / 2);
         if (tail.start != std::string_view::npos) {
             try {
                 tailThread = std::jthread([&] { parseAsciiTail(text, name, tail); });
@@ -333,7 +338,10 @@ Scene readAscii(std::string_view text, const std::string& name, std::size_t star
             if (tail.ok && facetCount + tail.facets <= kMaxFacets) {
                 if (tail.badNormals > 0 && badNormals == 0) firstBadNormal = tail.firstBadNormal;
                 badNormals += tail.badNormals;
-                for (const glm::vec3& p : tail.corners) indices.push_back(welder.add(p));
+                std::vector<std::uint32_t> renumber;
+                reserveHuge(renumber, tail.welder.positions.size());
+                for (const glm::vec3& p : tail.welder.positions) renumber.push_back(welder.add(p));
+                for (std::uint32_t i : tail.indices) indices.push_back(renumber[i]);
                 hints.insert(hints.end(), tail.hints.begin(), tail.hints.end());
                 done = true;
             }

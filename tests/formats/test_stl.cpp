@@ -212,8 +212,8 @@ TEST(StlAscii, SameResultTwice) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// ASCII files of 1 MiB and more: parsed on two threads, the second from a "facet" token a little
-// before the middle (stl.cpp readAscii); results, warnings and errors as one thread gives them.
+// ASCII files of 1 MiB and more: parsed on two threads, the second from the first "facet" token
+// after the middle (stl.cpp readAscii); results, warnings and errors as one thread gives them.
 
 // A wavy sheet of 2 x 60 x 60 facets with shared corners (about 1.5 MB of text).
 std::vector<Facet> sheetFacets() {
@@ -282,7 +282,7 @@ TEST(StlAsciiBig, FacetWordInANameLineWhereTheSecondThreadStarts) {
     const std::size_t nameAt = text.size();
     text += nameLine;
     // Facets, then newlines, up to the size that puts the split 10 bytes before the name line.
-    const std::size_t size = ((nameAt - 10) * 20 + 8) / 9;
+    const std::size_t size = (nameAt - 10) * 2;
     std::vector<Facet> second;
     for (std::size_t n = 2600; n < facets.size(); ++n) {
         std::string one = asciiStl({facets[n]});
@@ -295,7 +295,7 @@ TEST(StlAsciiBig, FacetWordInANameLineWhereTheSecondThreadStarts) {
     text += "endsolid\n";
     text.resize(size, '\n');
     ASSERT_GE(text.size(), std::size_t(1) << 20);
-    const std::size_t split = text.size() * 9 / 20;
+    const std::size_t split = text.size() / 2;
     ASSERT_LE(split, nameAt + 6);
     ASSERT_GT(text.find(" facet", split), nameAt); // the first "facet" after it: the name's
     ASSERT_LT(text.find(" facet", split), nameAt + nameLine.size());
