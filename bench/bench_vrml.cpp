@@ -3,7 +3,7 @@
 // process.
 //
 // - BM_VrmlParse: vrml::parse() alone (tokenizer + parser -> node tree whose fields hold the
-//   number arrays), no geometry; one thread, MB/s from its CPU time.
+//   number arrays), no geometry; MB/s from wall-clock time (big arrays take two threads).
 // - BM_VrmlLoad: readVrml() to a display-ready Scene (parse, triangulation, welding, per-corner
 //   normals through formats/mesh_build); MB/s from wall-clock time (mesh_build smooths big
 //   meshes on a second thread).
@@ -123,8 +123,8 @@ void BM_VrmlParse(benchmark::State& state) {
     state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(text.size()));
     setMemoryCounters(state, peak, result);
 }
-// Single-threaded: MB/s from the thread's CPU time (one core; less sensitive to a shared machine).
-BENCHMARK(BM_VrmlParse)->Unit(benchmark::kMillisecond);
+// Big number arrays are scanned on two threads (vrml_tokenizer.cpp): MB/s from wall-clock time.
+BENCHMARK(BM_VrmlParse)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_VrmlLoad(benchmark::State& state) {
     const std::string& text = vrmlText();

@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <fast_float/fast_float.h>
+#include <limits>
+#include <system_error>
+#include <thread>
 
 namespace facet::vrml {
 
@@ -142,10 +146,19 @@ bool parseHeader(std::string_view data, Header& header) {
 
 Tokenizer::Tokenizer(std::string_view data, Version version) : data_(data), version_(version) {}
 
-void Tokenizer::skipSpace() {
-    const char* const data = data_.data();
-    const std::size_t size = data_.size();
-    std::size_t pos = pos_;
+namespace {
+
+// Where a scan is: offset, start of its line, lines begun since the scan's origin.
+struct Cursor {
+    std::size_t pos;
+    std::size_t lineStart;
+    std::uint32_t line;
+};
+
+void skipSpaceAt(std::string_view text, Cursor& at) {
+    const char* const data = text.data();
+    const std::size_t size = text.size();
+    std::size_t pos = at.pos;
     while (pos < size) {
         char c = data[pos];
         if (c == ' ' || c == ',' || c == '\t' || c == '\f' || c == '\v') {
@@ -153,56 +166,168 @@ void Tokenizer::skipSpace() {
         } else if (c == '\n' || c == '\r') {
             ++pos;
             if (c == '\r' && pos < size && data[pos] == '\n') ++pos;
-            ++line_;
-            lineStart_ = pos;
+            ++at.line;
+            at.lineStart = pos;
         } else if (c == '#') {
             while (pos < size && data[pos] != '\n' && data[pos] != '\r') ++pos;
         } else {
             break;
         }
     }
-    pos_ = pos;
+    at.pos = pos;
 }
 
+// The plain decimal number at `first` (appendNumbers' rule): its end, nullptr when there is
+// none (another token, a hex integer, a malformed number: the run ends there).
+const char* plainNumberAt(const char* first, const char* dataEnd, double& value) {
+    // The same test as scan(): a digit, or + - . followed by a digit (+ - also by '.' digit).
+    const auto c = static_cast<unsigned char>(*first);
+    bool number = isDigit(c);
+    if (c == '+' || c == '-' || c == '.') {
+        const char* i = first + 1;
+        if (c != '.' && i < dataEnd && *i == '.') ++i;
+        number = i < dataEnd && isDigit(static_cast<unsigned char>(*i));
+    }
+    if (!number) return nullptr;
+    const bool negative = c == '-';
+    const char* p = c == '+' || c == '-' ? first + 1 : first;
+    // Hexadecimal integers take the general path.
+    if (p + 1 < dataEnd && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) return nullptr;
+    double v = 0;
+    const char* last = parseExactDecimal(p, dataEnd, v);
+    if (!last) {
+        auto result = fast_float::from_chars(p, dataEnd, v);
+        if (result.ec != std::errc()) return nullptr;
+        last = result.ptr;
+    }
+    if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) return nullptr;
+    value = negative ? -v : v;
+    return last;
+}
+
+// Runs with this many bytes left to the next ']' when they pass kBigRun numbers are split:
+// the part from a line start near the middle is scanned on a second thread.
+constexpr std::size_t kParallelRunBytes = 4u << 20;
+
+// The second half of a big run, scanned on its own thread from `from` (just after a line
+// break, so not inside a comment, and a token boundary) as if the run had reached it: valid
+// only if the run does reach it (appendNumbers checks). Lines are counted from `from`.
+struct RunTail {
+    Cursor from{};
+    Cursor end{};
+    std::vector<double> numbers;
+    std::size_t lastEnd = 0;
+    bool ok = false;
+};
+
+void scanRunTail(std::string_view text, RunTail& tail, std::size_t estimate) {
+    try {
+        reserveHuge(tail.numbers, estimate);
+        Cursor at = tail.from;
+        const char* const dataEnd = text.data() + text.size();
+        for (;;) {
+            skipSpaceAt(text, at);
+            if (at.pos >= text.size()) break;
+            double v = 0;
+            const char* last = plainNumberAt(text.data() + at.pos, dataEnd, v);
+            if (!last) break;
+            tail.numbers.push_back(v);
+            at.pos = std::size_t(last - text.data());
+            tail.lastEnd = at.pos;
+        }
+        tail.end = at;
+        tail.ok = true;
+    } catch (const std::exception&) {
+        tail.ok = false; // appendNumbers scans that part itself
+    }
+}
+
+// Starts `thread` on the second half of a run when what is left of it (from text offset pos
+// to the next ']') is big: from the first line start after its middle.
+void startRunTail(std::string_view text, std::size_t pos, std::size_t runNumbers,
+                  std::size_t runBytes, RunTail& tail, std::jthread& thread) {
+    const std::string_view rest = text.substr(pos);
+    const void* close = std::memchr(rest.data(), ']', rest.size());
+    const std::size_t restBytes =
+        close ? std::size_t(static_cast<const char*>(close) - rest.data()) : rest.size();
+    if (restBytes < kParallelRunBytes || std::thread::hardware_concurrency() < 2) return;
+    const std::size_t middle = pos + restBytes / 2;
+    const void* lineEnd = std::memchr(text.data() + middle, '\n', pos + restBytes - middle);
+    if (!lineEnd) return;
+    const std::size_t from = std::size_t(static_cast<const char*>(lineEnd) - text.data()) + 1;
+    tail.from = Cursor{from, from, 0};
+    skipSpaceAt(text, tail.from);
+    tail.from.line = 0; // the lines before its first token are the run's own, counted there
+    const std::size_t tailBytes = pos + restBytes - std::min(tail.from.pos, pos + restBytes);
+    const std::size_t estimate = tailBytes / std::max<std::size_t>(1, runBytes / runNumbers);
+    try {
+        thread = std::jthread(
+            [text, &tail, estimate] { scanRunTail(text, tail, estimate + estimate / 8 + 16); });
+    } catch (const std::system_error&) {
+    }
+}
+
+} // namespace
+
+void Tokenizer::skipSpace() {
+    Cursor at{pos_, lineStart_, line_};
+    skipSpaceAt(data_, at);
+    pos_ = at.pos;
+    lineStart_ = at.lineStart;
+    line_ = at.line;
+}
+
+// Big runs (kParallelRunBytes) are scanned on two threads: this one up to a line start near
+// the middle of what is left to the next ']', a second one from there. The second part is
+// used only when this scan arrives exactly where the second one began (a ']' or a string in
+// between ends the run before it, and then this scan simply goes on); then both scans saw the
+// same bytes from the same state, so numbers, lines and columns are those of one thread.
 std::size_t Tokenizer::appendNumbers(std::vector<double>& out, std::size_t maxSize) {
     const char* const data = data_.data();
     const char* const dataEnd = data + data_.size();
     std::size_t lastEnd = 0;
     const std::size_t runStart = pos_;
     const std::size_t sizeBefore = out.size();
+    Cursor at{pos_, lineStart_, line_};
+    RunTail tail;
+    std::jthread tailThread; // after `tail`: joined before it goes
+    bool splitTried = false;
     for (;;) {
-        skipSpace();
-        const char* first = data + pos_;
-        if (first >= dataEnd) break;
-        // The same test as scan(): a digit, or + - . followed by a digit (+ - also by '.' digit).
-        const auto c = static_cast<unsigned char>(*first);
-        bool number = isDigit(c);
-        if (c == '+' || c == '-' || c == '.') {
-            const char* i = first + 1;
-            if (c != '.' && i < dataEnd && *i == '.') ++i;
-            number = i < dataEnd && isDigit(static_cast<unsigned char>(*i));
+        skipSpaceAt(data_, at);
+        if (tailThread.joinable() && at.pos == tail.from.pos) {
+            tailThread.join();
+            if (tail.ok) {
+                out.insert(out.end(), tail.numbers.begin(), tail.numbers.end());
+                if (!tail.numbers.empty()) lastEnd = tail.lastEnd;
+                at.pos = tail.end.pos;
+                at.line += tail.end.line;
+                if (tail.end.line > 0) at.lineStart = tail.end.lineStart;
+                break;
+            }
         }
-        if (!number) break;
-        const bool negative = c == '-';
-        const char* p = c == '+' || c == '-' ? first + 1 : first;
-        // Hexadecimal integers take the general path.
-        if (p + 1 < dataEnd && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) break;
+        if (at.pos >= data_.size()) break;
         double v = 0;
-        const char* last = parseExactDecimal(p, dataEnd, v);
-        if (!last) {
-            auto result = fast_float::from_chars(p, dataEnd, v);
-            if (result.ec != std::errc()) break;
-            last = result.ptr;
-        }
-        if (last < dataEnd && !endsNumber(static_cast<unsigned char>(*last))) break;
+        const char* last = plainNumberAt(data + at.pos, dataEnd, v);
+        if (!last) break;
         if (out.size() < maxSize) {
-            if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun)
-                reserveRestOfRun(out, pos_ - runStart, out.size() - sizeBefore, data_.substr(pos_));
-            out.push_back(negative ? -v : v);
+            if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun) {
+                const std::string_view rest = data_.substr(at.pos);
+                reserveRestOfRun(out, at.pos - runStart, out.size() - sizeBefore, rest);
+                if (!splitTried && maxSize == std::numeric_limits<std::size_t>::max()) {
+                    splitTried = true;
+                    startRunTail(data_, at.pos, out.size() - sizeBefore, at.pos - runStart, tail,
+                                 tailThread);
+                    if (tailThread.joinable()) ++twoThreadRuns_;
+                }
+            }
+            out.push_back(v);
         }
-        pos_ = std::size_t(last - data);
-        lastEnd = pos_;
+        at.pos = std::size_t(last - data);
+        lastEnd = at.pos;
     }
+    pos_ = at.pos;
+    lineStart_ = at.lineStart;
+    line_ = at.line;
     return lastEnd;
 }
 

@@ -82,6 +82,8 @@ public:
     std::size_t appendNumbers(std::vector<double>& out,
                               std::size_t maxSize = std::numeric_limits<std::size_t>::max());
     std::uint32_t line() const { return line_; }
+    // Runs appendNumbers() scanned on two threads so far (their second part used or not).
+    std::size_t twoThreadRuns() const { return twoThreadRuns_; }
     std::uint32_t column() const { return std::uint32_t(pos_ - lineStart_ + 1); }
 
 private:
@@ -93,6 +95,7 @@ private:
     std::uint32_t line_ = 1;
     Version version_;
     std::string scratch_; // unescaped string contents
+    std::size_t twoThreadRuns_ = 0;
 };
 
 } // namespace facet::vrml

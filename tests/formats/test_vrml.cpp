@@ -109,6 +109,116 @@ TEST(VrmlTokenizer, LongNumberRunsWhateverTheSizeEstimate) {
     }
 }
 
+// Runs with 4 MiB and more left to their ']' are scanned on two threads, the second from a
+// line start near the middle (vrml_tokenizer.cpp appendNumbers). Whatever stands there, the
+// numbers and the place of the token after the run are those of token-by-token scanning.
+struct RunScan {
+    std::vector<double> numbers;
+    vrml::Token after;
+    std::size_t twoThreadRuns = 0;
+};
+RunScan scanByTokens(const std::string& text) {
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    RunScan r;
+    for (;;) {
+        r.after = t.next();
+        const bool hex = r.after.text.find_first_of("xX") != std::string_view::npos;
+        if (r.after.kind != vrml::TokenKind::Number || !r.after.valid || hex) return r;
+        r.numbers.push_back(r.after.number);
+    }
+}
+RunScan scanByRun(const std::string& text) {
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    RunScan r;
+    t.appendNumbers(r.numbers);
+    r.after = t.next();
+    r.twoThreadRuns = t.twoThreadRuns();
+    return r;
+}
+void expectSameRun(const std::string& text, bool twoThreads = true) {
+    const RunScan tokens = scanByTokens(text), run = scanByRun(text);
+    EXPECT_EQ(run.twoThreadRuns, twoThreads ? 1u : 0u);
+    EXPECT_EQ(run.numbers.size(), tokens.numbers.size());
+    EXPECT_TRUE(run.numbers == tokens.numbers);
+    EXPECT_EQ(run.after.kind, tokens.after.kind);
+    EXPECT_EQ(run.after.text, tokens.after.text);
+    EXPECT_EQ(run.after.line, tokens.after.line);
+    EXPECT_EQ(run.after.column, tokens.after.column);
+}
+// About 6 MB: lines of three numbers, every 97th line a comment, every 89th blank, CRLF every
+// 13th, a lone CR every 211th, a comment with a ']' (where the split estimate ends) at line
+// 190000; `end` inserted before line `endLine`.
+std::vector<std::string> bigRunLines() {
+    std::vector<std::string> lines;
+    for (std::size_t i = 0; i < 200000; ++i) {
+        std::string line;
+        if (i % 97 == 0) line += "  # 1 2 3, a comment\n";
+        if (i == 190000) line += "  # ] is no end\n";
+        if (i % 89 == 0) line += "\n";
+        line += std::to_string(i) + ".25 -" + std::to_string(i % 1000) + "e-3, " +
+                std::to_string(i * 7 % 100003) +
+                (i % 211 == 0  ? ",\r"
+                 : i % 13 == 0 ? ",\r\n"
+                               : ",\n");
+        lines.push_back(line);
+    }
+    return lines;
+}
+std::string bigRun(std::size_t endLine, const std::string& end) {
+    static const std::vector<std::string> lines = bigRunLines();
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i == endLine) text += end;
+        text += lines[i];
+    }
+    return text + " ]";
+}
+// The line where the second thread starts in bigRun(none): the first line start after the
+// middle between the 4097th number and the first ']'.
+std::size_t bigRunSplitLine() {
+    const std::string text = bigRun(std::size_t(-1), "");
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    for (int i = 0; i < 4096; ++i) t.next();
+    const std::size_t from = t.next().begin;
+    const std::size_t middle = from + (text.find(']', from) - from) / 2;
+    const std::size_t split = text.find('\n', middle) + 1;
+    std::size_t offset = 0, line = 0;
+    for (const std::string& l : bigRunLines()) {
+        if (offset >= split) break;
+        offset += l.size();
+        ++line;
+    }
+    return line;
+}
+
+TEST(VrmlTokenizer, BigRunsOnTwoThreadsScanAsTokensDo) {
+    expectSameRun(bigRun(std::size_t(-1), ""));                // to the ']'
+    expectSameRun(bigRun(150000, "0x1F "));                    // a hex number in the second half
+    expectSameRun(bigRun(160000, "word "));                    // a word in the second half
+    expectSameRun(bigRun(40000, "\"a string\nover lines\" ")); // ends in the first half
+    const std::size_t split = bigRunSplitLine();
+    for (std::size_t line = split - 2; line <= split + 2; ++line) { // where the halves meet
+        expectSameRun(bigRun(line, "# a comment\n"));
+        expectSameRun(bigRun(line, "1.2.3 "));
+        expectSameRun(bigRun(line, "\n\r\n 7,\n"));
+    }
+    expectSameRun(bigRun(2000, "] "), false); // too little left to the ]: one thread
+}
+
+TEST(VrmlTokenizer, BadNumberInTheSecondHalfOfABigArrayHasItsPlace) {
+    std::string text = "#VRML V2.0 utf8\nShape { geometry PointSet { coord Coordinate { point [\n";
+    const std::string run = bigRun(170000, "1 2 3e+ ");
+    text += run + " } } }\n";
+    const std::size_t at = text.find("3e+ ");
+    const std::size_t lineStart = text.find_last_of("\r\n", at) + 1;
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < lineStart; ++i)
+        if (text[i] == '\n' || (text[i] == '\r' && text[i + 1] != '\n')) ++line;
+    EXPECT_EQ(errorOf(text), "t.wrl:" + std::to_string(line) + ":" +
+                                 std::to_string(at - lineStart + 1) +
+                                 ": error: expected a number, got '3e+'");
+}
+
 TEST(VrmlTokenizer, MalformedNumberIsFlagged) {
     vrml::Tokenizer t("1.2.3 4x", vrml::Version::V2);
     EXPECT_FALSE(t.next().valid);
