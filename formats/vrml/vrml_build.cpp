@@ -485,11 +485,38 @@ Mesh faceSetMesh(std::span<const glm::vec3> points, std::span<const double> coor
     remap.assign(points.size(), kNotWelded);
     reserveHuge(indices, tri.corners.size());
     indices.resize(tri.corners.size());
+    // In blocks, as binary STL welds: the points first seen in a block of corners are hashed
+    // and their table slots prefetched, then added in order of first appearance (the same
+    // numbering as adding them one by one), so the table's cache misses overlap.
+    constexpr std::uint32_t kPending = 0xFFFFFFFEu;
+    constexpr std::size_t kBlock = 64;
+    std::size_t pending[kBlock];
+    glm::vec3 pendingPoints[kBlock];
+    std::uint64_t pendingHashes[kBlock];
+    std::size_t pendingCount = 0, blockBegin = 0;
+    auto pointOf = [&](std::size_t k) {
+        return static_cast<std::size_t>(coordIndex[tri.corners[k]]);
+    };
+    auto flush = [&](std::size_t blockEnd) {
+        for (std::size_t i = 0; i < pendingCount; ++i) {
+            pendingPoints[i] = PositionWelder::canonical(points[pending[i]]);
+            pendingHashes[i] = PositionWelder::hash(pendingPoints[i]);
+            welder.prefetch(pendingHashes[i]);
+        }
+        for (std::size_t i = 0; i < pendingCount; ++i)
+            remap[pending[i]] = welder.addHashed(pendingPoints[i], pendingHashes[i]);
+        for (std::size_t k = blockBegin; k < blockEnd; ++k) indices[k] = remap[pointOf(k)];
+        pendingCount = 0;
+        blockBegin = blockEnd;
+    };
     for (std::size_t k = 0; k < tri.corners.size(); ++k) {
-        auto p = static_cast<std::size_t>(coordIndex[tri.corners[k]]);
-        if (remap[p] == kNotWelded) remap[p] = welder.add(points[p]);
-        indices[k] = remap[p];
+        const std::size_t p = pointOf(k);
+        if (remap[p] != kNotWelded) continue;
+        remap[p] = kPending;
+        pending[pendingCount++] = p;
+        if (pendingCount == kBlock) flush(k + 1);
     }
+    flush(tri.corners.size());
     MeshBuildInput in;
     in.positions = welder.positions;
     in.indices = indices;

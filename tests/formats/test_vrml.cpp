@@ -7,6 +7,7 @@
 #include "formats/vrml/vrml.h"
 #include "formats/vrml/vrml_tokenizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -346,6 +347,44 @@ TEST(VrmlWarnings, UseOfAnUnknownNameAndBadNormalIndex) {
 }
 
 // --- VRML97 nodes -------------------------------------------------------------------------------
+
+// IndexedFaceSet welding (vrml_build.cpp faceSetMesh) adds the points first seen in blocks of
+// corners: positions still come out in order of first appearance, a position given by two
+// points is one vertex, whatever block boundaries fall where.
+TEST(Vrml2, FaceSetWeldsPointsInOrderOfFirstAppearance) {
+    constexpr int kSide = 20; // 20 x 20 grid, every point given twice (index i and i + 400)
+    std::string text = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { creaseAngle 3.14\n"
+                       "coord Coordinate { point [\n";
+    for (int copy = 0; copy < 2; ++copy)
+        for (int i = 0; i < kSide * kSide; ++i)
+            text += std::to_string(i % kSide) + " " + std::to_string(i / kSide) + " 0,\n";
+    text += "] }\ncoordIndex [\n";
+    std::vector<glm::vec3> firstSeen;
+    unsigned seed = 12345;
+    auto next = [&] { return seed = seed * 1103515245u + 12345u, (seed >> 16) & 0x7fff; };
+    std::vector<int> cells((kSide - 1) * (kSide - 1));
+    for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = int(c);
+    for (std::size_t c = cells.size(); c > 1; --c) std::swap(cells[c - 1], cells[next() % c]);
+    for (int cell : cells) {
+        const int x = cell % (kSide - 1), y = cell / (kSide - 1);
+        const int a = y * kSide + x, b = a + 1, c = a + kSide + 1, d = a + kSide;
+        for (int corner : {a, b, c, -1, a, c, d, -1}) {
+            if (corner < 0) {
+                text += "-1\n";
+                continue;
+            }
+            const glm::vec3 q(corner % kSide, corner / kSide, 0);
+            if (std::find(firstSeen.begin(), firstSeen.end(), q) == firstSeen.end())
+                firstSeen.push_back(q);
+            text += std::to_string(corner + (next() % 2) * kSide * kSide) + " ";
+        }
+    }
+    text += "] } }\n";
+    const Scene s = read(text);
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].positions, firstSeen);
+    EXPECT_EQ(s.meshes[0].indices.size(), cells.size() * 6);
+}
 
 TEST(Vrml2, DefUseSharesTheMesh) {
     Scene s = readVrmlFile(kData + "def_use_v2.wrl");
