@@ -95,17 +95,14 @@ const char* parseExactDecimal(const char* p, const char* end, double& value) {
 // estimate, not by doubling (appendNumbers).
 constexpr std::size_t kBigRun = 4096;
 
-// Room for the rest of a big run before `out` is full again: the bytes up to the next ']' (the
-// list's end, or a bracket in a comment: then the estimate is short and the next full vector
-// estimates again) at the bytes per number seen so far, plus an eighth. Never less than
-// doubling, so growth stays geometric. Why: doubling a 40 MB array copies it and touches each
+// Room for the rest of a big run before `out` is full again: restBytes, the bytes up to the
+// next ']' (the list's end, or a bracket in a comment: then the estimate is short and the next
+// full vector estimates again), at the bytes per number seen so far, plus an eighth. Never less
+// than doubling, so growth stays geometric. Why: doubling a 40 MB array copies it and touches each
 // of its pages afresh; reserveHuge() also makes the first touch one fault per 2 MiB instead of
 // one per 4 KiB (about 15 us each on the virtual machines measured, docs/ARCHITECTURE.md).
 void reserveRestOfRun(std::vector<double>& out, std::size_t runBytes, std::size_t runNumbers,
-                      std::string_view rest) {
-    const void* close = std::memchr(rest.data(), ']', rest.size());
-    const std::size_t restBytes =
-        close ? std::size_t(static_cast<const char*>(close) - rest.data()) : rest.size();
+                      std::size_t restBytes) {
     const std::size_t estimate = restBytes / std::max<std::size_t>(1, runBytes / runNumbers);
     reserveHuge(out, out.size() + std::max(out.size(), estimate + estimate / 8 + 16));
 }
@@ -242,14 +239,11 @@ void scanRunTail(std::string_view text, RunTail& tail, std::size_t estimate) {
     }
 }
 
-// Starts `thread` on the second half of a run when what is left of it (from text offset pos
-// to the next ']') is big: from the first line start after its middle.
-void startRunTail(std::string_view text, std::size_t pos, std::size_t runNumbers,
-                  std::size_t runBytes, RunTail& tail, std::jthread& thread) {
-    const std::string_view rest = text.substr(pos);
-    const void* close = std::memchr(rest.data(), ']', rest.size());
-    const std::size_t restBytes =
-        close ? std::size_t(static_cast<const char*>(close) - rest.data()) : rest.size();
+// Starts `thread` on the second half of a run when what is left of it (restBytes from text
+// offset pos to the next ']') is big: from the first line start after its middle.
+void startRunTail(std::string_view text, std::size_t pos, std::size_t restBytes,
+                  std::size_t runNumbers, std::size_t runBytes, RunTail& tail,
+                  std::jthread& thread) {
     if (restBytes < kParallelRunBytes || std::thread::hardware_concurrency() < 2) return;
     const std::size_t middle = pos + restBytes / 2;
     const void* lineEnd = std::memchr(text.data() + middle, '\n', pos + restBytes - middle);
@@ -292,6 +286,7 @@ std::size_t Tokenizer::appendNumbers(std::vector<double>& out, std::size_t maxSi
     RunTail tail;
     std::jthread tailThread; // after `tail`: joined before it goes
     bool splitTried = false;
+    std::size_t closeAt = std::string_view::npos;
     for (;;) {
         skipSpaceAt(data_, at);
         if (tailThread.joinable() && at.pos == tail.from.pos) {
@@ -311,12 +306,19 @@ std::size_t Tokenizer::appendNumbers(std::vector<double>& out, std::size_t maxSi
         if (!last) break;
         if (out.size() < maxSize) {
             if (out.size() == out.capacity() && out.size() - sizeBefore >= kBigRun) {
-                const std::string_view rest = data_.substr(at.pos);
-                reserveRestOfRun(out, at.pos - runStart, out.size() - sizeBefore, rest);
+                // The next ']' (the list's end, or a bracket in a comment: then the estimates
+                // are short), looked for once per run unless the run passes it.
+                if (closeAt == std::string_view::npos || closeAt < at.pos) {
+                    const void* close = std::memchr(data + at.pos, ']', data_.size() - at.pos);
+                    closeAt =
+                        close ? std::size_t(static_cast<const char*>(close) - data) : data_.size();
+                }
+                const std::size_t restBytes = closeAt - at.pos;
+                reserveRestOfRun(out, at.pos - runStart, out.size() - sizeBefore, restBytes);
                 if (!splitTried && maxSize == std::numeric_limits<std::size_t>::max()) {
                     splitTried = true;
-                    startRunTail(data_, at.pos, out.size() - sizeBefore, at.pos - runStart, tail,
-                                 tailThread);
+                    startRunTail(data_, at.pos, restBytes, out.size() - sizeBefore,
+                                 at.pos - runStart, tail, tailThread);
                     if (tailThread.joinable()) ++twoThreadRuns_;
                 }
             }

@@ -1,7 +1,6 @@
 #include "frontends/cli/info_command.h"
 
 #include "formats/io/file_io.h"
-#include "formats/position_welder.h"
 #include "frontends/cli/cli.h"
 #include "frontends/viewer/warning_summary.h"
 
@@ -75,11 +74,12 @@ std::string componentsName(int components) {
     }
 }
 
-// Welded exactly as the readers weld (-0 = +0; meshes hold no NaN): a hash, not a sort.
 std::uint64_t distinctPositions(const Mesh& mesh) {
-    PositionWelder welder(mesh.positions.size());
-    for (glm::vec3 v : mesh.positions) welder.add(v);
-    return welder.positions.size();
+    std::vector<std::tuple<float, float, float>> p;
+    p.reserve(mesh.positions.size());
+    for (glm::vec3 v : mesh.positions) p.emplace_back(v.x, v.y, v.z);
+    std::sort(p.begin(), p.end());
+    return std::uint64_t(std::unique(p.begin(), p.end()) - p.begin());
 }
 
 } // namespace
