@@ -184,13 +184,12 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     std::vector<std::uint32_t> fan;
     reserveHuge(fan, corners);
     fan.resize(corners);
-    {
-        std::vector<std::uint32_t> fill;
-        reserveHuge(fill, positionCount);
-        fill.assign(offsets.begin(), offsets.end() - 1);
-        for (std::size_t c = 0; c < corners; ++c)
-            fan[fill[in.indices[c]]++] = static_cast<std::uint32_t>(c);
-    }
+    // Scattered through offsets itself (no copy of it): offsets[p] then ends where p + 1
+    // starts, and shifting the array by one restores it.
+    for (std::size_t c = 0; c < corners; ++c)
+        fan[offsets[in.indices[c]]++] = static_cast<std::uint32_t>(c);
+    for (std::size_t p = positionCount; p > 0; --p) offsets[p] = offsets[p - 1];
+    offsets[0] = 0;
 
     const bool explicitNormals = !in.cornerNormals.empty();
     const bool weights = !in.cornerWeights.empty();

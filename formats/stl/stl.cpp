@@ -458,10 +458,8 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
 
     PositionWelder welder(facets);
     std::vector<std::uint32_t> indices;
-    std::vector<std::uint16_t> attributes;
     reserveHuge(indices, 3 * facets);
     indices.resize(3 * facets);
-    attributes.resize(facets);
     bool anyBit15 = false;
 
     // Welding in blocks: validate and hash a block's vertices (prefetching their table slots),
@@ -489,9 +487,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
                 blockHashes[j] = PositionWelder::hash(blockPoints[j]);
                 welder.prefetch(blockHashes[j]);
             }
-            std::uint16_t attribute = readU16(facet + 48);
-            attributes[f] = attribute;
-            anyBit15 |= (attribute & 0x8000u) != 0;
+            anyBit15 |= (readU16(facet + 48) & 0x8000u) != 0;
         }
         for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
             indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
@@ -520,6 +516,9 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
         mode = colorAt != std::string_view::npos ? StlColorMode::Magics
                : anyBit15                        ? StlColorMode::VisCam
                                                  : StlColorMode::Off;
+    // Read from the file's bytes again rather than kept: an array of them would be 2 MB of
+    // fresh memory per 1M facets, touched in 4 KiB pages.
+    auto attributeOf = [&](std::size_t f) { return readU16(facetData + kFacetBytes * f + 48); };
     std::vector<glm::u8vec4> colors;
     if (mode == StlColorMode::Magics) {
         bool haveDefault = false;
@@ -545,11 +544,11 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
             haveDefault = true;
         }
         bool anyOwn = false;
-        for (std::uint16_t a : attributes) anyOwn |= (a & 0x8000u) == 0;
+        for (std::size_t f = 0; f < facets; ++f) anyOwn |= (attributeOf(f) & 0x8000u) == 0;
         if (haveDefault || anyOwn) {
             colors.resize(facets);
             for (std::size_t f = 0; f < facets; ++f) {
-                unsigned a = attributes[f];
+                unsigned a = attributeOf(f);
                 colors[f] = (a & 0x8000u) ? defaultColor
                                           : expand555(a & 31u, (a >> 5) & 31u, (a >> 10) & 31u);
             }
@@ -557,7 +556,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     } else if (mode == StlColorMode::VisCam && anyBit15) {
         colors.resize(facets);
         for (std::size_t f = 0; f < facets; ++f) {
-            unsigned a = attributes[f];
+            unsigned a = attributeOf(f);
             colors[f] =
                 (a & 0x8000u) ? expand555((a >> 10) & 31u, (a >> 5) & 31u, a & 31u) : kNeutralColor;
         }
