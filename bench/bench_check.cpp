@@ -1,10 +1,10 @@
-// bench/bench_check.cpp: `facet check` on the closed 1M-facet torus of bench/bench_torus.h: the
+// bench/bench_check.cpp: `facet check` on the closed 1M-facet torus of bench/bench_models.h: the
 // reading of the facets as stored (formats/stl/stl.h readStlFacets), the rules
 // (formats/check/mesh_check.h) and both together, which is what `facet check FILE` does after
 // reading the file's bytes. `bench_check --write-stl PATH` writes the torus as a binary STL file
 // instead, for bench/check_vs_admesh.sh (the same file through `facet check` and
 // `admesh --exact`, in the same run).
-#include "bench/bench_torus.h"
+#include "bench/bench_models.h"
 #include "formats/check/mesh_check.h"
 #include "formats/check/stored_facets.h"
 #include "formats/io/atomic_file.h"
@@ -16,7 +16,7 @@
 
 namespace {
 
-using facet::bench::binaryStl;
+using bench::binaryStl;
 
 void BM_ReadStlFacets(benchmark::State& state) {
     const auto& bytes = binaryStl();

@@ -1,47 +1,22 @@
 // bench/bench_stl.cpp: STL parse throughput (ASCII and binary, MB/s of file bytes) and the cost
-// of welding and smoothing alone, on a generated torus of about 1M triangles (1000 x 500 quads,
-// two triangles each), built in memory once per process.
-#include "bench/bench_torus.h"
+// of welding and smoothing alone, on the generated torus of bench/bench_models.h (about 1M
+// triangles), built in memory once per process.
+#include "bench/bench_models.h"
 #include "formats/mesh_build.h"
 #include "formats/position_welder.h"
 #include "formats/stl/stl.h"
 
 #include <benchmark/benchmark.h>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <numbers>
 #include <string>
 #include <vector>
 
 namespace {
 
-using facet::bench::binaryStl;
-using facet::bench::Torus;
-using facet::bench::torus;
-
-const std::string& asciiStl() {
-    static const std::string text = [] {
-        const Torus& t = torus();
-        std::string s = "solid torus\n";
-        char line[256];
-        for (size_t f = 0; f < t.normals.size(); ++f) {
-            const glm::vec3& n = t.normals[f];
-            std::snprintf(line, sizeof line, "  facet normal %e %e %e\n    outer loop\n", n.x, n.y,
-                          n.z);
-            s += line;
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3& p = t.corners[3 * f + k];
-                std::snprintf(line, sizeof line, "      vertex %e %e %e\n", p.x, p.y, p.z);
-                s += line;
-            }
-            s += "    endloop\n  endfacet\n";
-        }
-        s += "endsolid torus\n";
-        return s;
-    }();
-    return text;
-}
+using bench::asciiStl;
+using bench::binaryStl;
+using bench::torus;
+using bench::Torus;
 
 void BM_ReadBinaryStl(benchmark::State& state) {
     const auto& bytes = binaryStl();

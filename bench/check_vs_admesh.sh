@@ -1,6 +1,6 @@
 #!/bin/sh
 # bench/check_vs_admesh.sh BUILD [RUNS]: `facet check` against `admesh --exact` on the same
-# 1M-facet closed binary STL (the torus of bench/bench_torus.h, written by
+# 1M-facet closed binary STL (the torus of bench/bench_models.h, written by
 # `BUILD/bench/bench_check --write-stl`), RUNS times each (default 5), interleaved, in the same
 # minute. Prints the wall time of every run and the best of each, in milliseconds. Both read
 # the file from the page cache (one untimed run of each first). admesh --exact matches edges

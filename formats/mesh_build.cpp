@@ -176,17 +176,20 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
     const std::size_t corners = in.indices.size();
 
     // Corners around each position (CSR): offsets[p] .. offsets[p + 1] in fan, ascending.
-    std::vector<std::uint32_t> offsets(positionCount + 1, 0);
+    std::vector<std::uint32_t> offsets;
+    reserveHuge(offsets, positionCount + 1);
+    offsets.assign(positionCount + 1, 0);
     for (std::uint32_t index : in.indices) ++offsets[index + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     std::vector<std::uint32_t> fan;
     reserveHuge(fan, corners);
     fan.resize(corners);
-    {
-        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-        for (std::size_t c = 0; c < corners; ++c)
-            fan[fill[in.indices[c]]++] = static_cast<std::uint32_t>(c);
-    }
+    // Scattered through offsets itself (no copy of it): offsets[p] then ends where p + 1
+    // starts, and shifting the array by one restores it.
+    for (std::size_t c = 0; c < corners; ++c)
+        fan[offsets[in.indices[c]]++] = static_cast<std::uint32_t>(c);
+    for (std::size_t p = positionCount; p > 0; --p) offsets[p] = offsets[p - 1];
+    offsets[0] = 0;
 
     const bool explicitNormals = !in.cornerNormals.empty();
     const bool weights = !in.cornerWeights.empty();
@@ -199,6 +202,18 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
         const glm::vec3& b = faces.geometric[faceB];
         if (a == glm::vec3(0.0f) || b == glm::vec3(0.0f)) return false;
         return a.x * b.x + a.y * b.y + a.z * b.z > cosCrease;
+    };
+
+    // Explicit corner normals come without precomputed face normals (buildDisplayMesh): a
+    // face's shading normal is computed here for the corners that need it, as
+    // computeFaceNormals() would.
+    auto faceShading = [&](std::uint32_t t) {
+        if (!faces.shading.empty()) return faces.shading[t];
+        return computeFaceNormal(in.positions[in.indices[3 * t]],
+                                 in.positions[in.indices[3 * t + 1]],
+                                 in.positions[in.indices[3 * t + 2]],
+                                 in.faceNormals.empty() ? glm::vec3(0.0f) : in.faceNormals[t])
+            .shading;
     };
 
     std::vector<std::uint32_t> outIndices;
@@ -240,7 +255,7 @@ Mesh buildSmooth(const MeshBuildInput& in, const FaceNormals& faces, bool colors
                     glm::vec3 n = usable(in.cornerNormals[c])
                                       ? unitOrZero(glm::dvec3(in.cornerNormals[c]))
                                       : glm::vec3(0.0f);
-                    s.normals[i] = n == glm::vec3(0.0f) ? faces.shading[c / 3] : n;
+                    s.normals[i] = n == glm::vec3(0.0f) ? faceShading(c / 3) : n;
                 }
             } else {
                 // Smoothing groups: unite corners whose triangles share an edge at p and agree.
@@ -480,8 +495,11 @@ Mesh buildDisplayMesh(const MeshBuildInput& in) {
     for (std::uint32_t index : in.indices)
         if (index >= in.positions.size()) fail("index out of range");
 
+    // With explicit corner normals a face's normal is needed only where a corner's is unusable
+    // (buildSmooth computes it there): CAD files give every corner one, and the two arrays of
+    // 12 bytes a triangle are not worth writing (first touch of fresh memory is slow on VMs).
     FaceNormals faces;
-    computeFaceNormals(in, faces);
+    if (in.cornerNormals.empty() || !in.geometricFaceNormals.empty()) computeFaceNormals(in, faces);
     const bool colors = !in.faceColors.empty() || !in.cornerColors.empty();
     const bool texcoords = !in.cornerTexCoords.empty();
     if (in.cornerNormals.empty() && !(in.creaseAngleDegrees > 0.0f))

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <fast_float/fast_float.h>
 #include <optional>
 #include <string_view>
@@ -154,74 +155,203 @@ struct AsciiParser {
     }
 };
 
-// The facets as stored (welded positions, corner indices, the file's normals, warnings).
-StlFacets parseAscii(std::string_view text, const std::string& name, std::size_t start) {
-    AsciiParser parser{text, name, start};
-    // Typical files spend 200-260 bytes a facet; the welder grows if this is short.
-    std::size_t estimatedFacets = text.size() / 256 + 1;
-    PositionWelder welder(estimatedFacets);
-    StlFacets facets;
-    facets.format = "stl-ascii";
-    std::vector<std::uint32_t>& indices = facets.indices;
-    std::vector<glm::vec3>& hints = facets.normals;
-    reserveHuge(indices, 3 * estimatedFacets);
-    reserveHuge(hints, estimatedFacets);
-    std::size_t badNormals = 0;
-    std::size_t firstBadNormal = 0;
+// One facet's numbers as the grammar reads them: the file normal (0 when not finite) and the
+// three corners in file order.
+struct AsciiFacet {
+    glm::vec3 normal;
+    bool normalFinite;
+    std::size_t normalStart; // offset of the first non-finite normal number
+    glm::vec3 corners[3];
+};
 
+// The ASCII grammar from parser.pos to the end of the text: inSolid false before a "solid"
+// line, true at the top of a solid's facet loop (the place a facet or "endsolid" may start).
+// onFacet(const AsciiFacet&) takes each facet in file order; facetCount counts them (the
+// kMaxFacets check). stopAt(pos) is asked at the top of every facet loop turn with pos at the
+// next token; true ends the parse there, returning false. Returns true at the end of the text.
+template <class OnFacet, class StopAt>
+bool parseAsciiFacets(AsciiParser& parser, bool inSolid, std::size_t& facetCount, OnFacet&& onFacet,
+                      StopAt&& stopAt) {
     for (;;) {
-        parser.expect("solid");
-        parser.skipLine(); // the name: anything up to the end of the line
+        if (!inSolid) {
+            parser.expect("solid");
+            parser.skipLine(); // the name: anything up to the end of the line
+        }
+        inSolid = false;
         for (;;) {
+            parser.skipSpace();
+            if (stopAt(parser.pos)) return false;
             if (parser.accept("endsolid")) {
                 parser.skipLine();
                 break;
             }
             if (!parser.accept("facet"))
                 parser.fail(parser.pos, "expected 'facet' or 'endsolid', found " + parser.found());
-            if (hints.size() >= kMaxFacets)
+            if (facetCount >= kMaxFacets)
                 parser.fail(parser.pos,
                             "too many facets (more than " + std::to_string(kMaxFacets) + ")");
             parser.expect("normal");
-            glm::vec3 normal;
-            bool normalFinite = true;
-            std::size_t normalStart = 0;
+            AsciiFacet facet;
+            facet.normalFinite = true;
+            facet.normalStart = 0;
             for (int i = 0; i < 3; ++i) {
                 bool finite = true;
                 std::size_t at = 0;
-                normal[i] = parser.number(finite, at);
-                if (!finite && normalFinite) {
-                    normalFinite = false;
-                    normalStart = at;
+                facet.normal[i] = parser.number(finite, at);
+                if (!finite && facet.normalFinite) {
+                    facet.normalFinite = false;
+                    facet.normalStart = at;
                 }
             }
-            if (!normalFinite) {
-                if (badNormals++ == 0) firstBadNormal = normalStart;
-                normal = glm::vec3(0.0f);
-            }
+            if (!facet.normalFinite) facet.normal = glm::vec3(0.0f);
             parser.expect("outer");
             parser.expect("loop");
-            for (int v = 0; v < 3; ++v) {
+            for (glm::vec3& p : facet.corners) {
                 parser.expect("vertex");
-                glm::vec3 p;
                 for (int i = 0; i < 3; ++i) {
                     bool finite = true;
                     std::size_t at = 0;
                     p[i] = parser.number(finite, at);
                     if (!finite) parser.fail(at, "vertex coordinate is NaN or infinite");
                 }
-                indices.push_back(welder.add(p));
             }
             parser.expect("endloop");
             parser.expect("endfacet");
-            hints.push_back(normal);
+            ++facetCount;
+            onFacet(facet);
         }
         parser.skipSpace();
-        if (parser.atEnd()) break;
+        if (parser.atEnd()) return true;
         if (!parser.accept("solid"))
             parser.fail(parser.pos, "expected 'solid' or end of file, found " + parser.found());
         parser.pos -= 5; // let the loop head consume it
     }
+}
+
+// Files from this size are parsed on two threads (below that a thread costs more than it
+// saves).
+constexpr std::size_t kParallelAsciiBytes = 1u << 20;
+
+// Offset of the first "facet" token (any case, whitespace on both sides) at or after `from`,
+// or npos.
+std::size_t nextFacetToken(std::string_view text, std::size_t from) {
+    for (std::size_t i = std::max<std::size_t>(from, 1); i + 6 <= text.size(); ++i) {
+        if (lower(static_cast<unsigned char>(text[i])) != 'f' ||
+            !isSpace(static_cast<unsigned char>(text[i - 1])))
+            continue;
+        bool match = true;
+        for (std::size_t k = 1; k < 5 && match; ++k)
+            match = lower(static_cast<unsigned char>(text[i + k])) == "facet"[k];
+        if (match && isSpace(static_cast<unsigned char>(text[i + 5]))) return i;
+    }
+    return std::string_view::npos;
+}
+
+// The second part of a big file, parsed on its own thread from a "facet" token onwards as if
+// the sequential parse had just arrived there. Used only if the sequential parse does arrive
+// there at the top of a facet loop (readAscii checks), and only if it reached the end of the
+// text without an error: otherwise readAscii parses that part itself, so every error and its
+// place are the sequential parse's.
+struct AsciiTail {
+    std::size_t start = 0;
+    bool ok = false;
+    std::size_t facets = 0;
+    // Welded on its own: positions in the order they first appear in this part, indices into
+    // them (readAscii renumbers them into the whole file's welder).
+    PositionWelder welder;
+    std::vector<std::uint32_t> indices;
+    std::vector<glm::vec3> hints;
+    std::size_t badNormals = 0;
+    std::size_t firstBadNormal = 0;
+};
+
+void parseAsciiTail(std::string_view text, const std::string& name, AsciiTail& tail) {
+    try {
+        AsciiParser parser{text, name, tail.start};
+        const std::size_t estimate = (text.size() - tail.start) / 256 + 1; // as readAscii
+        tail.welder = PositionWelder(estimate);
+        reserveHuge(tail.indices, 6 * estimate);
+        reserveHuge(tail.hints, 2 * estimate);
+        parseAsciiFacets(
+            parser, true, tail.facets,
+            [&](const AsciiFacet& f) {
+                if (!f.normalFinite && tail.badNormals++ == 0) tail.firstBadNormal = f.normalStart;
+                for (const glm::vec3& p : f.corners) tail.indices.push_back(tail.welder.add(p));
+                tail.hints.push_back(f.normal);
+            },
+            [](std::size_t) { return false; });
+        tail.ok = true;
+    } catch (const std::exception&) {
+        tail.ok = false; // the sequential parse meets the same input and reports it
+    }
+}
+
+// Big files: the text from a "facet" token near the middle is parsed and welded on a second
+// thread while this one parses and welds the part before it; then the second part's positions,
+// in their order of first appearance there, are added to this welder, which numbers the new
+// ones exactly as welding corner by corner would, and its indices are renumbered. Same
+// positions, indices, normals and warnings as one thread, bit for bit: the second part is
+// used only when the sequential parse reaches its start at the top of a facet loop (a "facet"
+// word inside a solid's name line is not such a place) and it parsed to the end without an
+// error; else this thread parses on from there as it always did.
+// The facets as stored (welded positions, corner indices, the file's normals, warnings).
+StlFacets parseAscii(std::string_view text, const std::string& name, std::size_t start) {
+    AsciiParser parser{text, name, start};
+    // Typical files spend 200-260 bytes a facet; the welder grows if this is short. The arrays
+    // are reserved for twice that (address space only: pages are touched as they fill), so
+    // they are not copied when a file is denser.
+    std::size_t estimatedFacets = text.size() / 256 + 1;
+    PositionWelder welder(estimatedFacets);
+    StlFacets facets;
+    facets.format = "stl-ascii";
+    std::vector<std::uint32_t>& indices = facets.indices;
+    std::vector<glm::vec3>& hints = facets.normals;
+    reserveHuge(indices, 6 * estimatedFacets);
+    reserveHuge(hints, 2 * estimatedFacets);
+    std::size_t badNormals = 0;
+    std::size_t firstBadNormal = 0;
+    auto onFacet = [&](const AsciiFacet& f) {
+        if (!f.normalFinite && badNormals++ == 0) firstBadNormal = f.normalStart;
+        for (const glm::vec3& p : f.corners) indices.push_back(welder.add(p));
+        hints.push_back(f.normal);
+    };
+    std::size_t facetCount = 0;
+
+    AsciiTail tail;
+    std::jthread tailThread;
+    if (text.size() >= kParallelAsciiBytes && std::thread::hardware_concurrency() >= 2) {
+        tail.start = nextFacetToken(text, start + (text.size() - start) / 2);
+        if (tail.start != std::string_view::npos) {
+            try {
+                tailThread = std::jthread([&] { parseAsciiTail(text, name, tail); });
+            } catch (const std::system_error&) {
+            }
+        }
+    }
+    // The tail thread writes only `tail`, declared before it: it is joined before `tail` goes,
+    // also when this parse throws.
+    bool done = false;
+    bool inSolid = false;
+    if (tailThread.joinable()) {
+        done = parseAsciiFacets(parser, false, facetCount, onFacet,
+                                [&](std::size_t pos) { return pos == tail.start; });
+        tailThread.join();
+        if (!done) {
+            inSolid = true; // stopped at the top of a facet loop, at tail.start
+            if (tail.ok && facetCount + tail.facets <= kMaxFacets) {
+                if (tail.badNormals > 0 && badNormals == 0) firstBadNormal = tail.firstBadNormal;
+                badNormals += tail.badNormals;
+                std::vector<std::uint32_t> renumber;
+                reserveHuge(renumber, tail.welder.positions.size());
+                for (const glm::vec3& p : tail.welder.positions) renumber.push_back(welder.add(p));
+                for (std::uint32_t i : tail.indices) indices.push_back(renumber[i]);
+                hints.insert(hints.end(), tail.hints.begin(), tail.hints.end());
+                done = true;
+            }
+        }
+    }
+    if (!done)
+        parseAsciiFacets(parser, inSolid, facetCount, onFacet, [](std::size_t) { return false; });
 
     if (badNormals > 0)
         facets.warnings.push_back(formatSourceMessage(
@@ -296,10 +426,10 @@ bool facetFileNormal(const unsigned char* facetData, std::size_t f, glm::vec3& n
 }
 
 // Every facet's corners welded into `welder` (3 indices per facet into `indices`, sized by the
-// caller) and its attribute word read; a NaN or infinite coordinate throws LoadError.
+// caller); anyBit15: some attribute word has bit 15 set. A NaN or infinite coordinate throws
+// LoadError.
 void weldBinary(const unsigned char* facetData, std::size_t facets, const std::string& name,
-                PositionWelder& welder, std::vector<std::uint32_t>& indices,
-                std::vector<std::uint16_t>& attributes, bool& anyBit15) {
+                PositionWelder& welder, std::vector<std::uint32_t>& indices, bool& anyBit15) {
     // Welding in blocks: validate and hash a block's vertices (prefetching their table slots),
     // then add them, so the table's cache misses overlap (PositionWelder::prefetch).
     constexpr std::size_t kBlockFacets = 16;
@@ -325,9 +455,7 @@ void weldBinary(const unsigned char* facetData, std::size_t facets, const std::s
                 blockHashes[j] = PositionWelder::hash(blockPoints[j]);
                 welder.prefetch(blockHashes[j]);
             }
-            std::uint16_t attribute = readU16(facet + 48);
-            attributes[f] = attribute;
-            anyBit15 |= (attribute & 0x8000u) != 0;
+            anyBit15 |= (readU16(facet + 48) & 0x8000u) != 0;
         }
         for (std::size_t j = 0; j < 3 * (blockEnd - blockBegin); ++j)
             indices[3 * blockBegin + j] = welder.addHashed(blockPoints[j], blockHashes[j]);
@@ -358,9 +486,8 @@ StlFacets readBinaryFacets(const unsigned char* data, std::size_t size, const st
     PositionWelder welder(facets);
     reserveHuge(result.indices, 3 * facets);
     result.indices.resize(3 * facets);
-    std::vector<std::uint16_t> attributes(facets);
     bool anyBit15 = false;
-    weldBinary(facetData, facets, name, welder, result.indices, attributes, anyBit15);
+    weldBinary(facetData, facets, name, welder, result.indices, anyBit15);
     reserveHuge(result.normals, facets);
     result.normals.resize(facets);
     std::size_t badNormals = 0;
@@ -428,13 +555,11 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
 
     PositionWelder welder(facets);
     std::vector<std::uint32_t> indices;
-    std::vector<std::uint16_t> attributes;
     reserveHuge(indices, 3 * facets);
     indices.resize(3 * facets);
-    attributes.resize(facets);
     bool anyBit15 = false;
 
-    weldBinary(facetData, facets, name, welder, indices, attributes, anyBit15);
+    weldBinary(facetData, facets, name, welder, indices, anyBit15);
     if (normalsThread.joinable())
         normalsThread.join();
     else
@@ -451,6 +576,9 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
         mode = colorAt != std::string_view::npos ? StlColorMode::Magics
                : anyBit15                        ? StlColorMode::VisCam
                                                  : StlColorMode::Off;
+    // Read from the file's bytes again rather than kept: an array of them would be 2 MB of
+    // fresh memory per 1M facets, touched in 4 KiB pages.
+    auto attributeOf = [&](std::size_t f) { return readU16(facetData + kFacetBytes * f + 48); };
     std::vector<glm::u8vec4> colors;
     if (mode == StlColorMode::Magics) {
         bool haveDefault = false;
@@ -476,11 +604,11 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
             haveDefault = true;
         }
         bool anyOwn = false;
-        for (std::uint16_t a : attributes) anyOwn |= (a & 0x8000u) == 0;
+        for (std::size_t f = 0; f < facets; ++f) anyOwn |= (attributeOf(f) & 0x8000u) == 0;
         if (haveDefault || anyOwn) {
             colors.resize(facets);
             for (std::size_t f = 0; f < facets; ++f) {
-                unsigned a = attributes[f];
+                unsigned a = attributeOf(f);
                 colors[f] = (a & 0x8000u) ? defaultColor
                                           : expand555(a & 31u, (a >> 5) & 31u, (a >> 10) & 31u);
             }
@@ -488,7 +616,7 @@ Scene readBinary(const unsigned char* data, std::size_t size, const std::string&
     } else if (mode == StlColorMode::VisCam && anyBit15) {
         colors.resize(facets);
         for (std::size_t f = 0; f < facets; ++f) {
-            unsigned a = attributes[f];
+            unsigned a = attributeOf(f);
             colors[f] =
                 (a & 0x8000u) ? expand555((a >> 10) & 31u, (a >> 5) & 31u, a & 31u) : kNeutralColor;
         }

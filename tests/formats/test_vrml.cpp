@@ -7,11 +7,13 @@
 #include "formats/vrml/vrml.h"
 #include "formats/vrml/vrml_tokenizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 #include <zlib.h>
 
 namespace facet {
@@ -74,6 +76,148 @@ TEST(VrmlTokenizer, NumbersInEveryFormCadToolsWrite) {
         EXPECT_EQ(k.number, e) << k.text;
     }
     EXPECT_EQ(t.next().kind, vrml::TokenKind::End);
+}
+
+// Long runs reserve the rest of their vector from an estimate (bytes to the next ']' at the
+// bytes per number so far): a short estimate (a ']' in a comment, short numbers first, longer
+// ones after) must still give every number, and the places after the run stay right.
+TEST(VrmlTokenizer, LongNumberRunsWhateverTheSizeEstimate) {
+    std::string text;
+    std::vector<double> expected;
+    for (int i = 0; i < 20000; ++i) {
+        if (i == 4100) text += "# ] is no end\n";
+        if (i < 6000) {
+            text += std::to_string(i % 10) + ",";
+            expected.push_back(i % 10);
+        } else {
+            text += std::to_string(i) + ".125 -0.5e-3\n";
+            expected.push_back(i + 0.125);
+            expected.push_back(-0.5e-3);
+        }
+    }
+    text += " ] word";
+    for (int start : {0, 4096}) { // from the first number, and from a vector already full
+        vrml::Tokenizer t(text, vrml::Version::V2);
+        std::vector<double> out(expected.begin(), expected.begin() + start);
+        for (int i = 0; i < start; ++i) t.next();
+        EXPECT_GT(t.appendNumbers(out), 0u);
+        EXPECT_EQ(out, expected);
+        vrml::Token bracket = t.next();
+        EXPECT_EQ(bracket.kind, vrml::TokenKind::RBracket);
+        EXPECT_EQ(bracket.line, 14002u);
+        EXPECT_EQ(bracket.column, 2u);
+        EXPECT_EQ(t.next().text, "word");
+    }
+}
+
+// Runs with 4 MiB and more left to their ']' are scanned on two threads, the second from a
+// line start near the middle (vrml_tokenizer.cpp appendNumbers). Whatever stands there, the
+// numbers and the place of the token after the run are those of token-by-token scanning.
+struct RunScan {
+    std::vector<double> numbers;
+    vrml::Token after;
+    std::size_t twoThreadRuns = 0;
+};
+RunScan scanByTokens(const std::string& text) {
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    RunScan r;
+    for (;;) {
+        r.after = t.next();
+        const bool hex = r.after.text.find_first_of("xX") != std::string_view::npos;
+        if (r.after.kind != vrml::TokenKind::Number || !r.after.valid || hex) return r;
+        r.numbers.push_back(r.after.number);
+    }
+}
+RunScan scanByRun(const std::string& text) {
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    RunScan r;
+    t.appendNumbers(r.numbers);
+    r.after = t.next();
+    r.twoThreadRuns = t.twoThreadRuns();
+    return r;
+}
+void expectSameRun(const std::string& text, bool twoThreads = true) {
+    const RunScan tokens = scanByTokens(text), run = scanByRun(text);
+    EXPECT_EQ(run.twoThreadRuns, twoThreads ? 1u : 0u);
+    EXPECT_EQ(run.numbers.size(), tokens.numbers.size());
+    EXPECT_TRUE(run.numbers == tokens.numbers);
+    EXPECT_EQ(run.after.kind, tokens.after.kind);
+    EXPECT_EQ(run.after.text, tokens.after.text);
+    EXPECT_EQ(run.after.line, tokens.after.line);
+    EXPECT_EQ(run.after.column, tokens.after.column);
+}
+// About 6 MB: lines of three numbers, every 97th line a comment, every 89th blank, CRLF every
+// 13th, a lone CR every 211th, a comment with a ']' (where the split estimate ends) at line
+// 190000; `end` inserted before line `endLine`.
+std::vector<std::string> bigRunLines() {
+    std::vector<std::string> lines;
+    for (std::size_t i = 0; i < 200000; ++i) {
+        std::string line;
+        if (i % 97 == 0) line += "  # 1 2 3, a comment\n";
+        if (i == 190000) line += "  # ] is no end\n";
+        if (i % 89 == 0) line += "\n";
+        line += std::to_string(i) + ".25 -" + std::to_string(i % 1000) + "e-3, " +
+                std::to_string(i * 7 % 100003) +
+                (i % 211 == 0  ? ",\r"
+                 : i % 13 == 0 ? ",\r\n"
+                               : ",\n");
+        lines.push_back(line);
+    }
+    return lines;
+}
+std::string bigRun(std::size_t endLine, const std::string& end) {
+    static const std::vector<std::string> lines = bigRunLines();
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i == endLine) text += end;
+        text += lines[i];
+    }
+    return text + " ]";
+}
+// The line where the second thread starts in bigRun(none): the first line start after the
+// middle between the 4097th number and the first ']'.
+std::size_t bigRunSplitLine() {
+    const std::string text = bigRun(std::size_t(-1), "");
+    vrml::Tokenizer t(text, vrml::Version::V2);
+    for (int i = 0; i < 4096; ++i) t.next();
+    const std::size_t from = t.next().begin;
+    const std::size_t middle = from + (text.find(']', from) - from) / 2;
+    const std::size_t split = text.find('\n', middle) + 1;
+    std::size_t offset = 0, line = 0;
+    for (const std::string& l : bigRunLines()) {
+        if (offset >= split) break;
+        offset += l.size();
+        ++line;
+    }
+    return line;
+}
+
+TEST(VrmlTokenizer, BigRunsOnTwoThreadsScanAsTokensDo) {
+    expectSameRun(bigRun(std::size_t(-1), ""));                // to the ']'
+    expectSameRun(bigRun(150000, "0x1F "));                    // a hex number in the second half
+    expectSameRun(bigRun(160000, "word "));                    // a word in the second half
+    expectSameRun(bigRun(40000, "\"a string\nover lines\" ")); // ends in the first half
+    const std::size_t split = bigRunSplitLine();
+    for (std::size_t line = split - 2; line <= split + 2; ++line) { // where the halves meet
+        expectSameRun(bigRun(line, "# a comment\n"));
+        expectSameRun(bigRun(line, "1.2.3 "));
+        expectSameRun(bigRun(line, "\n\r\n 7,\n"));
+    }
+    expectSameRun(bigRun(2000, "] "), false); // too little left to the ]: one thread
+}
+
+TEST(VrmlTokenizer, BadNumberInTheSecondHalfOfABigArrayHasItsPlace) {
+    std::string text = "#VRML V2.0 utf8\nShape { geometry PointSet { coord Coordinate { point [\n";
+    const std::string run = bigRun(170000, "1 2 3e+ ");
+    text += run + " } } }\n";
+    const std::size_t at = text.find("3e+ ");
+    const std::size_t lineStart = text.find_last_of("\r\n", at) + 1;
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < lineStart; ++i)
+        if (text[i] == '\n' || (text[i] == '\r' && text[i + 1] != '\n')) ++line;
+    EXPECT_EQ(errorOf(text), "t.wrl:" + std::to_string(line) + ":" +
+                                 std::to_string(at - lineStart + 1) +
+                                 ": error: expected a number, got '3e+'");
 }
 
 TEST(VrmlTokenizer, MalformedNumberIsFlagged) {
@@ -203,6 +347,44 @@ TEST(VrmlWarnings, UseOfAnUnknownNameAndBadNormalIndex) {
 }
 
 // --- VRML97 nodes -------------------------------------------------------------------------------
+
+// IndexedFaceSet welding (vrml_build.cpp faceSetMesh) adds the points first seen in blocks of
+// corners: positions still come out in order of first appearance, a position given by two
+// points is one vertex, whatever block boundaries fall where.
+TEST(Vrml2, FaceSetWeldsPointsInOrderOfFirstAppearance) {
+    constexpr int kSide = 20; // 20 x 20 grid, every point given twice (index i and i + 400)
+    std::string text = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { creaseAngle 3.14\n"
+                       "coord Coordinate { point [\n";
+    for (int copy = 0; copy < 2; ++copy)
+        for (int i = 0; i < kSide * kSide; ++i)
+            text += std::to_string(i % kSide) + " " + std::to_string(i / kSide) + " 0,\n";
+    text += "] }\ncoordIndex [\n";
+    std::vector<glm::vec3> firstSeen;
+    unsigned seed = 12345;
+    auto next = [&] { return seed = seed * 1103515245u + 12345u, (seed >> 16) & 0x7fff; };
+    std::vector<int> cells((kSide - 1) * (kSide - 1));
+    for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = int(c);
+    for (std::size_t c = cells.size(); c > 1; --c) std::swap(cells[c - 1], cells[next() % c]);
+    for (int cell : cells) {
+        const int x = cell % (kSide - 1), y = cell / (kSide - 1);
+        const int a = y * kSide + x, b = a + 1, c = a + kSide + 1, d = a + kSide;
+        for (int corner : {a, b, c, -1, a, c, d, -1}) {
+            if (corner < 0) {
+                text += "-1\n";
+                continue;
+            }
+            const glm::vec3 q(corner % kSide, corner / kSide, 0);
+            if (std::find(firstSeen.begin(), firstSeen.end(), q) == firstSeen.end())
+                firstSeen.push_back(q);
+            text += std::to_string(corner + (next() % 2) * kSide * kSide) + " ";
+        }
+    }
+    text += "] } }\n";
+    const Scene s = read(text);
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].positions, firstSeen);
+    EXPECT_EQ(s.meshes[0].indices.size(), cells.size() * 6);
+}
 
 TEST(Vrml2, DefUseSharesTheMesh) {
     Scene s = readVrmlFile(kData + "def_use_v2.wrl");
