@@ -2,7 +2,8 @@
 // process (bench_stl, bench_vrml) or written to files (write_bench_models, for
 // bench/process_bench.sh), so the in-process and whole-process figures are of the same bytes.
 // - torus(): about 1M triangles (1000 x 500 quads, two triangles each) as a triangle soup;
-//   binaryStl() (50 MB) and asciiStl() (about 250 MB, printf "%e") of it.
+//   binaryStl() (50 MB) and asciiStl() (about 250 MB, printf "%e") of it; smallBinaryStl(): a
+//   1024-triangle torus, for the fixed cost of a process.
 // - vrmlText(): about 100 MB of VRML97, one big IndexedFaceSet written the way CAD exporters
 //   write them: coordinates and normals with 7 significant digits, one triple per line ending
 //   in a comma, coordIndex triangles "a, b, c, -1," one per line.
@@ -29,45 +30,56 @@ struct Torus {
     std::vector<glm::vec3> normals; // 1 per triangle
 };
 
+// A torus of ring x tube quads, two triangles each. The seam wraps exactly (indices modulo the
+// segment counts), so the mesh is closed.
+inline Torus makeTorus(int ring, int tube) {
+    Torus r;
+    auto at = [&](int i, int j) {
+        double u = 2 * std::numbers::pi * (i % ring) / ring;
+        double v = 2 * std::numbers::pi * (j % tube) / tube;
+        double R = 10, a = 3;
+        return glm::vec3(float((R + a * std::cos(v)) * std::cos(u)),
+                         float((R + a * std::cos(v)) * std::sin(u)), float(a * std::sin(v)));
+    };
+    r.corners.reserve(size_t(ring) * tube * 6);
+    for (int i = 0; i < ring; ++i)
+        for (int j = 0; j < tube; ++j) {
+            glm::vec3 p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1),
+                      p01 = at(i, j + 1);
+            for (glm::vec3 q : {p00, p10, p11, p00, p11, p01}) r.corners.push_back(q);
+        }
+    for (size_t c = 0; c < r.corners.size(); c += 3)
+        r.normals.push_back(glm::normalize(
+            glm::cross(r.corners[c + 1] - r.corners[c], r.corners[c + 2] - r.corners[c])));
+    return r;
+}
+
 inline const Torus& torus() {
-    static const Torus t = [] {
-        Torus r;
-        auto at = [](int i, int j) {
-            double u = 2 * std::numbers::pi * (i % kRing) / kRing;
-            double v = 2 * std::numbers::pi * (j % kTube) / kTube;
-            double R = 10, a = 3;
-            return glm::vec3(float((R + a * std::cos(v)) * std::cos(u)),
-                             float((R + a * std::cos(v)) * std::sin(u)), float(a * std::sin(v)));
-        };
-        r.corners.reserve(size_t(kRing) * kTube * 6);
-        for (int i = 0; i < kRing; ++i)
-            for (int j = 0; j < kTube; ++j) {
-                glm::vec3 p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1),
-                          p01 = at(i, j + 1);
-                for (glm::vec3 q : {p00, p10, p11, p00, p11, p01}) r.corners.push_back(q);
-            }
-        for (size_t c = 0; c < r.corners.size(); c += 3)
-            r.normals.push_back(glm::normalize(
-                glm::cross(r.corners[c + 1] - r.corners[c], r.corners[c + 2] - r.corners[c])));
-        return r;
-    }();
+    static const Torus t = makeTorus(kRing, kTube);
     return t;
 }
 
+inline std::vector<std::byte> binaryStlOf(const Torus& t) {
+    std::uint32_t count = std::uint32_t(t.normals.size());
+    std::vector<std::byte> b(84 + 50 * size_t(count));
+    std::memcpy(b.data(), "facet bench torus", 17);
+    std::memcpy(b.data() + 80, &count, 4);
+    for (size_t f = 0; f < count; ++f) {
+        std::byte* p = b.data() + 84 + 50 * f;
+        std::memcpy(p, &t.normals[f], 12);
+        std::memcpy(p + 12, &t.corners[3 * f], 36);
+    }
+    return b;
+}
+
 inline const std::vector<std::byte>& binaryStl() {
-    static const std::vector<std::byte> bytes = [] {
-        const Torus& t = torus();
-        std::uint32_t count = std::uint32_t(t.normals.size());
-        std::vector<std::byte> b(84 + 50 * size_t(count));
-        std::memcpy(b.data(), "facet bench torus", 17);
-        std::memcpy(b.data() + 80, &count, 4);
-        for (size_t f = 0; f < count; ++f) {
-            std::byte* p = b.data() + 84 + 50 * f;
-            std::memcpy(p, &t.normals[f], 12);
-            std::memcpy(p + 12, &t.corners[3 * f], 36);
-        }
-        return b;
-    }();
+    static const std::vector<std::byte> bytes = binaryStlOf(torus());
+    return bytes;
+}
+
+// The small model of the start-up figures: a 32 x 16 torus, 1024 triangles (binary STL).
+inline const std::vector<std::byte>& smallBinaryStl() {
+    static const std::vector<std::byte> bytes = binaryStlOf(makeTorus(32, 16));
     return bytes;
 }
 

@@ -1,6 +1,7 @@
 // bench/write_bench_models.cpp: writes the generated models of bench/bench_models.h to files,
 // for the whole-process figures of bench/process_bench.sh:
-//     write_bench_models DIR   ->  DIR/torus-binary.stl, DIR/torus-ascii.stl, DIR/sheet.wrl
+//     write_bench_models DIR   ->  DIR/torus-binary.stl, DIR/torus-ascii.stl, DIR/sheet.wrl,
+//                                 DIR/torus-1k.stl
 // Exit status 1 (with a message) when a file cannot be written.
 #include "bench/bench_models.h"
 
@@ -27,13 +28,15 @@ int main(int argc, char** argv) {
     const auto& binary = bench::binaryStl();
     const auto& ascii = bench::asciiStl();
     const auto& vrml = bench::vrmlText();
+    const auto& small = bench::smallBinaryStl();
     struct Output {
         std::string path;
         const void* data;
         std::size_t size;
     } outputs[] = {{dir + "/torus-binary.stl", binary.data(), binary.size()},
                    {dir + "/torus-ascii.stl", ascii.data(), ascii.size()},
-                   {dir + "/sheet.wrl", vrml.data(), vrml.size()}};
+                   {dir + "/sheet.wrl", vrml.data(), vrml.size()},
+                   {dir + "/torus-1k.stl", small.data(), small.size()}};
     for (const Output& o : outputs) {
         if (!writeFile(o.path, o.data, o.size)) {
             std::fprintf(stderr, "write_bench_models: cannot write %s\n", o.path.c_str());
