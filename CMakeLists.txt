@@ -1,6 +1,6 @@
 # Facet: STL and VRML viewer on a CPU reimplementation of the OpenGL 1.x fixed pipeline.
 cmake_minimum_required(VERSION 3.25)
-project(facet LANGUAGES C CXX)
+project(facet VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -54,7 +54,8 @@ target_link_libraries(facet_ui PUBLIC facet_viewer facet_raster facet_options ${
 # facet_cli: the subcommands, as a library so that tests run them in-process.
 add_library(facet_cli cli/progress.cpp cli/render_command.cpp cli/render_sheet.cpp cli/info_command.cpp cli/convert_command.cpp cli/check_command.cpp cli/json_text.cpp cli/cli.cpp cli/view_command.cpp
   cli/option_checks.cpp cli/camera_options.cpp cli/cut_options.cpp cli/display_options.cpp cli/fog_options.cpp
-  cli/grid_options.cpp cli/render_arguments.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp)
+  cli/grid_options.cpp cli/render_arguments.cpp cli/stereo_options.cpp cli/texture_options.cpp cli/tiling_options.cpp cli/turntable_options.cpp
+  cli/version.cpp)
 target_include_directories(facet_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(facet_cli PUBLIC facet_viewer)
 
@@ -62,6 +63,19 @@ target_link_libraries(facet_cli PUBLIC facet_viewer)
 # built when SDL2 (libsdl2-dev) is found, in its own executable facet-view, which `facet view`
 # starts (frontends/cli/main.cpp: `facet` itself links no SDL, so a render does not load it).
 find_package(SDL2 CONFIG QUIET)
+# What `facet --version` says of this build (frontends/cli/version.h).
+if(FACET_MESA)
+  set(facet_build_mesa 1)
+else()
+  set(facet_build_mesa 0)
+endif()
+if(SDL2_FOUND)
+  set(facet_build_window 1)
+else()
+  set(facet_build_window 0)
+endif()
+set_source_files_properties(cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FACET_VERSION=\"${PROJECT_VERSION}\";FACET_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";FACET_BUILD_ARCH=\"${FACET_ARCH}\";FACET_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";FACET_BUILD_MESA=${facet_build_mesa};FACET_BUILD_WINDOW=${facet_build_window}")
 add_executable(facet cli/main.cpp)
 target_link_libraries(facet PRIVATE facet_cli facet_raster facet_formats)
 if(SDL2_FOUND)

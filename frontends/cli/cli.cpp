@@ -4,6 +4,7 @@
 #include "frontends/cli/convert_command.h"
 #include "frontends/cli/info_command.h"
 #include "frontends/cli/render_command.h"
+#include "frontends/cli/version.h"
 #include "frontends/cli/view_command.h"
 #include "frontends/viewer/warning_summary.h"
 
@@ -20,6 +21,8 @@ int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out,
 int runFacetCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                         ViewRunner runView) {
     CLI::App app{kFacetDescription, "facet"};
+    app.set_version_flag("--version", versionText(),
+                         "Print the version and how this build was made");
     RenderCommandLine renderLine;
     CLI::App* render = addRenderCommand(app, renderLine);
     ViewCommandLine viewLine;
