@@ -71,18 +71,6 @@ inline void storeRows4(V16 v, T* row, int stride) {
                        row + 2 * stride, stride);
 }
 
-// Twice kLanes, for the 4x4 stamps of large triangles.
-constexpr int kWideLanes = 2 * kLanes;
-typedef float WideFloatLanes __attribute__((vector_size(kWideLanes * sizeof(float))));
-typedef std::int32_t WideIntLanes __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
-typedef std::int64_t WideInt64Lanes __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
-
-using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
-inline bool anyLane(WideIntLanes m) {
-    return anyLane(IntLanes(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
-                            __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
-}
-
 // The two stamp shapes: 4x2 (8 lanes) for small triangles, 4x4 (16 lanes) for large ones, where
 // whole stamps are the rule and a wider stamp halves the per-stamp work. Lane k is pixel
 // (k % 4, k / 4) of the stamp.
@@ -115,6 +103,19 @@ struct Stamp4x2 {
         storeStencilBytes4(__builtin_shufflevector(v, v, 4, 5, 6, 7), row + stride);
     }
 };
+#if defined(__AVX512F__)
+// Twice kLanes, for the 4x4 stamps of large triangles (LargeStamp below: AVX-512 targets only).
+constexpr int kWideLanes = 2 * kLanes;
+typedef float WideFloatLanes __attribute__((vector_size(kWideLanes * sizeof(float))));
+typedef std::int32_t WideIntLanes __attribute__((vector_size(kWideLanes * sizeof(std::int32_t))));
+typedef std::int64_t WideInt64Lanes __attribute__((vector_size(kWideLanes * sizeof(std::int64_t))));
+
+using ::facet::anyLane; // the 8-lane test of raster/simd.h, next to the 16-lane one
+inline bool anyLane(WideIntLanes m) {
+    return anyLane(IntLanes(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7) |
+                            __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15)));
+}
+
 struct Stamp4x4 {
     using F = WideFloatLanes;
     using I = WideIntLanes;
@@ -147,6 +148,7 @@ struct Stamp4x4 {
                                row + 2 * stride, stride);
     }
 };
+#endif
 
 // The stamp of large triangles. 4x4 (16 lanes: one AVX-512 register) halves the per-stamp work
 // where the target has 512-bit registers; on 256-bit targets GCC 12 lowers a 16-lane `m ? a : b`
