@@ -22,6 +22,7 @@ add_library(facet_viewer
   viewer/measure.cpp
   viewer/measure_overlay.cpp
   viewer/model_texture.cpp
+  viewer/problem_overlay.cpp
   viewer/scene_draw.cpp
   viewer/scene_textures.cpp
   viewer/texture_mapping.cpp

@@ -9,6 +9,7 @@
 #include "frontends/viewer/framebuffer_image.h"
 #include "frontends/viewer/load_model.h"
 #include "frontends/viewer/materials.h"
+#include "frontends/viewer/problem_overlay.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
 
@@ -67,6 +68,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandLine& line) {
         ->capture_default_str()
         ->check(CLI::Range(0, 1000000));
     addTurntableOptions(*cmd, line.turntable);
+    cmd->add_flag("--show-problems", line.showProblems,
+                  "Draw what 'facet check' finds (open, non-manifold and inconsistent edges, "
+                  "flipped, degenerate and duplicate facets, T-junctions) over the model, with a "
+                  "legend");
     return cmd;
 }
 
@@ -186,6 +191,18 @@ RenderRequest makeRenderRequest(const RenderCommandLine& line) {
     applySharedViewOptions(line, r);
     if (r.tile && r.turntable.frames > 0)
         throw CLI::ValidationError("--turntable", "cannot be used with several models");
+    r.showProblems = line.showProblems;
+    if (r.showProblems) {
+        const char* other = r.tile                                  ? "several models"
+                            : r.turntable.frames > 0                ? "--turntable"
+                            : r.view.stereo.mode != StereoMode::Off ? "--stereo"
+                            : r.view.stereo.antiAliasing > 1        ? "--anti-aliasing"
+                            : !r.view.cut.planes.empty()            ? "--cut"
+                                                                    : nullptr;
+        if (other)
+            throw CLI::ValidationError("--show-problems",
+                                       std::string("cannot be used with ") + other);
+    }
     return r;
 }
 
@@ -340,8 +357,26 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
     if (request.turntable.frames > 0)
         return writeTurntable(request.turntable, renderer, scene, view, request.width,
                               request.height, resources, fb, out, err);
+    std::optional<ProblemOverlay> problems;
+    if (request.showProblems) {
+        try {
+            VrmlOptions vrml;
+            vrml.allowInline = request.allowInline;
+            problems = buildProblemOverlay(readStoredFacetsFile(model, vrml));
+        } catch (const LoadError& e) {
+            err << e.what() << "\n";
+            return 1;
+        } catch (const std::exception& e) {
+            err << errorNamingFile(model, e) << "\n";
+            return 1;
+        }
+    }
     auto frame = [&] {
         renderFrame(renderer, scene, view, request.width, request.height, resources, fb);
+        if (problems)
+            drawProblemOverlay(renderer, fb,
+                               frameCamera(scene, resources, view, request.width, request.height),
+                               *problems);
     };
     try {
         if (request.benchmark > 0) {
@@ -372,6 +407,7 @@ int runRender(const RenderRequest& request, std::ostream& out, std::ostream& err
         return 1;
     }
 
+    if (problems) out << "problems: " << problemSummary(*problems) << "\n";
     if (request.output.empty()) return 0;
     try {
         writePng(request.output, framebufferRows(fb));

@@ -25,6 +25,12 @@
 // - The PNG goes through facet::writePng (temporary file + rename): a failed run leaves an
 //   existing picture untouched. stdout gets "wrote OUT (WxH)"; --benchmark N prints
 //   "frame ms: min A median B max C" on stderr.
+// - --show-problems: the file's stored facets (formats/check/stored_facets.h) checked as `facet
+//   check` does with its defaults, every offending facet and edge drawn over the picture with a
+//   legend (frontends/viewer/problem_overlay.h), and "problems: ..." or "problems: no problems
+//   found" on stdout (then the picture is the one without the option). One model, one frame:
+//   with --turntable, several models, --stereo, --anti-aliasing or --cut (the overlay is not
+//   cut) it is a bad command line (2).
 // - Not thread-safe by itself; runRender() uses the Renderer's own worker threads.
 #pragma once
 
@@ -97,6 +103,7 @@ struct RenderCommandLine {
     FogCommandLine fog;             // --fog*
     GridCommandLine grid;           // --grid, --grid-color, --walk
     TurntableCommandLine turntable; // --turntable, --turntable-delay
+    bool showProblems = false;      // --show-problems
 };
 
 struct RenderRequest {
@@ -112,6 +119,7 @@ struct RenderRequest {
     bool verbose = false;           // every warning, not grouped
     TurntableRequest turntable;     // frames > 0: --turntable's frames instead of one picture
     std::optional<TileChoice> tile; // set: a sheet of the models (tiling_options.h)
+    bool showProblems = false;      // the check's problems over the picture
 };
 
 // The `render` subcommand; `line` must outlive the parse.

@@ -5,6 +5,7 @@ facet_add_gtest(test_frontends unit
     test_info_convert.cpp
     test_scene_textures.cpp test_warning_summary.cpp test_frame.cpp
     test_feature_edges.cpp test_render_display.cpp test_render_stereo.cpp test_render_cuts.cpp
+    test_problem_overlay.cpp
   LIBS facet_test_cli)
 # --fog*, --camera-azimuth/elevation/orthographic, --grid, --walk, --turntable.
 facet_add_gtest(test_camfog unit

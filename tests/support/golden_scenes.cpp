@@ -96,6 +96,11 @@ std::vector<GoldenScene> makeGoldenScenes() {
         {"frontends_bracket_iso_solid_wireframe", sample, false,
          with(small, {"--up", "+Z", "--view", "iso", "--mode", "solid+wireframe", "--edge-color",
                       "0.1,0.2,0.6"})},
+        // --show-problems on the hand-made broken cube (tests/frontends/test_problem_overlay.cpp).
+        {"frontends_broken_check_show_problems",
+         "tests/data/stl/broken_check_ascii.stl",
+         false,
+         {"--resolution", "480,360", "--up", "+Z", "--view", "iso", "--show-problems"}},
         {"frontends_vrml_polygons_wireframe",
          vrml + "polygons_v2.wrl",
          false,

@@ -40,6 +40,16 @@ files = {
     'cube_trailing_bytes_binary.stl': binary(b'cube with 7 extra bytes', cube) + b'garbage',
     'empty_binary.stl': binary(b'no facets', []),
     'two_solids_ascii.stl': ascii('first', cube[:2]) + ascii('second', cube[2:4]),
+    # `facet render --show-problems` (tests/frontends/test_problem_overlay.cpp): the cube without
+    # top facet 3 (a hole: 3 open edges), facet 4 in reversed order under its outward normal (its
+    # normal against the vertex order, 3 inconsistent edges), facet 8 twice (a duplicate, 3
+    # non-manifold edges), a facet with a repeated corner (degenerate), and beside the cube a
+    # fin of two facets, the lower one's top corner on the upper one's bottom edge (a
+    # T-junction; 6 open edges).
+    'broken_check_ascii.stl': ascii('broken', cube[:3] + [(cube[4][0], cube[4][1], cube[4][3],
+        cube[4][2])] + cube[5:] + [cube[8], ((1,0,0), (1.4,-0.2,0), (1.4,-0.2,0), (1.4,-0.2,1)),
+        ((0,-1,0), (-1,0,0.4), (-0.2,0,0.4), (-0.6,0,1)),
+        ((0,-1,0), (-0.6,0,0.4), (-0.9,0,0), (-0.3,0,0))]),
 }
 for name, data in files.items():
     open(name, 'wb').write(data)
