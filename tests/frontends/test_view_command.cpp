@@ -38,8 +38,10 @@ TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
     test::RunResult view = test::runCapturing(runFacetCommandLine, {"view", "--help"});
     ASSERT_EQ(render.code, 0);
     ASSERT_EQ(view.code, 0);
+    // --show-problems: render only until the window draws the overlay (frontends/viewer/
+    // problem_overlay.h) too.
     const std::set<std::string> renderOnly = {"--output", "--benchmark", "--turntable",
-                                              "--turntable-delay"};
+                                              "--turntable-delay", "--show-problems"};
     const std::set<std::string> viewNames = optionNames(view.out);
     int shared = 0;
     for (const std::string& name : optionNames(render.out)) {
@@ -51,9 +53,8 @@ TEST(ViewCommand, TakesEveryDisplayOptionOfRender) {
         }
     }
     EXPECT_GT(shared, 40); // the help was really read
-    for (const char* own :
-         {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status", "--script",
-          "--watch", "--frame-stats"})
+    for (const char* own : {"--mouse", "--screenshot", "--exit-after-screenshot", "--no-status",
+                            "--script", "--watch", "--frame-stats"})
         EXPECT_TRUE(viewNames.count(own)) << own;
 }
 
@@ -84,12 +85,12 @@ TEST(ViewCommand, RunnerGetsTheRequest) {
         return 0;
     };
     std::ostringstream out, err;
-    ASSERT_EQ(runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
-                                   "thesis", "--view", "top", "--screenshot", "s.png",
-                                   "--no-status", "--no-ui", "--watch", "--script", "events.txt",
-                                   "--frame-stats"},
-                                  out, err, runner),
-              0)
+    ASSERT_EQ(
+        runFacetCommandLine({"view", kSample, kSample, "--resolution", "300,200", "--mouse",
+                             "thesis", "--view", "top", "--screenshot", "s.png", "--no-status",
+                             "--no-ui", "--watch", "--script", "events.txt", "--frame-stats"},
+                            out, err, runner),
+        0)
         << err.str();
     EXPECT_EQ(seen.start.models.size(), 2u);
     EXPECT_EQ(seen.start.width, 300);
