@@ -116,6 +116,7 @@ TEST(VrmlTokenizer, LongNumberRunsWhateverTheSizeEstimate) {
 struct RunScan {
     std::vector<double> numbers;
     vrml::Token after;
+    std::string afterText; // a copy: after.text may point into the tokenizer, gone with it
     std::size_t twoThreadRuns = 0;
 };
 RunScan scanByTokens(const std::string& text) {
@@ -124,7 +125,10 @@ RunScan scanByTokens(const std::string& text) {
     for (;;) {
         r.after = t.next();
         const bool hex = r.after.text.find_first_of("xX") != std::string_view::npos;
-        if (r.after.kind != vrml::TokenKind::Number || !r.after.valid || hex) return r;
+        if (r.after.kind != vrml::TokenKind::Number || !r.after.valid || hex) {
+            r.afterText = std::string(r.after.text);
+            return r;
+        }
         r.numbers.push_back(r.after.number);
     }
 }
@@ -133,6 +137,7 @@ RunScan scanByRun(const std::string& text) {
     RunScan r;
     t.appendNumbers(r.numbers);
     r.after = t.next();
+    r.afterText = std::string(r.after.text);
     r.twoThreadRuns = t.twoThreadRuns();
     return r;
 }
@@ -142,7 +147,7 @@ void expectSameRun(const std::string& text, bool twoThreads = true) {
     EXPECT_EQ(run.numbers.size(), tokens.numbers.size());
     EXPECT_TRUE(run.numbers == tokens.numbers);
     EXPECT_EQ(run.after.kind, tokens.after.kind);
-    EXPECT_EQ(run.after.text, tokens.after.text);
+    EXPECT_EQ(run.afterText, tokens.afterText);
     EXPECT_EQ(run.after.line, tokens.after.line);
     EXPECT_EQ(run.after.column, tokens.after.column);
 }
